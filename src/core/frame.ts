@@ -1,0 +1,83 @@
+/**
+ * A frame: the read-only view of a world that renderers and exporters read.
+ * Arrays are views on the world's own buffers, valid until the next `step`;
+ * copy what you keep.
+ */
+
+export type ParticleKind = 'wind' | 'swirl' | 'smoke' | 'custom';
+
+export interface StrokeView {
+  id: string;
+  layer: string;
+  dynamic: boolean;
+  closed: boolean;
+  /** Number of samples. */
+  count: number;
+  /** Sample positions, [x0, y0, x1, y1, …], length 2·count. */
+  xy: Float64Array;
+  /** Line width per sample (the stroke's width scaled by pen pressure). */
+  width: Float64Array;
+  /** 1 where the sample is anchored. */
+  anchored: Uint8Array;
+  /** 1 where the sample is under the rigidity constraint. */
+  rigid: Uint8Array;
+  color: string;
+  opacity: number;
+  fill: string | null;
+  /** Texture image (a data URL) and per-sample coordinates in 0..1, length 2·count. */
+  texture: { image: string; uv: Float64Array } | null;
+  /** Triangles of the filled or textured region, indices into the samples; null otherwise. */
+  triangles: Uint32Array | null;
+}
+
+export interface ParticleView {
+  brush: string;
+  kind: ParticleKind;
+  /** The particle type: 'wind' | 'swirl' | 'smoke' or a custom particle id. */
+  particle: string;
+  color: string;
+  x: number;
+  y: number;
+  /** Unit direction of travel. */
+  dx: number;
+  dy: number;
+  /** Radius in px, after randomness and fade. */
+  size: number;
+  /** Strength, after randomness and fade. */
+  strength: number;
+  clockwise: boolean;
+}
+
+export interface BrushView {
+  id: string;
+  particle: string;
+  kind: ParticleKind;
+  color: string;
+  /** The path as it stands this frame (the layer's motion offset applied), [x0, y0, …]. */
+  path: Float64Array;
+  size: number;
+}
+
+export interface LayerView {
+  id: string;
+  name: string;
+  visible: boolean;
+  running: boolean;
+  strokes: StrokeView[];
+  brushes: BrushView[];
+  particles: ParticleView[];
+}
+
+export interface Frame {
+  /** Frames stepped since the world was compiled or reset (0 = the document's shapes). */
+  frame: number;
+  width: number;
+  height: number;
+  background: string;
+  layers: LayerView[];
+  /**
+   * Velocity v(s) the layer's live particles give a sample at (x, y), in px per
+   * unit time (multiply by t_g for the displacement of one step); written to out.
+   */
+  velocityAt(layerIndex: number, x: number, y: number, out: { x: number; y: number }): void;
+}
