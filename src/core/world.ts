@@ -1,40 +1,259 @@
-// SKELETON: the core author (lead) is filling this in; signatures are the contract.
-import type { Scene } from './scene.ts';
-import type { Frame } from './frame.ts';
+import type { Layer, Scene } from './scene.ts';
+import type { Frame, LayerView, StrokeView } from './frame.ts';
+import { compileStroke, type StrokeState } from './strokeState.ts';
+import {
+  compileBrush,
+  compileParticle,
+  emitParticles,
+  moveParticles,
+  type BrushState,
+  type CompiledParticle,
+} from './energyBrush.ts';
+import { createFlowParticles, type FlowParticles } from './flowParticles.ts';
+import { buildParticleGrid, createParticleGrid, type ParticleGrid } from './particleGrid.ts';
+import { addVelocity, TIME_STEP } from './influence.ts';
+import { applyStretch } from './stretch.ts';
+import { solveRigidSegment } from './rigidity.ts';
+import { resampleStroke } from './resample.ts';
+import { triangulateOutline } from './triangulate.ts';
+import { motionOffset } from './motion.ts';
+import type { Vec } from './fields.ts';
+
+/** The stages of one step, in order (DESIGN §3). */
+export const STAGES = [
+  'motion',
+  'emit',
+  'move',
+  'influence',
+  'anchor',
+  'stretch',
+  'rigidity',
+  'resample',
+  'triangulate',
+] as const;
+export type Stage = (typeof STAGES)[number];
+
+/** Runtime state of one layer: its strokes, brushes and live flow particles. */
+export interface LayerState {
+  doc: Layer;
+  strokes: StrokeState[];
+  brushes: BrushState[];
+  particles: FlowParticles;
+  grid: ParticleGrid;
+  /** The motion-script offset of the current frame. */
+  offset: Vec;
+}
 
 /** Runtime state compiled from a scene: typed arrays of samples, live particles, RNG state. */
 export interface World {
   scene: Scene;
+  /** Frames stepped since compile or reset. */
   frame: number;
+  layers: LayerState[];
+  particles: Map<string, CompiledParticle>;
 }
 
-/** Build the world for a validated scene (the document's initial shapes, frame 0). */
+/** Build the world for a validated scene: the document's initial shapes, frame 0. */
 export function compile(scene: Scene): World {
-  return { scene, frame: 0 };
+  const particles = new Map(scene.particles.map((p) => [p.id, compileParticle(p)]));
+  const layers = scene.layers.map((doc): LayerState => {
+    const layer: LayerState = {
+      doc,
+      strokes: doc.strokes.map(compileStroke),
+      brushes: doc.brushes.map((b) => compileBrush(scene, b, particles)),
+      particles: createFlowParticles(),
+      grid: createParticleGrid(),
+      offset: { x: 0, y: 0 },
+    };
+    motionOffset(doc.motion, 0, layer.offset);
+    for (const st of layer.strokes) {
+      placeAnchored(st, layer.offset);
+      if (st.meshed) st.triangleCount = triangulateOutline(st.s.xy, st.count, st.triangles);
+    }
+    return layer;
+  });
+  return { scene, frame: 0, layers, particles };
 }
 
-/** Advance one frame (DESIGN §3). */
-export function step(world: World): void {
-  world.frame++;
-}
-
-/** The recovery tool: back to the document's initial shapes. */
+/** The recovery tool: back to the document's initial shapes, as at frame 0. */
 export function reset(world: World): void {
-  world.frame = 0;
+  Object.assign(world, compile(world.scene));
 }
 
-/** A read-only view of the world for renderers. */
+/**
+ * Advance one frame (DESIGN §3), layer by layer; layers that are not running stay
+ * as they are. `probe`, if given, is called after each stage (benchmarks time them).
+ */
+export function step(world: World, probe?: (stage: Stage) => void): void {
+  const t = world.frame;
+  for (const layer of world.layers) {
+    if (layer.doc.running) stepLayer(layer, t, probe);
+  }
+  world.frame = t + 1;
+}
+
+function stepLayer(layer: LayerState, t: number, probe?: (stage: Stage) => void): void {
+  const { doc, strokes, brushes, particles, grid, offset } = layer;
+
+  // 1. Motion script: this frame's offset; emitted particles keep their own.
+  motionOffset(doc.motion, t + 1, offset);
+  probe?.('motion');
+
+  // 2–3. Emit, then move every particle along its brush path.
+  emitParticles(brushes, particles, t, offset.x, offset.y);
+  probe?.('emit');
+  moveParticles(brushes, particles, true);
+  probe?.('move');
+
+  // 4. Influence: p′ = p + t_g·v(s) for every free dynamic sample.
+  buildParticleGrid(grid, particles);
+  if (particles.count > 0) {
+    const v: Vec = { x: 0, y: 0 };
+    for (const st of strokes) {
+      if (!st.dynamic) continue;
+      const { xy, anchored } = st.s;
+      for (let i = 0; i < st.count; i++) {
+        if (anchored[i]) continue;
+        v.x = 0;
+        v.y = 0;
+        addVelocity(brushes, particles, grid, xy[i * 2], xy[i * 2 + 1], v);
+        xy[i * 2] += TIME_STEP * v.x;
+        xy[i * 2 + 1] += TIME_STEP * v.y;
+      }
+    }
+  }
+  probe?.('influence');
+
+  // 5. Anchor: p′ = p (plus the layer's motion); static strokes move only with the layer.
+  for (const st of strokes) placeAnchored(st, offset);
+  probe?.('anchor');
+
+  // 6. Stretch.
+  if (doc.stretch > 0) for (const st of strokes) if (st.dynamic) applyStretch(st, doc.stretch);
+  probe?.('stretch');
+
+  // 7. Rigidity, per rigid segment.
+  if (doc.rigidity > 0) for (const st of strokes) if (st.segments.length > 0) applyRigidity(st, doc.rigidity);
+  probe?.('rigidity');
+
+  // 8. Resample free segments back to the drawn spacing.
+  for (const st of strokes) if (st.dynamic) resampleStroke(st);
+  probe?.('resample');
+
+  // 9. Re-triangulate filled and textured dynamic strokes.
+  for (const st of strokes) {
+    if (st.meshed && st.dynamic) st.triangleCount = triangulateOutline(st.s.xy, st.count, st.triangles);
+  }
+  probe?.('triangulate');
+}
+
+/** Anchored samples (and every sample of a static stroke) sit at home + offset. */
+function placeAnchored(st: StrokeState, offset: Vec): void {
+  const { xy, home, anchored } = st.s;
+  const all = !st.dynamic;
+  for (let i = 0; i < st.count; i++) {
+    if (!all && !anchored[i]) continue;
+    xy[i * 2] = home[i * 2] + offset.x;
+    xy[i * 2 + 1] = home[i * 2 + 1] + offset.y;
+  }
+}
+
+function applyRigidity(st: StrokeState, strength: number): void {
+  const { group } = st.s;
+  // Rigid runs keep their samples through resampling, in order; find where each starts now.
+  let next = 0;
+  for (let i = 0; i < st.count && next < st.segments.length; i++) {
+    if (group[i] !== next) continue;
+    solveRigidSegment(st.segments[next], st.s.xy, i, strength);
+    next++;
+  }
+}
+
+/** A read-only view of the world for renderers: views on the world's arrays. */
 export function frameOf(world: World): Frame {
   const s = world.scene;
+  const layers = world.layers.map((layer): LayerView => {
+    const strokes = layer.strokes.map((st): StrokeView => {
+      const n = st.count;
+      const d = st.doc;
+      return {
+        id: st.id,
+        layer: layer.doc.id,
+        dynamic: st.dynamic,
+        closed: st.closed,
+        count: n,
+        xy: st.s.xy.subarray(0, n * 2),
+        width: st.s.width.subarray(0, n),
+        anchored: st.s.anchored.subarray(0, n),
+        rigid: st.s.rigid.subarray(0, n),
+        color: d.color,
+        opacity: d.opacity,
+        fill: d.fill,
+        texture: d.texture && st.s.uv ? { image: d.texture.image, uv: st.s.uv.subarray(0, n * 2) } : null,
+        triangles: st.meshed ? st.triangles.subarray(0, st.triangleCount * 3) : null,
+      };
+    });
+    const p = layer.particles;
+    const particles = [];
+    for (let i = 0; i < p.count; i++) {
+      const br = layer.brushes[p.brush[i]];
+      particles.push({
+        brush: br.id,
+        kind: br.kind,
+        particle: br.doc.particle,
+        color: br.color,
+        x: p.x[i],
+        y: p.y[i],
+        dx: p.dx[i],
+        dy: p.dy[i],
+        size: p.curSize[i],
+        strength: p.curStrength[i],
+        clockwise: br.doc.clockwise,
+      });
+    }
+    const brushes = layer.brushes.map((br) => {
+      const path = new Float64Array(br.path.length);
+      for (let i = 0; i < path.length; i += 2) {
+        path[i] = br.path[i] + layer.offset.x;
+        path[i + 1] = br.path[i + 1] + layer.offset.y;
+      }
+      return { id: br.id, particle: br.doc.particle, kind: br.kind, color: br.color, path, size: br.doc.size };
+    });
+    return {
+      id: layer.doc.id,
+      name: layer.doc.name,
+      visible: layer.doc.visible,
+      running: layer.doc.running,
+      strokes,
+      brushes,
+      particles,
+    };
+  });
   return {
     frame: world.frame,
     width: s.width,
     height: s.height,
     background: s.background,
-    layers: [],
-    velocityAt: (_l, _x, _y, out) => {
+    layers,
+    velocityAt(layerIndex, x, y, out) {
       out.x = 0;
       out.y = 0;
+      const layer = world.layers[layerIndex];
+      if (layer) addVelocity(layer.brushes, layer.particles, layer.grid, x, y, out);
     },
   };
+}
+
+/** Total samples in the world, for statistics and benchmarks. */
+export function sampleCount(world: World): number {
+  let n = 0;
+  for (const l of world.layers) for (const st of l.strokes) n += st.count;
+  return n;
+}
+
+/** Live flow particles in the world. */
+export function particleCount(world: World): number {
+  let n = 0;
+  for (const l of world.layers) n += l.particles.count;
+  return n;
 }

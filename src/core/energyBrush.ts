@@ -1,0 +1,203 @@
+import type { CustomParticle, EnergyBrush, Fade, Scene } from './scene.ts';
+import type { ParticleKind } from './frame.ts';
+import { createRng, hashString, jitter, type Rng } from './rng.ts';
+import { compactParticles, reserveParticle, type FlowParticles } from './flowParticles.ts';
+
+/** Colours of the built-in particle types (the paper colour-codes them). */
+export const PARTICLE_COLORS: Record<'wind' | 'swirl' | 'smoke', string> = {
+  wind: '#16a34a',
+  swirl: '#ea580c',
+  smoke: '#2563eb',
+};
+
+/**
+ * A brush emits at most this many live particles; beyond it emission pauses until
+ * some die. It bounds memory and time for a very slow brush on a very long path.
+ */
+export const MAX_PARTICLES_PER_BRUSH = 1024;
+/** The shortest gap between emissions after randomness, in frames. */
+const MIN_INTERVAL = 0.5;
+/** Speed never fades below this fraction, or a particle with fade-in would never start. */
+const MIN_SPEED_FADE = 0.05;
+
+/** A custom particle, compiled: its key-frames' grids and cumulative lifetimes. */
+export interface CompiledParticle {
+  id: string;
+  color: string;
+  n: number;
+  grids: Float64Array[];
+  /** ends[k]: the age at which key-frame k ends. */
+  ends: Float64Array;
+  period: number;
+}
+
+export interface BrushState {
+  id: string;
+  doc: EnergyBrush;
+  kind: ParticleKind;
+  color: string;
+  custom: CompiledParticle | null;
+  /** The path as drawn, [x, y, …], and cumulative arc length per point. */
+  path: Float64Array;
+  cum: Float64Array;
+  length: number;
+  rng: Rng;
+  /** Frame of the next emission. */
+  nextEmit: number;
+  live: number;
+}
+
+export function compileParticle(p: CustomParticle): CompiledParticle {
+  const ends = new Float64Array(p.keyframes.length);
+  let t = 0;
+  p.keyframes.forEach((k, i) => {
+    t += k.lifetime;
+    ends[i] = t;
+  });
+  return {
+    id: p.id,
+    color: p.color,
+    n: p.resolution,
+    grids: p.keyframes.map((k) => Float64Array.from(k.field)),
+    ends,
+    period: t,
+  };
+}
+
+/**
+ * The key-frame a time-varying particle shows at an age: key-frames play in order,
+ * each for its lifetime, and the sequence repeats for particles that outlive it.
+ */
+export function keyframeAt(p: CompiledParticle, age: number): number {
+  const t = p.period > 0 ? age % p.period : 0;
+  for (let k = 0; k < p.ends.length; k++) if (t < p.ends[k]) return k;
+  return p.ends.length - 1;
+}
+
+export function compileBrush(
+  scene: Scene,
+  doc: EnergyBrush,
+  customs: Map<string, CompiledParticle>,
+): BrushState {
+  const m = doc.path.length;
+  const path = new Float64Array(m * 2);
+  const cum = new Float64Array(m);
+  for (let i = 0; i < m; i++) {
+    path[i * 2] = doc.path[i][0];
+    path[i * 2 + 1] = doc.path[i][1];
+    if (i > 0) cum[i] = cum[i - 1] + Math.hypot(path[i * 2] - path[i * 2 - 2], path[i * 2 + 1] - path[i * 2 - 1]);
+  }
+  const custom = customs.get(doc.particle) ?? null;
+  const kind: ParticleKind = custom ? 'custom' : (doc.particle as ParticleKind);
+  return {
+    id: doc.id,
+    doc,
+    kind,
+    color: custom ? custom.color : (PARTICLE_COLORS[doc.particle as 'wind'] ?? '#888888'),
+    custom,
+    path,
+    cum,
+    length: m > 0 ? cum[m - 1] : 0,
+    // Each brush its own stream, from the scene's seed and the brush's id.
+    rng: createRng(hashString(doc.id, scene.seed)),
+    nextEmit: 0,
+    live: 0,
+  };
+}
+
+/**
+ * Emit stage: a brush emits a particle every `interval` frames (randomized per
+ * particle), at the start of its path, with the layer's current motion offset.
+ * A particle due between two frames starts as far along as it would have got.
+ * Four numbers are drawn per emission whatever the randomness, so a brush's
+ * stream does not depend on its settings.
+ */
+export function emitParticles(
+  brushes: BrushState[],
+  particles: FlowParticles,
+  frame: number,
+  offX: number,
+  offY: number,
+): void {
+  for (let b = 0; b < brushes.length; b++) {
+    const br = brushes[b];
+    const d = br.doc;
+    const rnd = d.randomness;
+    while (br.nextEmit <= frame) {
+      const interval = Math.max(MIN_INTERVAL, jitter(br.rng, d.interval, rnd.interval));
+      const speed = Math.max(0, jitter(br.rng, d.speed, rnd.speed));
+      const strength = jitter(br.rng, d.strength, rnd.strength);
+      const size = Math.max(1e-3, jitter(br.rng, d.size, rnd.size));
+      const late = frame - br.nextEmit;
+      br.nextEmit += interval;
+      if (br.length <= 0 || br.live >= MAX_PARTICLES_PER_BRUSH) continue;
+      const i = reserveParticle(particles);
+      particles.brush[i] = b;
+      particles.s[i] = late * speed;
+      particles.speed[i] = speed;
+      particles.strength[i] = strength;
+      particles.size[i] = size;
+      particles.offX[i] = offX;
+      particles.offY[i] = offY;
+      particles.age[i] = late;
+      particles.seg[i] = 0;
+      br.live++;
+    }
+  }
+}
+
+/** Fade factor 0..1 at progress t along the path: ramps over `in` and `out` fractions. */
+export function fadeFactor(fade: Fade | undefined, t: number): number {
+  if (!fade) return 1;
+  let f = 1;
+  if (fade.in > 0) f = Math.min(f, t / fade.in);
+  if (fade.out > 0) f = Math.min(f, (1 - t) / fade.out);
+  return Math.max(0, Math.min(1, f));
+}
+
+/**
+ * Move stage: each particle travels `speed` px per frame (speed faded over its
+ * progress) along its brush's path by arc length, dies at the end, and gets this
+ * frame's position, direction of travel, and faded size and strength.
+ * Call after emitParticles for the same frame; writes positions for particles of
+ * age 0 without moving them further.
+ */
+export function moveParticles(brushes: BrushState[], particles: FlowParticles, advance: boolean): void {
+  const alive = particles.alive;
+  let dead = 0;
+  for (let i = 0; i < particles.count; i++) {
+    const br = brushes[particles.brush[i]];
+    const fade = br.doc.fade;
+    if (advance) {
+      const t0 = particles.s[i] / br.length;
+      particles.s[i] += particles.speed[i] * Math.max(MIN_SPEED_FADE, fadeFactor(fade.speed, t0));
+      particles.age[i] += 1;
+    }
+    const s = particles.s[i];
+    if (s >= br.length) {
+      alive[i] = 0;
+      br.live--;
+      dead++;
+      continue;
+    }
+    alive[i] = 1;
+    // Walk forward to the segment holding s.
+    const cum = br.cum;
+    let k = particles.seg[i];
+    while (k < cum.length - 2 && cum[k + 1] <= s) k++;
+    particles.seg[i] = k;
+    const len = cum[k + 1] - cum[k];
+    const u = len > 0 ? (s - cum[k]) / len : 0;
+    const p = br.path;
+    const ex = p[k * 2 + 2] - p[k * 2];
+    const ey = p[k * 2 + 3] - p[k * 2 + 1];
+    particles.x[i] = p[k * 2] + ex * u + particles.offX[i];
+    particles.y[i] = p[k * 2 + 1] + ey * u + particles.offY[i];
+    particles.dx[i] = len > 0 ? ex / len : 0;
+    particles.dy[i] = len > 0 ? ey / len : 1;
+    const t = s / br.length;
+    particles.curSize[i] = particles.size[i] * fadeFactor(fade.size, t);
+    particles.curStrength[i] = particles.strength[i] * fadeFactor(fade.strength, t);
+  }
+  if (dead > 0) compactParticles(particles);
+}

@@ -1,0 +1,222 @@
+import type { Samples, StrokeState } from './strokeState.ts';
+
+/**
+ * Resampling (paper, Figure 23). A stroke splits into runs of anchored or rigid
+ * samples, which keep their samples, and free runs, which are resampled at the
+ * stroke's original spacing. A free run's curve goes from the constrained sample
+ * before it (if any) through its samples to the constrained sample after it (if
+ * any); its new samples divide that curve evenly.
+ *
+ * Stretch targets follow: the run's pairs keep their total target length, shared
+ * equally by the new pairs. (The paper's example: 3 pairs become 5, so each target
+ * is scaled to 3/5 = 60%.)
+ *
+ * At the stroke's capacity the spacing grows until the samples fit (see
+ * STROKE_GROWTH), so a stroke in a chaotic flow keeps its shape at a coarser step.
+ */
+export function resampleStroke(st: StrokeState): void {
+  const n = st.count;
+  if (n < 2) return;
+  const s = st.s;
+  const runs = findFreeRuns(st);
+  if (runs.length === 0) return;
+
+  // Choose the spacing: the original one, unless the result would not fit.
+  let kept = n;
+  for (const r of runs) kept -= r.b - r.a + 1;
+  let spacing = st.spacing;
+  for (let tries = 0; tries < 32; tries++) {
+    let total = kept;
+    for (const r of runs) total += emittedCount(r, pairsFor(r, spacing, st.closed && runs.length === 1 && kept === 0));
+    if (total <= st.capacity) break;
+    spacing *= Math.max(1.1, total / st.capacity);
+  }
+
+  const out = st.spare;
+  let w = 0; // samples written
+  let pendingRest = -1; // a target for the pair ending at the next kept sample
+  let closingRest = -1; // a target for the loop's closing pair (written at out[0])
+  let i = 0;
+  let runIndex = 0;
+  while (i < n) {
+    const r = runs[runIndex];
+    if (r && r.a === i) {
+      const wholeLoop = st.closed && kept === 0;
+      const k = pairsFor(r, spacing, wholeLoop);
+      const target = sumRest(st, r) / k;
+      w = emitRun(st, r, k, target, out, w, wholeLoop);
+      if (wholeLoop) closingRest = target;
+      else if (r.next === 0 && st.closed) closingRest = target;
+      else pendingRest = target;
+      i = r.b + 1;
+      runIndex++;
+      continue;
+    }
+    copySample(s, i, out, w);
+    if (pendingRest >= 0) {
+      out.rest[w] = pendingRest;
+      pendingRest = -1;
+    }
+    w++;
+    i++;
+  }
+  if (closingRest >= 0) out.rest[0] = closingRest;
+  if (!st.closed) out.rest[0] = 0;
+  st.spare = st.s;
+  st.s = out;
+  st.count = w;
+}
+
+interface FreeRun {
+  a: number;
+  b: number;
+  /** The constrained sample before the run, or −1 at an open stroke's start. */
+  prev: number;
+  /** The constrained sample after the run, or −1 at an open stroke's end. */
+  next: number;
+  length: number;
+}
+
+function isFree(s: Samples, i: number): boolean {
+  return !s.anchored[i] && !s.rigid[i];
+}
+
+function findFreeRuns(st: StrokeState): FreeRun[] {
+  const { s, count: n, closed } = st;
+  const runs: FreeRun[] = [];
+  let i = 0;
+  while (i < n) {
+    if (!isFree(s, i)) {
+      i++;
+      continue;
+    }
+    let b = i;
+    while (b + 1 < n && isFree(s, b + 1)) b++;
+    const allFree = i === 0 && b === n - 1;
+    const prev = i > 0 ? i - 1 : closed && !allFree ? n - 1 : -1;
+    const next = b < n - 1 ? b + 1 : closed && !allFree ? 0 : -1;
+    const run: FreeRun = { a: i, b, prev, next, length: 0 };
+    run.length = curveLength(st, run, closed && allFree);
+    runs.push(run);
+    i = b + 1;
+  }
+  return runs;
+}
+
+/** The sample indices along a run's curve, in order (a loop returns to its start). */
+function curveIndex(run: FreeRun, c: number, wholeLoop: boolean): number {
+  if (run.prev >= 0) {
+    if (c === 0) return run.prev;
+    c--;
+  }
+  const len = run.b - run.a + 1;
+  if (c < len) return run.a + c;
+  return wholeLoop ? run.a : run.next;
+}
+
+function curvePoints(run: FreeRun, wholeLoop: boolean): number {
+  return (run.b - run.a + 1) + (run.prev >= 0 ? 1 : 0) + (run.next >= 0 || wholeLoop ? 1 : 0);
+}
+
+function curveLength(st: StrokeState, run: FreeRun, wholeLoop: boolean): number {
+  const xy = st.s.xy;
+  const m = curvePoints(run, wholeLoop);
+  let len = 0;
+  let p = curveIndex(run, 0, wholeLoop);
+  for (let c = 1; c < m; c++) {
+    const q = curveIndex(run, c, wholeLoop);
+    len += Math.hypot(xy[q * 2] - xy[p * 2], xy[q * 2 + 1] - xy[p * 2 + 1]);
+    p = q;
+  }
+  return len;
+}
+
+function pairsFor(run: FreeRun, spacing: number, wholeLoop: boolean): number {
+  const k = Math.max(1, Math.round(run.length / spacing));
+  return wholeLoop ? Math.max(3, k) : k;
+}
+
+/** New samples a run of k pairs writes: the curve's ends are written only when free. */
+function emittedCount(run: FreeRun, k: number): number {
+  return k + 1 - (run.prev >= 0 ? 1 : 0) - (run.next >= 0 ? 1 : 0);
+}
+
+/** Total stretch target of the pairs along a run's curve. */
+function sumRest(st: StrokeState, run: FreeRun): number {
+  const { rest } = st.s;
+  let sum = 0;
+  // Pair (i − 1, i) is stored at rest[i]; the closing pair at rest[0].
+  const first = run.prev >= 0 ? run.a : run.a + 1;
+  for (let i = first; i <= run.b; i++) sum += rest[i];
+  if (run.next >= 0) sum += rest[run.next];
+  if (run.prev < 0 && run.next < 0 && st.closed) sum += rest[0];
+  return sum;
+}
+
+function copySample(s: Samples, i: number, out: Samples, w: number): void {
+  out.xy[w * 2] = s.xy[i * 2];
+  out.xy[w * 2 + 1] = s.xy[i * 2 + 1];
+  out.home[w * 2] = s.home[i * 2];
+  out.home[w * 2 + 1] = s.home[i * 2 + 1];
+  out.rest[w] = s.rest[i];
+  out.width[w] = s.width[i];
+  out.anchored[w] = s.anchored[i];
+  out.rigid[w] = s.rigid[i];
+  out.group[w] = s.group[i];
+  if (s.uv && out.uv) {
+    out.uv[w * 2] = s.uv[i * 2];
+    out.uv[w * 2 + 1] = s.uv[i * 2 + 1];
+  }
+}
+
+/**
+ * Write the run's new samples at arc positions j·L/k along its curve, interpolating
+ * width and texture coordinates; returns the new write position.
+ */
+function emitRun(
+  st: StrokeState,
+  run: FreeRun,
+  k: number,
+  target: number,
+  out: Samples,
+  w: number,
+  wholeLoop: boolean,
+): number {
+  const s = st.s;
+  const xy = s.xy;
+  const m = curvePoints(run, wholeLoop);
+  const jStart = run.prev >= 0 ? 1 : 0;
+  const jEnd = run.next >= 0 || wholeLoop ? k - 1 : k;
+  const step = run.length / k;
+  let c = 0; // current curve segment [c, c + 1]
+  let p = curveIndex(run, 0, wholeLoop);
+  let q = curveIndex(run, 1, wholeLoop);
+  let segStart = 0;
+  let segLen = Math.hypot(xy[q * 2] - xy[p * 2], xy[q * 2 + 1] - xy[p * 2 + 1]);
+  for (let j = jStart; j <= jEnd; j++) {
+    const at = j === k ? run.length : j * step;
+    while (c < m - 2 && segStart + segLen < at) {
+      segStart += segLen;
+      c++;
+      p = q;
+      q = curveIndex(run, c + 1, wholeLoop);
+      segLen = Math.hypot(xy[q * 2] - xy[p * 2], xy[q * 2 + 1] - xy[p * 2 + 1]);
+    }
+    const t = segLen > 0 ? Math.min(1, Math.max(0, (at - segStart) / segLen)) : 0;
+    const x = xy[p * 2] + (xy[q * 2] - xy[p * 2]) * t;
+    const y = xy[p * 2 + 1] + (xy[q * 2 + 1] - xy[p * 2 + 1]) * t;
+    out.xy[w * 2] = out.home[w * 2] = x;
+    out.xy[w * 2 + 1] = out.home[w * 2 + 1] = y;
+    out.rest[w] = j === 0 ? 0 : target;
+    out.width[w] = s.width[p] + (s.width[q] - s.width[p]) * t;
+    out.anchored[w] = 0;
+    out.rigid[w] = 0;
+    out.group[w] = -1;
+    if (s.uv && out.uv) {
+      out.uv[w * 2] = s.uv[p * 2] + (s.uv[q * 2] - s.uv[p * 2]) * t;
+      out.uv[w * 2 + 1] = s.uv[p * 2 + 1] + (s.uv[q * 2 + 1] - s.uv[p * 2 + 1]) * t;
+    }
+    w++;
+  }
+  return w;
+}

@@ -1,0 +1,149 @@
+import type { Stroke } from './scene.ts';
+import { inRanges, sampleStroke } from './sampleStroke.ts';
+import { createRigidSegment, type RigidSegment } from './rigidity.ts';
+
+/**
+ * How far a stroke may grow. Chaotic flows stretch free lines exponentially and
+ * resampling adds a sample every 6 px, so without a cap memory and time would grow
+ * without bound. A stroke may grow to 8× its drawn sample count (at least 256,
+ * at most 8,192 samples); at the cap, free segments are resampled more coarsely
+ * (the spacing grows so the samples still fit), keeping the stroke's shape.
+ */
+export const STROKE_GROWTH = 8;
+export const MIN_STROKE_CAPACITY = 256;
+export const MAX_STROKE_CAPACITY = 8192;
+
+/** One buffer of per-sample attributes; a stroke holds two and swaps them on resampling. */
+export interface Samples {
+  /** Positions [x, y, …]. */
+  xy: Float64Array;
+  /** Positions in the document, before the layer's motion offset: where anchored samples stay. */
+  home: Float64Array;
+  /** rest[i]: the stretch target length between samples i − 1 and i (rest[0]: the closing pair of a loop). */
+  rest: Float64Array;
+  width: Float64Array;
+  anchored: Uint8Array;
+  rigid: Uint8Array;
+  /** Index of the rigid segment a sample belongs to, or −1. */
+  group: Int32Array;
+  /** Texture coordinates [u, v, …] or null. */
+  uv: Float64Array | null;
+}
+
+/** The runtime state of one stroke: typed arrays allocated once, updated in place. */
+export interface StrokeState {
+  id: string;
+  doc: Stroke;
+  dynamic: boolean;
+  closed: boolean;
+  /** Filled or textured: triangulated after every resampling. */
+  meshed: boolean;
+  capacity: number;
+  count: number;
+  /** The sampling distance the stroke was drawn at; resampling restores it. */
+  spacing: number;
+  s: Samples;
+  /** The other buffer, written by resampling and then swapped with `s`. */
+  spare: Samples;
+  segments: RigidSegment[];
+  triangles: Uint32Array;
+  triangleCount: number;
+}
+
+function allocSamples(capacity: number, textured: boolean): Samples {
+  return {
+    xy: new Float64Array(capacity * 2),
+    home: new Float64Array(capacity * 2),
+    rest: new Float64Array(capacity),
+    width: new Float64Array(capacity),
+    anchored: new Uint8Array(capacity),
+    rigid: new Uint8Array(capacity),
+    group: new Int32Array(capacity),
+    uv: textured ? new Float64Array(capacity * 2) : null,
+  };
+}
+
+/**
+ * Sample a drawn stroke at 6 px, turn its pressure into widths and its constraint
+ * ranges into per-sample flags, give texture coordinates from the texture's
+ * placement, and set up one as-rigid-as-possible solver per rigid segment.
+ */
+export function compileStroke(doc: Stroke): StrokeState {
+  const smp = sampleStroke(doc.points, doc.closed);
+  const n0 = smp.u.length;
+  const capacity = Math.min(MAX_STROKE_CAPACITY, Math.max(MIN_STROKE_CAPACITY, n0 * STROKE_GROWTH, n0));
+  const textured = doc.texture !== null;
+  const s = allocSamples(capacity, textured);
+  const cls = new Uint8Array(n0);
+  for (let i = 0; i < n0; i++) {
+    s.anchored[i] = inRanges(smp.u[i], doc.anchors) ? 1 : 0;
+    s.rigid[i] = inRanges(smp.u[i], doc.rigid) ? 1 : 0;
+    cls[i] = s.anchored[i] ? 2 : s.rigid[i];
+  }
+  // A loop starts at the start of a run of like samples, so no constrained run wraps
+  // past index 0; resampling keeps index 0 where it is.
+  let start = 0;
+  if (smp.closed) {
+    for (let i = 0; i < n0; i++) {
+      if (cls[i] !== cls[(i + n0 - 1) % n0]) {
+        start = i;
+        break;
+      }
+    }
+  }
+  const flagsA = s.anchored.slice(0, n0);
+  const flagsR = s.rigid.slice(0, n0);
+  const tex = doc.texture;
+  for (let k = 0; k < n0; k++) {
+    const i = (k + start) % n0;
+    const x = smp.xy[i * 2];
+    const y = smp.xy[i * 2 + 1];
+    s.xy[k * 2] = s.home[k * 2] = x;
+    s.xy[k * 2 + 1] = s.home[k * 2 + 1] = y;
+    s.anchored[k] = flagsA[i];
+    s.rigid[k] = flagsR[i];
+    s.width[k] = doc.width * Math.max(0.1, smp.pressure[i]);
+    s.rest[k] = smp.spacing;
+    s.group[k] = -1;
+    if (s.uv && tex) {
+      s.uv[k * 2] = (x - tex.x) / tex.width;
+      s.uv[k * 2 + 1] = (y - tex.y) / tex.height;
+    }
+  }
+  if (!smp.closed) s.rest[0] = 0;
+  const state: StrokeState = {
+    id: doc.id,
+    doc,
+    dynamic: doc.dynamic,
+    closed: smp.closed,
+    meshed: (doc.fill !== null || textured) && n0 >= 3,
+    capacity,
+    count: n0,
+    spacing: smp.spacing,
+    s,
+    spare: allocSamples(capacity, textured),
+    segments: [],
+    triangles: new Uint32Array(Math.max(0, capacity - 2) * 3),
+    triangleCount: 0,
+  };
+  if (doc.dynamic) findRigidSegments(state);
+  return state;
+}
+
+/** Mark each maximal run of rigid samples as a segment with its own solver. */
+function findRigidSegments(st: StrokeState): void {
+  const { s, count } = st;
+  let i = 0;
+  while (i < count) {
+    if (!s.rigid[i]) {
+      i++;
+      continue;
+    }
+    let j = i;
+    while (j + 1 < count && s.rigid[j + 1]) j++;
+    const id = st.segments.length;
+    for (let k = i; k <= j; k++) s.group[k] = id;
+    st.segments.push(createRigidSegment(s.xy, s.anchored, i, j));
+    i = j + 1;
+  }
+}

@@ -1,0 +1,79 @@
+import Delaunator from 'delaunator';
+import Constrainautor from '@kninnug/constrainautor';
+import earcut from 'earcut';
+
+/**
+ * Triangulate the region inside a stroke's outline (its samples, in order, closed
+ * implicitly): a constrained Delaunay triangulation of the samples (Delaunator, then
+ * Constrainautor forces every outline edge in), keeping the triangles an odd number
+ * of outline edges away from the outside (even–odd rule, by a flood fill across the
+ * triangle graph). Constrainautor needs outline edges that do not cross; a
+ * self-intersecting or degenerate outline makes it throw, and then earcut, which
+ * tolerates such input, does the job. Writes triangles to `out`; returns their count.
+ */
+export function triangulateOutline(xy: Float64Array, n: number, out: Uint32Array): number {
+  if (n < 3) return 0;
+  const coords = xy.subarray(0, n * 2);
+  try {
+    return constrainedDelaunay(coords, n, out);
+  } catch {
+    return earcutFallback(coords, n, out);
+  }
+}
+
+function constrainedDelaunay(coords: Float64Array, n: number, out: Uint32Array): number {
+  for (let i = 0; i < n; i++) {
+    const j = (i + 1) % n;
+    if (Math.abs(coords[i * 2] - coords[j * 2]) + Math.abs(coords[i * 2 + 1] - coords[j * 2 + 1]) < 1e-9) {
+      throw new Error('repeated sample');
+    }
+  }
+  const del = new Delaunator(coords);
+  if (del.triangles.length === 0) return 0; // collinear
+  const con = new Constrainautor(del);
+  for (let i = 0; i < n; i++) con.constrainOne(i, (i + 1) % n);
+  const tris = del.triangles;
+  const half = del.halfedges;
+  const nt = tris.length / 3;
+  // Parity of outline crossings from the outside: −1 = not reached yet.
+  const parity = new Int8Array(nt).fill(-1);
+  const queue = new Int32Array(nt);
+  let head = 0;
+  let tail = 0;
+  for (let e = 0; e < tris.length; e++) {
+    if (half[e] !== -1) continue;
+    const t = (e / 3) | 0;
+    if (parity[t] !== -1) continue;
+    parity[t] = con.isConstrained(e) ? 1 : 0;
+    queue[tail++] = t;
+  }
+  while (head < tail) {
+    const t = queue[head++];
+    for (let k = 0; k < 3; k++) {
+      const e = t * 3 + k;
+      const o = half[e];
+      if (o === -1) continue;
+      const u = (o / 3) | 0;
+      if (parity[u] !== -1) continue;
+      parity[u] = parity[t] ^ (con.isConstrained(e) ? 1 : 0);
+      queue[tail++] = u;
+    }
+  }
+  let count = 0;
+  const room = Math.floor(out.length / 3);
+  for (let t = 0; t < nt && count < room; t++) {
+    if (parity[t] !== 1) continue;
+    out[count * 3] = tris[t * 3];
+    out[count * 3 + 1] = tris[t * 3 + 1];
+    out[count * 3 + 2] = tris[t * 3 + 2];
+    count++;
+  }
+  return count;
+}
+
+function earcutFallback(coords: Float64Array, n: number, out: Uint32Array): number {
+  const tri = earcut(coords);
+  const count = Math.min(tri.length / 3, Math.floor(out.length / 3));
+  for (let k = 0; k < count * 3; k++) out[k] = tri[k];
+  return count;
+}
