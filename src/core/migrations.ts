@@ -1,0 +1,70 @@
+import { SCENE_VERSION } from './scene.ts';
+import type { SceneError } from './sceneError.ts';
+
+export type MigrationResult =
+  { ok: true; doc: Record<string, unknown> } | { ok: false; errors: SceneError[] };
+
+/**
+ * One numbered step from a format version to the next. `migrate` receives a document
+ * of version `from` that nothing has validated yet (it may be missing fields or hold
+ * the wrong types), must not change it, and returns the document of version `to`
+ * (the runner sets its `version`) or the errors that stop it; a step that throws is
+ * turned into an error too.
+ */
+export interface Migration {
+  from: number;
+  to: number;
+  /** What changed, for the record: "strokes' `thickness` became `width`". */
+  description: string;
+  migrate(doc: Record<string, unknown>): MigrationResult;
+}
+
+/**
+ * The steps from every older version to the current one, in order. Version 1 is the
+ * first published format, so there are none yet; when version 2 comes, its step is
+ * `{ from: 1, to: 2, … }` here, with before/after fixtures in test/fixtures/scenes.
+ */
+export const MIGRATIONS: readonly Migration[] = [];
+
+/**
+ * Bring a document of version `from` up to `target` through `steps`. Fails with an
+ * error at `version` when no chain of steps leads there.
+ */
+export function migrateScene(
+  doc: Record<string, unknown>,
+  from: number,
+  steps: readonly Migration[] = MIGRATIONS,
+  target: number = SCENE_VERSION,
+): MigrationResult {
+  let current = doc;
+  let version = from;
+  // Each step must raise the version, so this ends within steps.length rounds.
+  while (version < target) {
+    const step = steps.find((s) => s.from === version);
+    if (!step || !(step.to > step.from) || step.to > target) {
+      return fail(`files of version ${version} cannot be read by this version of Energy Brushes`);
+    }
+    let result: MigrationResult;
+    try {
+      result = step.migrate(current);
+    } catch (e) {
+      const why = e instanceof Error ? e.message : String(e);
+      return fail(`migration from version ${step.from} to ${step.to} failed: ${why}`);
+    }
+    if (result?.ok !== true) {
+      return result?.ok === false && Array.isArray(result.errors) && result.errors.length > 0
+        ? result
+        : fail(`migration from version ${step.from} to ${step.to} gave no document`);
+    }
+    if (typeof result.doc !== 'object' || result.doc === null || Array.isArray(result.doc)) {
+      return fail(`migration from version ${step.from} to ${step.to} gave no document`);
+    }
+    current = { ...result.doc, version: step.to };
+    version = step.to;
+  }
+  return { ok: true, doc: current };
+}
+
+function fail(message: string): MigrationResult {
+  return { ok: false, errors: [{ path: 'version', message }] };
+}

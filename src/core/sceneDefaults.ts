@@ -1,0 +1,85 @@
+import type { CustomParticle, EnergyBrush, Layer, Point, Scene, Stroke } from './scene.ts';
+import { SCENE_FORMAT, SCENE_VERSION } from './scene.ts';
+
+/*
+ * New objects for the editor, with the same defaults the loader fills in for missing
+ * fields (a test holds the two together). Each call returns fresh arrays and objects.
+ */
+
+/** A stroke with default style: black, 3 px, dynamic, open, unfilled, unconstrained. */
+export function defaultStroke(id: string, points: Point[]): Stroke {
+  return {
+    id,
+    points,
+    closed: false,
+    fill: null,
+    dynamic: true,
+    color: '#000000',
+    width: 3,
+    opacity: 1,
+    texture: null,
+    anchors: [],
+    rigid: [],
+  };
+}
+
+/** An energy brush emitting every 12 frames at 3 px/frame, size 60, no randomness or fade. */
+export function defaultBrush(
+  id: string,
+  path: [number, number][],
+  particle: string = 'wind',
+): EnergyBrush {
+  return {
+    id,
+    particle,
+    path,
+    interval: 12,
+    speed: 3,
+    strength: 1,
+    size: 60,
+    clockwise: true,
+    randomness: { interval: 0, speed: 0, strength: 0, size: 0 },
+    fade: {},
+  };
+}
+
+/** An empty, visible, running layer: 4 stretch iterations, rigidity 0.6, no motion. */
+export function defaultLayer(id: string, name: string): Layer {
+  return {
+    id,
+    name,
+    visible: true,
+    running: true,
+    stretch: 4,
+    rigidity: 0.6,
+    motion: null,
+    strokes: [],
+    brushes: [],
+  };
+}
+
+/** A custom particle of one keyframe whose field is still zero, to be sketched. */
+export function defaultParticle(id: string, resolution = 32): CustomParticle {
+  return {
+    id,
+    name: id,
+    color: '#000000',
+    resolution,
+    keyframes: [{ lifetime: 1, field: new Array<number>(2 * resolution * resolution).fill(0) }],
+  };
+}
+
+/** A 1280×720 white scene at 60 fps, seed 1, with no layers. */
+export function emptyScene(): Scene {
+  return {
+    format: SCENE_FORMAT,
+    version: SCENE_VERSION,
+    width: 1280,
+    height: 720,
+    background: '#ffffff',
+    fps: 60,
+    seed: 1,
+    particles: [],
+    layers: [],
+  };
+}

@@ -1,0 +1,99 @@
+/**
+ * What a scene file may hold. A document over any of these is refused with an error
+ * naming the field, so a hostile or corrupt file cannot make the loader, the
+ * simulation or the renderer allocate without bound, hang, or meet a non-finite number.
+ *
+ * The sizes are generous for hand-drawn work (a 1280×720 scene of 20 layers ×
+ * 200 strokes is a tenth of the sample budget) and small enough that a scene at every
+ * limit at once still fits in a browser tab. Counts of arrays are checked before
+ * anything else, so a document over a count limit is told only about the counts.
+ */
+export const SCENE_LIMITS = {
+  /** Canvas width and height: integers, px. */
+  minCanvasSize: 1,
+  maxCanvasSize: 8192,
+  /** Playback and export rate, frames per second (need not be an integer: 29.97). */
+  minFps: 1,
+  maxFps: 240,
+  /** The seed is a 32-bit unsigned integer, what the PRNG takes. */
+  maxSeed: 0xffff_ffff,
+
+  maxLayers: 64,
+  maxStrokesPerLayer: 10_000,
+  maxBrushesPerLayer: 1_000,
+  /** Custom flow particles in the scene. */
+  maxParticles: 64,
+
+  /** Drawn points of one stroke (at least one: a dot). */
+  minPointsPerStroke: 1,
+  maxPointsPerStroke: 20_000,
+  /** Anchor ranges and rigid ranges, each, per stroke. */
+  maxRangesPerStroke: 1_000,
+  /**
+   * Samples the simulation starts with, over all strokes of the scene. Strokes are
+   * sampled every `sampleSpacing` px of arc length, so this bounds the drawn length:
+   * the loader estimates round(length / 6) + 1 samples per stroke from the polyline
+   * and refuses, without allocating, a scene whose strokes need more.
+   */
+  maxSamples: 200_000,
+  sampleSpacing: 6,
+  /** Energy brush path points. */
+  minBrushPathPoints: 2,
+  maxBrushPathPoints: 10_000,
+  /** Recorded motion-script points of one layer. */
+  maxMotionPoints: 100_000,
+  /** Points of all strokes, brush paths and motion scripts together. */
+  maxTotalPoints: 2_000_000,
+
+  /** Custom particle resolution n (its field is an n×n grid). */
+  minResolution: 2,
+  maxResolution: 64,
+  minKeyframes: 1,
+  maxKeyframes: 64,
+  /** Frames one keyframe plays. */
+  minLifetime: 1,
+  maxLifetime: 1_000_000,
+  /** Numbers of all keyframe fields together (each has exactly 2·n·n). */
+  maxTotalFieldValues: 2_000_000,
+  /** |v| of a custom field component; fields are normalised, this only keeps them finite. */
+  maxFieldValue: 1e6,
+
+  /** Length of one texture's data URL, in characters (16 MiB). */
+  maxImageChars: 16 * 1024 * 1024,
+  /** All textures' data URLs together (64 MiB). */
+  maxTotalImageChars: 64 * 1024 * 1024,
+  /** Ids, names, colours, particle references. */
+  maxStringChars: 1_000,
+
+  /** |x| and |y| of every coordinate, px. */
+  maxCoordinate: 1e6,
+  /** Stroke width, px (> 0). */
+  maxStrokeWidth: 1_000,
+  /** Brush emission interval, frames (≥ 1). */
+  minBrushInterval: 1,
+  maxBrushInterval: 100_000,
+  /** Brush particle speed, px per frame (> 0). */
+  maxBrushSpeed: 1_000,
+  /** Brush particle size (radius), px (> 0). */
+  maxBrushSize: 4_096,
+  /** |strength| of a brush (negative pushes the other way). */
+  maxBrushStrength: 1_000,
+  /** Stretch iterations per step, an integer. */
+  maxStretch: 100,
+  /** Motion-script frame numbers (≥ 0, non-decreasing) and time scale (> 0). */
+  maxMotionFrame: 1e7,
+  maxMotionSpeed: 1_000,
+  /** Texture placement width and height, px (> 0). */
+  maxTextureSize: 1e6,
+
+  /** Nesting depth of the values of unknown fields (kept and written back). */
+  maxExtraDepth: 64,
+  /**
+   * Size of all unknown fields' values together, counted as characters of text
+   * (a string counts its length, a number 8, any other value 4): 16 Mi.
+   */
+  maxExtraSize: 16 * 1024 * 1024,
+
+  /** Errors reported; the rest are summed up in one last "…and N more". */
+  maxErrors: 100,
+} as const;

@@ -1,0 +1,273 @@
+/**
+ * The zod schema of scene format version 1 (DESIGN §2): the single description of
+ * what a valid document is, from which the loader validates and fills defaults and
+ * from which `schema/scene.schema.json` is generated.
+ *
+ * Every object is loose: fields this version does not know are kept and written back.
+ * Checks that span objects (unique ids, particle references, the sample budget) are in
+ * `checkSceneConsistency`; counts of arrays are checked first by `preflightScene`.
+ */
+import * as z from 'zod';
+import { SCENE_FORMAT, SCENE_VERSION, type Point } from './scene.ts';
+import { SCENE_LIMITS as L } from './sceneLimits.ts';
+import { isCssColor } from './isCssColor.ts';
+import { numberSchema, type NumberRule } from './numberRule.ts';
+import { numberList, type NumberList } from './numberList.ts';
+
+// ---- numbers -------------------------------------------------------------------------
+
+const COORD: NumberRule = { min: -L.maxCoordinate, max: L.maxCoordinate };
+const FRACTION: NumberRule = { min: 0, max: 1 };
+const num = numberSchema;
+
+// ---- strings -------------------------------------------------------------------------
+
+/**
+ * A string of at most `max` UTF-16 units. The length is checked first and stops the
+ * other checks: zod's own `.max` counts code points, which scans (and for a rope,
+ * first flattens) the whole string, ≈ 150 ms for 50 MB. It stays for the JSON Schema,
+ * and never fails where this passes (a string has no more code points than units).
+ */
+const boundedString = (max: number) =>
+  z
+    .string()
+    .check((ctx) => {
+      if (ctx.value.length <= max) return;
+      ctx.issues.push({
+        code: 'too_big',
+        origin: 'string',
+        maximum: max,
+        inclusive: true,
+        input: ctx.value,
+        continue: false,
+      });
+    })
+    .max(max);
+const text = () => boundedString(L.maxStringChars);
+const idSchema = () => text().min(1);
+
+const COLOR_MESSAGE = 'must be a CSS colour such as "#1d4ed8", "rgb(29 78 216)" or "navy"';
+/** What the JSON Schema can say of colours; looser than `isCssColor`, never stricter. */
+const COLOR_PATTERN = '^\\s*(#[0-9A-Fa-f]{3,8}|[A-Za-z]+\\([^()]*\\)|[A-Za-z]+)\\s*$';
+const color = () =>
+  text()
+    .refine(isCssColor, { message: COLOR_MESSAGE })
+    .meta({ pattern: COLOR_PATTERN, description: 'A CSS colour: hex, rgb(), hsl() or a name.' });
+
+const DATA_URL = /^data:image\/(?:png|jpeg|webp|gif);base64,[A-Za-z0-9+/]*={0,2}$/;
+
+// ---- number lists (fast path, see numberList.ts) -------------------------------------
+
+export const strokePoints: NumberList<Point> = numberList<Point>({
+  columns: [COORD, COORD, { ...FRACTION, optional: true }],
+  min: L.minPointsPerStroke,
+  max: L.maxPointsPerStroke,
+  shape: 'must be [x, y] or [x, y, pressure]',
+  items: 'points',
+  description: 'The stroke as drawn: [x, y] or [x, y, pen pressure 0..1], canvas px.',
+});
+
+export const brushPath: NumberList<[number, number]> = numberList<[number, number]>({
+  columns: [COORD, COORD],
+  min: L.minBrushPathPoints,
+  max: L.maxBrushPathPoints,
+  shape: 'must be [x, y]',
+  items: 'points',
+  description: 'Particles travel from the first point to the last.',
+});
+
+export const motionPoints: NumberList<[number, number, number]> = numberList<
+  [number, number, number]
+>({
+  columns: [{ min: 0, max: L.maxMotionFrame }, COORD, COORD],
+  min: 0,
+  max: L.maxMotionPoints,
+  shape: 'must be [frame, dx, dy]',
+  items: 'points',
+  nonDecreasing: true,
+  description: '[frame, dx, dy]: the layer offset recorded at each frame; frames never decrease.',
+});
+
+export const fieldValues: NumberList<number> = numberList<number>({
+  number: { min: -L.maxFieldValue, max: L.maxFieldValue },
+  min: 2 * L.minResolution ** 2,
+  max: 2 * L.maxResolution ** 2,
+  shape: 'must be a number',
+  items: 'numbers',
+  description: '2·n·n numbers: [vx, vy] per grid node, row-major, in the particle frame.',
+});
+
+/** Every fast list, for the JSON Schema override and the equivalence test. */
+export const NUMBER_LISTS: readonly NumberList<unknown>[] = [
+  strokePoints,
+  brushPath,
+  motionPoints,
+  fieldValues,
+] as NumberList<unknown>[];
+
+// ---- objects -------------------------------------------------------------------------
+
+const RANGE_MESSAGE = 'must be [start, end] with 0 ≤ start ≤ end ≤ 1';
+const rangeSchema = z
+  // The tuple's own issues (not an array, wrong length) get the range's message.
+  .tuple([num(FRACTION), num(FRACTION)], {
+    error: (iss) => (iss.input === undefined ? undefined : RANGE_MESSAGE),
+  })
+  .refine(([a, b]) => a <= b, { message: RANGE_MESSAGE, when: (p) => p.issues.length === 0 });
+const ranges = () =>
+  z
+    .array(rangeSchema)
+    .max(L.maxRangesPerStroke)
+    .default(() => []);
+
+export const TextureSchema = z.looseObject({
+  image: boundedString(L.maxImageChars).regex(
+    DATA_URL,
+    'must be a data URL of a PNG, JPEG, WebP or GIF image (data:image/png;base64,…)',
+  ),
+  x: num(COORD).default(0),
+  y: num(COORD).default(0),
+  width: num({ min: 0, gt: true, max: L.maxTextureSize }),
+  height: num({ min: 0, gt: true, max: L.maxTextureSize }),
+});
+
+export const StrokeSchema = z.looseObject({
+  id: idSchema()
+    .optional()
+    .describe('Unique among the strokes of the scene; generated if missing.'),
+  points: strokePoints.schema,
+  closed: z.boolean().default(false),
+  fill: color().nullable().default(null),
+  dynamic: z.boolean().default(true).describe('Static strokes are never moved.'),
+  color: color().default('#000000'),
+  width: num({ min: 0, gt: true, max: L.maxStrokeWidth }).default(3),
+  opacity: num(FRACTION).default(1),
+  texture: TextureSchema.nullable().default(null),
+  anchors: ranges().describe('Arc-length ranges, fractions 0..1 of the drawn length.'),
+  rigid: ranges(),
+});
+
+const fraction0 = () => num(FRACTION).default(0);
+
+export const RandomnessSchema = z.looseObject({
+  interval: fraction0(),
+  speed: fraction0(),
+  strength: fraction0(),
+  size: fraction0(),
+});
+
+export const FadeSchema = z.looseObject({ in: fraction0(), out: fraction0() });
+
+/** Fade curves by parameter; a parameter without one does not fade. */
+export const FadesSchema = z.looseObject({
+  interval: FadeSchema.optional(),
+  speed: FadeSchema.optional(),
+  strength: FadeSchema.optional(),
+  size: FadeSchema.optional(),
+});
+
+export const BrushSchema = z.looseObject({
+  id: idSchema()
+    .optional()
+    .describe('Unique among the brushes of the scene; generated if missing.'),
+  particle: idSchema().default('wind').describe('wind, swirl, smoke or a custom particle id.'),
+  path: brushPath.schema,
+  interval: num({ min: L.minBrushInterval, max: L.maxBrushInterval }).default(12),
+  speed: num({ min: 0, gt: true, max: L.maxBrushSpeed }).default(3),
+  strength: num({ min: -L.maxBrushStrength, max: L.maxBrushStrength }).default(1),
+  size: num({ min: 0, gt: true, max: L.maxBrushSize }).default(60),
+  clockwise: z.boolean().default(true),
+  randomness: RandomnessSchema.prefault({}).describe('Per-particle jitter, fractions 0..1.'),
+  fade: FadesSchema.prefault({}).describe('Fractions of the path over which a parameter ramps.'),
+});
+
+export const MotionSchema = z.looseObject({
+  points: motionPoints.schema,
+  speed: num({ min: 0, gt: true, max: L.maxMotionSpeed }).default(1),
+});
+
+export const LayerSchema = z.looseObject({
+  id: idSchema().optional().describe('Unique among the layers; generated if missing.'),
+  name: text().optional().describe('Defaults to "Layer N" (N = position from 1).'),
+  visible: z.boolean().default(true),
+  running: z.boolean().default(true),
+  stretch: num({ min: 0, max: L.maxStretch, int: true }).default(4),
+  rigidity: num(FRACTION).default(0.6),
+  motion: MotionSchema.nullable().default(null),
+  strokes: z
+    .array(StrokeSchema)
+    .max(L.maxStrokesPerLayer)
+    .default(() => []),
+  brushes: z
+    .array(BrushSchema)
+    .max(L.maxBrushesPerLayer)
+    .default(() => []),
+});
+
+export const KeyframeSchema = z.looseObject({
+  lifetime: num({ min: L.minLifetime, max: L.maxLifetime, int: true }).default(1),
+  field: fieldValues.schema,
+});
+
+export const ParticleSchema = z.looseObject({
+  id: idSchema().describe('Unique among the custom particles; not wind, swirl or smoke.'),
+  name: text().optional().describe('Defaults to the id.'),
+  color: color().default('#000000'),
+  resolution: num({ min: L.minResolution, max: L.maxResolution, int: true }),
+  keyframes: z.array(KeyframeSchema).min(L.minKeyframes).max(L.maxKeyframes),
+});
+
+export const SceneSchema = z.looseObject({
+  format: z.literal(SCENE_FORMAT),
+  version: z.literal(SCENE_VERSION),
+  width: num({ min: L.minCanvasSize, max: L.maxCanvasSize, int: true }).default(1280),
+  height: num({ min: L.minCanvasSize, max: L.maxCanvasSize, int: true }).default(720),
+  background: color().default('#ffffff'),
+  fps: num({ min: L.minFps, max: L.maxFps }).default(60),
+  seed: num({ min: 0, max: L.maxSeed, int: true }).default(1),
+  particles: z
+    .array(ParticleSchema)
+    .max(L.maxParticles)
+    .default(() => []),
+  layers: z
+    .array(LayerSchema)
+    .max(L.maxLayers)
+    .default(() => []),
+});
+
+/** A scene as the schema leaves it: before ids and names are generated. */
+export type ParsedScene = z.output<typeof SceneSchema>;
+
+/**
+ * The published JSON Schema (draft 2020-12) of the input format. It allows additional
+ * properties everywhere, since unknown fields are kept. Cross-object rules (unique ids,
+ * particle references, field length 2·n·n, the sample budget) are beyond it.
+ */
+export function sceneJsonSchema(): Record<string, unknown> {
+  const byList = new Map<unknown, z.ZodType>(NUMBER_LISTS.map((l) => [l.schema, l.reference]));
+  // `.check()` clones the bare z.custom(); the clone is what the scene schema holds.
+  const bare = new Set(NUMBER_LISTS.map((l) => l.schema._zod.parent));
+  const body = z.toJSONSchema(SceneSchema, {
+    target: 'draft-2020-12',
+    io: 'input',
+    unrepresentable: 'any',
+    override: (ctx) => {
+      const ref = byList.get(ctx.zodSchema);
+      if (ref) {
+        const { $schema: _drop, ...fragment } = z.toJSONSchema(ref, { io: 'input' });
+        Object.assign(ctx.jsonSchema, fragment);
+      } else if (ctx.zodSchema._zod.def.type === 'custom' && !bare.has(ctx.zodSchema)) {
+        throw new Error('sceneJsonSchema: a custom schema without a JSON Schema');
+      }
+    },
+  });
+  const { $schema, ...rest } = body;
+  return {
+    $schema,
+    title: 'Energy Brushes scene, version 1',
+    description:
+      'A scene file of Energy Brushes (DESIGN.md §2). Units: canvas pixels, y down; time in frames. ' +
+      'Unknown fields are allowed and kept.',
+    ...rest,
+  };
+}
