@@ -1,0 +1,176 @@
+import { mkdir, stat, writeFile } from 'node:fs/promises';
+import { dirname, resolve } from 'node:path';
+import { createCanvas, type Canvas } from '@napi-rs/canvas';
+import { compile, frameOf, step } from '../../core/index.ts';
+import { createGifEncoder } from '../../export/createGifEncoder.ts';
+import { writePngSequence } from '../../export/node/writePngSequence.ts';
+import { draw } from '../../render/draw.ts';
+import type { Io } from '../Io.ts';
+import { loadTextures } from '../loadTextures.ts';
+import { outputKind, type OutputKind } from '../outputKind.ts';
+import { progressBar } from '../progressBar.ts';
+import { readScene } from '../readScene.ts';
+import { fileErrorMessage, UserError } from '../UserError.ts';
+
+export interface RenderOptions {
+  out: string;
+  /** Frames to render; default 2 s at the scene's fps. */
+  frames: number | null;
+  /** Playback rate of the output; default the scene's fps. */
+  fps: number | null;
+  scale: number;
+}
+
+/** Larger pictures are refused: encoders and memory give out long before. */
+const MAX_SIDE = 8192;
+/** GIF delays are whole hundredths and browsers stretch anything under 2, so 50 fps at most. */
+const GIF_MAX_FPS = 50;
+
+/** Takes the canvas after a frame is drawn; `finish` writes the file. */
+interface Sink {
+  /** Output frame rate (GIF may thin the frames out). */
+  fps: number;
+  /** Whether frame i (0-based) goes into the output. */
+  wants(i: number): boolean;
+  add(canvas: Canvas, i: number): Promise<void>;
+  finish(): Promise<void>;
+}
+
+/**
+ * `render FILE --out OUT [--frames N] [--fps F] [--scale S]`: runs the scene for
+ * N frames (frame 0 is the document's shapes, then one step per frame) and
+ * writes them as GIF, WebM, MP4, a PNG sequence, or a PNG of the last frame.
+ */
+export async function render(io: Io, file: string, options: RenderOptions): Promise<void> {
+  const { scene, warnings } = await readScene(file);
+  for (const w of warnings) io.stderr.write(`warning: ${w}\n`);
+  const kind = await outputKind(options.out);
+  const frames = options.frames ?? Math.max(1, Math.round(2 * scene.fps));
+  const fps = options.fps ?? scene.fps;
+  const width = Math.round(scene.width * options.scale);
+  const height = Math.round(scene.height * options.scale);
+  if (width < 1 || height < 1 || width > MAX_SIDE || height > MAX_SIDE) {
+    throw new UserError(
+      `--scale ${options.scale} makes a ${width}×${height} picture; each side must be 1 to ${MAX_SIDE} px`,
+    );
+  }
+  await checkWritable(options.out, kind);
+  const images = await loadTextures(scene, file);
+
+  const canvas = createCanvas(width, height);
+  const ctx = canvas.getContext('2d');
+  const sink = await createSink(kind, options.out, width, height, fps, frames);
+  const progress = progressBar(io.stderr, 'render', frames);
+  const world = compile(scene);
+  let written = 0;
+  try {
+    for (let i = 0; i < frames; i++) {
+      if (i > 0) step(world);
+      if (sink.wants(i)) {
+        draw(ctx, frameOf(world), { scale: options.scale, images });
+        await sink.add(canvas, i);
+        written++;
+      }
+      progress.update(i + 1);
+      // Native buffers (pixels read back, encoded frames) are freed by finalizers
+      // that only run when the event loop turns; a loop of promise continuations
+      // alone never lets it, and memory grows by a frame's worth every frame.
+      await new Promise((resolve) => setImmediate(resolve));
+    }
+    await sink.finish();
+  } finally {
+    progress.end();
+  }
+  const what =
+    kind === 'png'
+      ? `frame ${frames - 1}`
+      : `${written} frames at ${round2(sink.fps)} fps (${round2(written / sink.fps)} s` +
+        (written < frames ? `; every ${ordinal(Math.round(frames / written))} of ${frames})` : ')');
+  io.stderr.write(`wrote ${options.out}: ${what}, ${width}×${height}\n`);
+}
+
+async function createSink(
+  kind: OutputKind,
+  out: string,
+  width: number,
+  height: number,
+  fps: number,
+  frames: number,
+): Promise<Sink> {
+  const pixels = (canvas: Canvas) => canvas.getContext('2d').getImageData(0, 0, width, height).data;
+  switch (kind) {
+    case 'png':
+      return {
+        fps,
+        wants: (i) => i === frames - 1,
+        add: async (canvas) => writeOut(out, await canvas.encode('png')),
+        finish: async () => {},
+      };
+    case 'png-sequence':
+      await mkdir(out, { recursive: true }).catch((e) => {
+        throw new UserError(fileErrorMessage(e, out) ?? `${out}: ${(e as Error).message}`);
+      });
+      return {
+        fps,
+        wants: () => true,
+        add: async (canvas, i) => {
+          await writePngSequence(out, i, await canvas.encode('png'));
+        },
+        finish: async () => {},
+      };
+    case 'gif': {
+      // Above 50 fps keep every k-th frame, so the GIF still plays in real time.
+      const keep = Math.ceil(fps / GIF_MAX_FPS);
+      const gif = createGifEncoder(width, height, fps / keep);
+      return {
+        fps: fps / keep,
+        wants: (i) => i % keep === 0,
+        add: async (canvas) => gif.addFrame(pixels(canvas)),
+        finish: () => writeOut(out, gif.finish()),
+      };
+    }
+    case 'webm':
+    case 'mp4': {
+      // Loaded only for video: mediabunny and the WebCodecs addon are large.
+      const { installWebCodecs } = await import('../../export/node/installWebCodecs.ts');
+      const { createVideoEncoder } = await import('../../export/createVideoEncoder.ts');
+      await installWebCodecs();
+      const video = await createVideoEncoder(kind, width, height, fps);
+      return {
+        fps,
+        wants: () => true,
+        add: (canvas) => video.addFrame(pixels(canvas)),
+        finish: async () => writeOut(out, await video.finish()),
+      };
+    }
+  }
+}
+
+/** Fails before the rendering, not after it, when the output cannot be written. */
+async function checkWritable(out: string, kind: OutputKind): Promise<void> {
+  // A PNG sequence's folder is created with its parents; a file needs its folder.
+  if (kind === 'png-sequence') return;
+  const folder = dirname(resolve(out));
+  const info = await stat(folder).catch(() => null);
+  if (!info?.isDirectory()) throw new UserError(`--out ${out}: folder ${folder} does not exist`);
+  const existing = await stat(out).catch(() => null);
+  if (existing?.isDirectory()) throw new UserError(`--out ${out}: is a folder`);
+}
+
+async function writeOut(path: string, bytes: Uint8Array): Promise<void> {
+  try {
+    await writeFile(path, bytes);
+  } catch (e) {
+    throw new UserError(fileErrorMessage(e, path) ?? `${path}: ${(e as Error).message}`);
+  }
+}
+
+function round2(v: number): number {
+  return Math.round(v * 100) / 100;
+}
+
+function ordinal(n: number): string {
+  const tens = n % 100;
+  const suffix = tens >= 11 && tens <= 13 ? 'th' : (['th', 'st', 'nd', 'rd'][n % 10] ?? 'th');
+  return `${n}${suffix}`;
+}

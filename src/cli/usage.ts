@@ -1,0 +1,46 @@
+/** One usage line per command, shown by --help and in argument errors. */
+export const COMMAND_USAGE = {
+  validate: 'validate FILE',
+  simulate: 'simulate FILE --frames N [--every K] [--out trace.json]',
+  render: 'render FILE --out OUT [--frames N] [--fps F] [--scale S]',
+  examples: 'examples [NAME]',
+} as const;
+
+export type CommandName = keyof typeof COMMAND_USAGE;
+
+const DETAILS: Record<CommandName, string[]> = {
+  validate: ['Checks a scene file; prints ok, or each error with its JSON path.'],
+  simulate: [
+    'Runs N frames and writes a JSON trace (stdout unless --out): frame 0 is the',
+    'state before the first step, then every K-th frame (K defaults to 1).',
+  ],
+  render: [
+    'Renders N frames (default: 2 s at the scene fps) to OUT: a .gif, .webm or',
+    '.mp4 file, a .png of the last frame, or a folder/ for frame-0000.png, ….',
+    '--fps sets the playback rate (default the scene fps), --scale the size.',
+  ],
+  examples: ['Lists the bundled example scenes, or prints the one called NAME.'],
+};
+
+/** The whole help text, or one command's. */
+export function usage(command?: CommandName): string {
+  if (command) {
+    return [`usage: energy-brushes ${COMMAND_USAGE[command]}`, '', ...DETAILS[command], ''].join(
+      '\n',
+    );
+  }
+  const lines = ['usage: energy-brushes <command> [options]', '', 'commands:'];
+  for (const name of Object.keys(COMMAND_USAGE) as CommandName[]) {
+    lines.push(`  ${COMMAND_USAGE[name]}`);
+    for (const d of DETAILS[name]) lines.push(`      ${d}`);
+  }
+  lines.push(
+    '',
+    'options:',
+    '  --help      this text (after a command: that command)',
+    '  --version   the version',
+    '  --debug     stack traces for internal errors (or EB_DEBUG=1)',
+    '',
+  );
+  return lines.join('\n');
+}
