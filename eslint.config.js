@@ -7,7 +7,10 @@ export default tseslint.config(
   ...tseslint.configs.recommended,
   {
     rules: {
-      '@typescript-eslint/no-unused-vars': ['error', { argsIgnorePattern: '^_', varsIgnorePattern: '^_' }],
+      '@typescript-eslint/no-unused-vars': [
+        'error',
+        { argsIgnorePattern: '^_', varsIgnorePattern: '^_' },
+      ],
     },
   },
   {
@@ -23,11 +26,22 @@ export default tseslint.config(
         {
           patterns: [
             { group: ['../*', '!./*'], message: 'src/core may import only from src/core.' },
-            { group: ['node:*', 'fs', 'path', 'os', 'child_process'], message: 'src/core may not use Node APIs.' },
+            {
+              group: ['node:*', 'fs', 'path', 'os', 'child_process'],
+              message: 'src/core may not use Node APIs.',
+            },
           ],
         },
       ],
-      'no-restricted-globals': ['error', 'window', 'document', 'process', 'performance', 'Date', 'Math.random'],
+      'no-restricted-globals': [
+        'error',
+        'window',
+        'document',
+        'process',
+        'performance',
+        'Date',
+        'Math.random',
+      ],
     },
   },
 );

@@ -85,7 +85,9 @@ export function compileBrush(
   for (let i = 0; i < m; i++) {
     path[i * 2] = doc.path[i][0];
     path[i * 2 + 1] = doc.path[i][1];
-    if (i > 0) cum[i] = cum[i - 1] + Math.hypot(path[i * 2] - path[i * 2 - 2], path[i * 2 + 1] - path[i * 2 - 1]);
+    if (i > 0)
+      cum[i] =
+        cum[i - 1] + Math.hypot(path[i * 2] - path[i * 2 - 2], path[i * 2 + 1] - path[i * 2 - 1]);
   }
   const custom = customs.get(doc.particle) ?? null;
   const kind: ParticleKind = custom ? 'custom' : (doc.particle as ParticleKind);
@@ -162,7 +164,11 @@ export function fadeFactor(fade: Fade | undefined, t: number): number {
  * Call after emitParticles for the same frame; writes positions for particles of
  * age 0 without moving them further.
  */
-export function moveParticles(brushes: BrushState[], particles: FlowParticles, advance: boolean): void {
+export function moveParticles(
+  brushes: BrushState[],
+  particles: FlowParticles,
+  advance: boolean,
+): void {
   const alive = particles.alive;
   let dead = 0;
   for (let i = 0; i < particles.count; i++) {

@@ -74,7 +74,13 @@ export function smokeFieldUnwindowed(x: number, y: number, out: Vec): void {
  * row-major, row j = 0 at local y = −1 (the back of the particle). Zero outside
  * the unit disk, as for the procedural fields.
  */
-export function gridField(grid: ArrayLike<number>, n: number, x: number, y: number, out: Vec): void {
+export function gridField(
+  grid: ArrayLike<number>,
+  n: number,
+  x: number,
+  y: number,
+  out: Vec,
+): void {
   if (x * x + y * y >= 1) {
     out.x = 0;
     out.y = 0;

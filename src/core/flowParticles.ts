@@ -33,11 +33,29 @@ export interface FlowParticles {
 }
 
 const FIELDS = [
-  's', 'speed', 'strength', 'size', 'offX', 'offY', 'age', 'x', 'y', 'dx', 'dy', 'curSize', 'curStrength',
+  's',
+  'speed',
+  'strength',
+  'size',
+  'offX',
+  'offY',
+  'age',
+  'x',
+  'y',
+  'dx',
+  'dy',
+  'curSize',
+  'curStrength',
 ] as const;
 
 export function createFlowParticles(capacity = 64): FlowParticles {
-  const p = { count: 0, capacity, brush: new Int32Array(capacity), seg: new Int32Array(capacity), alive: new Uint8Array(capacity) } as FlowParticles;
+  const p = {
+    count: 0,
+    capacity,
+    brush: new Int32Array(capacity),
+    seg: new Int32Array(capacity),
+    alive: new Uint8Array(capacity),
+  } as FlowParticles;
   for (const f of FIELDS) p[f] = new Float64Array(capacity);
   return p;
 }

@@ -1,7 +1,28 @@
 /** The public face of the core: documents in, frames out. */
 export * from './scene.ts';
 export type * from './frame.ts';
-export { loadScene, parseSceneText, saveScene, formatSceneError } from './loadScene.ts';
+export {
+  loadScene,
+  parseSceneText,
+  saveScene,
+  formatSceneError,
+  SCENE_LIMITS,
+} from './loadScene.ts';
 export type { SceneError, LoadResult } from './loadScene.ts';
-export { compile, step, reset, frameOf } from './world.ts';
-export type { World } from './world.ts';
+export {
+  defaultStroke,
+  defaultBrush,
+  defaultLayer,
+  defaultParticle,
+  emptyScene,
+} from './sceneDefaults.ts';
+export { MIGRATIONS, migrateScene } from './migrations.ts';
+export type { Migration } from './migrations.ts';
+export { sceneJsonSchema } from './sceneSchema.ts';
+export { isCssColor } from './isCssColor.ts';
+export { compile, step, reset, frameOf, sampleCount, particleCount, STAGES } from './world.ts';
+export type { World, Stage } from './world.ts';
+export { projectDivergenceFree, gridDivergence, divergenceNorm } from './projectDivergenceFree.ts';
+export { PARTICLE_COLORS } from './energyBrush.ts';
+export { SAMPLE_SPACING } from './sampleStroke.ts';
+export { TIME_STEP } from './influence.ts';

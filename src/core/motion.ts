@@ -6,7 +6,11 @@ import type { Motion } from './scene.ts';
  * recorded motion repeats as the animation does. Before the first point the offset
  * is the first point's.
  */
-export function motionOffset(motion: Motion | null, frame: number, out: { x: number; y: number }): void {
+export function motionOffset(
+  motion: Motion | null,
+  frame: number,
+  out: { x: number; y: number },
+): void {
   out.x = 0;
   out.y = 0;
   if (!motion || motion.points.length === 0) return;

@@ -23,7 +23,16 @@ export interface ParticleGrid {
 }
 
 export function createParticleGrid(): ParticleGrid {
-  return { minX: 0, minY: 0, cell: 1, cols: 0, rows: 0, start: new Int32Array(1), items: new Int32Array(64), cursor: new Int32Array(1) };
+  return {
+    minX: 0,
+    minY: 0,
+    cell: 1,
+    cols: 0,
+    rows: 0,
+    start: new Int32Array(1),
+    items: new Int32Array(64),
+    cursor: new Int32Array(1),
+  };
 }
 
 /** Rebuild the grid for this frame's particle positions and sizes (curSize). */
@@ -65,7 +74,8 @@ export function buildParticleGrid(g: ParticleGrid, p: FlowParticles): void {
     const c1 = cellOf(p.x[i] + r, minX, cell, cols);
     const r0 = cellOf(p.y[i] - r, minY, cell, rows);
     const r1 = cellOf(p.y[i] + r, minY, cell, rows);
-    for (let row = r0; row <= r1; row++) for (let col = c0; col <= c1; col++) start[row * cols + col + 1]++;
+    for (let row = r0; row <= r1; row++)
+      for (let col = c0; col <= c1; col++) start[row * cols + col + 1]++;
     total += (c1 - c0 + 1) * (r1 - r0 + 1);
   }
   for (let c = 0; c < cells; c++) start[c + 1] += start[c];
@@ -80,7 +90,8 @@ export function buildParticleGrid(g: ParticleGrid, p: FlowParticles): void {
     const c1 = cellOf(p.x[i] + r, minX, cell, cols);
     const r0 = cellOf(p.y[i] - r, minY, cell, rows);
     const r1 = cellOf(p.y[i] + r, minY, cell, rows);
-    for (let row = r0; row <= r1; row++) for (let col = c0; col <= c1; col++) items[cursor[row * cols + col]++] = i;
+    for (let row = r0; row <= r1; row++)
+      for (let col = c0; col <= c1; col++) items[cursor[row * cols + col]++] = i;
   }
 }
 
@@ -88,4 +99,3 @@ function cellOf(v: number, min: number, cell: number, count: number): number {
   const c = Math.floor((v - min) / cell);
   return c < 0 ? 0 : c >= count ? count - 1 : c;
 }
-

@@ -27,7 +27,8 @@ export function resampleStroke(st: StrokeState): void {
   let spacing = st.spacing;
   for (let tries = 0; tries < 32; tries++) {
     let total = kept;
-    for (const r of runs) total += emittedCount(r, pairsFor(r, spacing, st.closed && runs.length === 1 && kept === 0));
+    for (const r of runs)
+      total += emittedCount(r, pairsFor(r, spacing, st.closed && runs.length === 1 && kept === 0));
     if (total <= st.capacity) break;
     spacing *= Math.max(1.1, total / st.capacity);
   }
@@ -115,7 +116,7 @@ function curveIndex(run: FreeRun, c: number, wholeLoop: boolean): number {
 }
 
 function curvePoints(run: FreeRun, wholeLoop: boolean): number {
-  return (run.b - run.a + 1) + (run.prev >= 0 ? 1 : 0) + (run.next >= 0 || wholeLoop ? 1 : 0);
+  return run.b - run.a + 1 + (run.prev >= 0 ? 1 : 0) + (run.next >= 0 || wholeLoop ? 1 : 0);
 }
 
 function curveLength(st: StrokeState, run: FreeRun, wholeLoop: boolean): number {

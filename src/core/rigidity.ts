@@ -1,4 +1,10 @@
-import { addToBand, createBandMatrix, factorBand, solveBand, type BandMatrix } from './bandedCholesky.ts';
+import {
+  addToBand,
+  createBandMatrix,
+  factorBand,
+  solveBand,
+  type BandMatrix,
+} from './bandedCholesky.ts';
 
 /**
  * The rigidity constraint: as-rigid-as-possible deformation (Igarashi, Moscovich and
@@ -24,7 +30,7 @@ import { addToBand, createBandMatrix, factorBand, solveBand, type BandMatrix } f
  * The result is blended with the flow-moved positions by the rigidity strength.
  */
 export const SHARP_TURN_DEGREES = 40;
-const EPSILON = 1e-4;
+const EPSILON = 1e-9;
 
 export interface RigidSegment {
   /** Number of samples; the segment keeps them (resampling leaves rigid runs alone). */
@@ -184,7 +190,12 @@ function buildStep2(seg: RigidSegment): BandMatrix {
  * Apply the constraint to the segment's samples starting at `start` in `xy`, in
  * place: free samples move toward the as-rigid-as-possible shape by `strength` (0..1).
  */
-export function solveRigidSegment(seg: RigidSegment, xy: Float64Array, start: number, strength: number): void {
+export function solveRigidSegment(
+  seg: RigidSegment,
+  xy: Float64Array,
+  start: number,
+  strength: number,
+): void {
   const { m, free, freeCount, lx, ly, v, rhs1, rhsX, rhsY, t, restLength, restEdge } = seg;
   if (freeCount === 0 || strength <= 0 || !seg.step1 || !seg.step2) return;
   for (let k = 0; k < m * 2; k++) v[k] = xy[start * 2 + k];

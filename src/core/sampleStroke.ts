@@ -22,7 +22,11 @@ export interface StrokeSamples {
  * adjusted so the samples divide the length evenly and the last sample lands on the
  * last drawn point (or, for a closed stroke, one step before the first).
  */
-export function sampleStroke(points: Point[], closed: boolean, spacing = SAMPLE_SPACING): StrokeSamples {
+export function sampleStroke(
+  points: Point[],
+  closed: boolean,
+  spacing = SAMPLE_SPACING,
+): StrokeSamples {
   const m = points.length;
   // Cumulative arc length of the drawn points, with the closing segment for loops.
   const segs = closed ? m : m - 1;

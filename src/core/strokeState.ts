@@ -71,7 +71,10 @@ function allocSamples(capacity: number, textured: boolean): Samples {
 export function compileStroke(doc: Stroke): StrokeState {
   const smp = sampleStroke(doc.points, doc.closed);
   const n0 = smp.u.length;
-  const capacity = Math.min(MAX_STROKE_CAPACITY, Math.max(MIN_STROKE_CAPACITY, n0 * STROKE_GROWTH, n0));
+  const capacity = Math.max(
+    n0,
+    Math.min(MAX_STROKE_CAPACITY, Math.max(MIN_STROKE_CAPACITY, n0 * STROKE_GROWTH)),
+  );
   const textured = doc.texture !== null;
   const s = allocSamples(capacity, textured);
   const cls = new Uint8Array(n0);

@@ -1,19 +1,22 @@
 import Delaunator from 'delaunator';
 import Constrainautor from '@kninnug/constrainautor';
 import earcut from 'earcut';
+import { isSimplePolygon } from './isSimplePolygon.ts';
 
 /**
  * Triangulate the region inside a stroke's outline (its samples, in order, closed
  * implicitly): a constrained Delaunay triangulation of the samples (Delaunator, then
  * Constrainautor forces every outline edge in), keeping the triangles an odd number
  * of outline edges away from the outside (even–odd rule, by a flood fill across the
- * triangle graph). Constrainautor needs outline edges that do not cross; a
- * self-intersecting or degenerate outline makes it throw, and then earcut, which
- * tolerates such input, does the job. Writes triangles to `out`; returns their count.
+ * triangle graph). Constrainautor needs outline edges that do not cross (a fold or
+ * a crossing makes it throw or even loop), so a self-intersecting or degenerate
+ * outline goes to earcut instead, which tolerates such input.
+ * Writes triangles to `out`; returns their count.
  */
 export function triangulateOutline(xy: Float64Array, n: number, out: Uint32Array): number {
   if (n < 3) return 0;
   const coords = xy.subarray(0, n * 2);
+  if (!isSimplePolygon(coords, n)) return earcutFallback(coords, n, out);
   try {
     return constrainedDelaunay(coords, n, out);
   } catch {
@@ -22,12 +25,6 @@ export function triangulateOutline(xy: Float64Array, n: number, out: Uint32Array
 }
 
 function constrainedDelaunay(coords: Float64Array, n: number, out: Uint32Array): number {
-  for (let i = 0; i < n; i++) {
-    const j = (i + 1) % n;
-    if (Math.abs(coords[i * 2] - coords[j * 2]) + Math.abs(coords[i * 2 + 1] - coords[j * 2 + 1]) < 1e-9) {
-      throw new Error('repeated sample');
-    }
-  }
   const del = new Delaunator(coords);
   if (del.triangles.length === 0) return 0; // collinear
   const con = new Constrainautor(del);

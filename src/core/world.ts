@@ -133,7 +133,8 @@ function stepLayer(layer: LayerState, t: number, probe?: (stage: Stage) => void)
   probe?.('stretch');
 
   // 7. Rigidity, per rigid segment.
-  if (doc.rigidity > 0) for (const st of strokes) if (st.segments.length > 0) applyRigidity(st, doc.rigidity);
+  if (doc.rigidity > 0)
+    for (const st of strokes) if (st.segments.length > 0) applyRigidity(st, doc.rigidity);
   probe?.('rigidity');
 
   // 8. Resample free segments back to the drawn spacing.
@@ -142,7 +143,8 @@ function stepLayer(layer: LayerState, t: number, probe?: (stage: Stage) => void)
 
   // 9. Re-triangulate filled and textured dynamic strokes.
   for (const st of strokes) {
-    if (st.meshed && st.dynamic) st.triangleCount = triangulateOutline(st.s.xy, st.count, st.triangles);
+    if (st.meshed && st.dynamic)
+      st.triangleCount = triangulateOutline(st.s.xy, st.count, st.triangles);
   }
   probe?.('triangulate');
 }
@@ -189,7 +191,8 @@ export function frameOf(world: World): Frame {
         color: d.color,
         opacity: d.opacity,
         fill: d.fill,
-        texture: d.texture && st.s.uv ? { image: d.texture.image, uv: st.s.uv.subarray(0, n * 2) } : null,
+        texture:
+          d.texture && st.s.uv ? { image: d.texture.image, uv: st.s.uv.subarray(0, n * 2) } : null,
         triangles: st.meshed ? st.triangles.subarray(0, st.triangleCount * 3) : null,
       };
     });
@@ -217,7 +220,14 @@ export function frameOf(world: World): Frame {
         path[i] = br.path[i] + layer.offset.x;
         path[i + 1] = br.path[i + 1] + layer.offset.y;
       }
-      return { id: br.id, particle: br.doc.particle, kind: br.kind, color: br.color, path, size: br.doc.size };
+      return {
+        id: br.id,
+        particle: br.doc.particle,
+        kind: br.kind,
+        color: br.color,
+        path,
+        size: br.doc.size,
+      };
     });
     return {
       id: layer.doc.id,

@@ -1,0 +1,91 @@
+/** Random valid scene documents for property tests (built directly, not through the loader). */
+import fc from 'fast-check';
+import type { EnergyBrush, Scene, Stroke } from '../../src/core/scene.ts';
+import { brush, layer, scene, stroke } from './makeScene.ts';
+
+const coord = fc.double({ min: 0, max: 400, noNaN: true });
+const pt = fc.tuple(coord, coord);
+const range = fc
+  .tuple(fc.double({ min: 0, max: 1, noNaN: true }), fc.double({ min: 0, max: 1, noNaN: true }))
+  .map(([a, b]): [number, number] => (a <= b ? [a, b] : [b, a]));
+
+export const strokeArb: fc.Arbitrary<Stroke> = fc
+  .record({
+    points: fc.array(pt, { minLength: 2, maxLength: 12 }),
+    closed: fc.boolean(),
+    fill: fc.option(fc.constant('#ff0000'), { nil: null }),
+    dynamic: fc.boolean(),
+    anchors: fc.array(range, { maxLength: 2 }),
+    rigid: fc.array(range, { maxLength: 2 }),
+  })
+  .map((s) => stroke(s));
+
+export const brushArb: fc.Arbitrary<EnergyBrush> = fc
+  .record({
+    particle: fc.constantFrom('wind', 'swirl', 'smoke', 'custom'),
+    path: fc.array(pt, { minLength: 2, maxLength: 6 }),
+    interval: fc.double({ min: 1, max: 30, noNaN: true }),
+    speed: fc.double({ min: 0.1, max: 20, noNaN: true }),
+    strength: fc.double({ min: -3, max: 3, noNaN: true }),
+    size: fc.double({ min: 1, max: 200, noNaN: true }),
+    clockwise: fc.boolean(),
+    r: fc.double({ min: 0, max: 1, noNaN: true }),
+    fin: fc.double({ min: 0, max: 1, noNaN: true }),
+  })
+  .map(({ r, fin, ...b }) =>
+    brush({
+      ...b,
+      randomness: { interval: r, speed: r, strength: r, size: r },
+      fade: { size: { in: fin, out: 1 - fin }, strength: { in: 0, out: fin } },
+    }),
+  );
+
+export const sceneArb: fc.Arbitrary<Scene> = fc
+  .record({
+    seed: fc.nat(),
+    layers: fc.array(
+      fc.record({
+        stretch: fc.integer({ min: 0, max: 10 }),
+        rigidity: fc.double({ min: 0, max: 1, noNaN: true }),
+        strokes: fc.array(strokeArb, { minLength: 1, maxLength: 3 }),
+        brushes: fc.array(brushArb, { minLength: 1, maxLength: 3 }),
+        motion: fc.option(
+          fc.constant({
+            points: [
+              [0, 0, 0],
+              [40, 30, -20],
+            ] as [number, number, number][],
+            speed: 1.5,
+          }),
+          { nil: null },
+        ),
+      }),
+      { minLength: 1, maxLength: 2 },
+    ),
+  })
+  .map(({ seed, layers }) => {
+    let sid = 0;
+    let bid = 0;
+    const custom = {
+      id: 'custom',
+      name: 'Custom',
+      color: '#ff00ff',
+      resolution: 4,
+      keyframes: [
+        { lifetime: 3, field: Array.from({ length: 32 }, (_, k) => Math.sin(k)) },
+        { lifetime: 2, field: Array.from({ length: 32 }, (_, k) => Math.cos(k * 3)) },
+      ],
+    };
+    return scene({
+      seed,
+      particles: [custom],
+      layers: layers.map((l, i) =>
+        layer({
+          ...l,
+          id: `l${i}`,
+          strokes: l.strokes.map((s) => ({ ...s, id: `s${sid++}` })),
+          brushes: l.brushes.map((b) => ({ ...b, id: `b${bid++}` })),
+        }),
+      ),
+    });
+  });
