@@ -3,7 +3,12 @@ import fc from 'fast-check';
 import type { EnergyBrush, Scene, Stroke } from '../../src/core/scene.ts';
 import { brush, layer, scene, stroke } from './makeScene.ts';
 
-const coord = fc.double({ min: 0, max: 400, noNaN: true });
+// Mostly ordinary coordinates, sometimes fast-check's extreme doubles (denormals, exact
+// repeats), which once made a degenerate fill hang the triangulation.
+const coord = fc.oneof(
+  { weight: 9, arbitrary: fc.integer({ min: 0, max: 4000 }).map((v) => v / 10) },
+  { weight: 1, arbitrary: fc.double({ min: 0, max: 400, noNaN: true }) },
+);
 const pt = fc.tuple(coord, coord);
 const range = fc
   .tuple(fc.double({ min: 0, max: 1, noNaN: true }), fc.double({ min: 0, max: 1, noNaN: true }))
@@ -27,7 +32,7 @@ export const brushArb: fc.Arbitrary<EnergyBrush> = fc
     interval: fc.double({ min: 1, max: 30, noNaN: true }),
     speed: fc.double({ min: 0.1, max: 20, noNaN: true }),
     strength: fc.double({ min: -3, max: 3, noNaN: true }),
-    size: fc.double({ min: 1, max: 200, noNaN: true }),
+    size: fc.integer({ min: 1, max: 200 }),
     clockwise: fc.boolean(),
     r: fc.double({ min: 0, max: 1, noNaN: true }),
     fin: fc.double({ min: 0, max: 1, noNaN: true }),

@@ -1,0 +1,624 @@
+/**
+ * Writes the bundled examples, each modelled on a figure of the paper, to
+ * examples/*.json: `npx tsx scripts/write-examples.ts`. The shapes are computed
+ * (curves, hair strands, the explosion particle's projected fields) so they are
+ * easy to adjust; the JSON files are what ships and what tests read.
+ */
+import { writeFileSync } from 'node:fs';
+import {
+  defaultBrush,
+  defaultLayer,
+  defaultStroke,
+  emptyScene,
+  loadScene,
+  projectDivergenceFree,
+  saveScene,
+  formatSceneError,
+  type CustomParticle,
+  type EnergyBrush,
+  type Layer,
+  type Point,
+  type Scene,
+  type Stroke,
+} from '../src/core/index.ts';
+
+type XY = [number, number];
+const r1 = (v: number) => Math.round(v * 10) / 10;
+
+function polyline(n: number, f: (t: number) => XY): XY[] {
+  return Array.from({ length: n + 1 }, (_, i) => f(i / n).map(r1) as XY);
+}
+
+function stroke(id: string, points: Point[], over: Partial<Stroke> = {}): Stroke {
+  return { ...defaultStroke(id, points), ...over };
+}
+
+function brush(
+  id: string,
+  particle: string,
+  path: XY[],
+  over: Partial<EnergyBrush> = {},
+): EnergyBrush {
+  return { ...defaultBrush(id, path, particle), ...over };
+}
+
+function layer(id: string, name: string, over: Partial<Layer>): Layer {
+  return { ...defaultLayer(id, name), ...over };
+}
+
+function scene(description: string, over: Partial<Scene>): Scene & { description: string } {
+  return { ...emptyScene(), description, ...over };
+}
+
+/**
+ * A custom particle key-frame "sketched" as a flow in one direction (local frame,
+ * +y = the particle's travel) with a soft disk falloff, then made divergence-free
+ * by the same projection the designer applies.
+ */
+function sketchedField(n: number, angleDeg: number, spread = 0): number[] {
+  const a = (angleDeg * Math.PI) / 180;
+  const field: number[] = [];
+  for (let j = 0; j < n; j++) {
+    for (let i = 0; i < n; i++) {
+      const x = -1 + (2 * i) / (n - 1);
+      const y = -1 + (2 * j) / (n - 1);
+      const r = Math.hypot(x, y);
+      const w = Math.max(0, 1 - r) ** 2 * 2;
+      // Direction: the key-frame's angle from +y (travel), bent outward by `spread`.
+      const b = a + spread * x;
+      field.push(Math.sin(b) * w, Math.cos(b) * w);
+    }
+  }
+  return Array.from(projectDivergenceFree(field, n), (v) => Math.round(v * 1e4) / 1e4);
+}
+
+/** The paper's explosion (Figure 16): three key-frames that emit in different directions, each briefly. */
+const explosion: CustomParticle = {
+  id: 'explosion',
+  name: 'Explosion',
+  color: '#e040a0',
+  resolution: 16,
+  keyframes: [
+    { lifetime: 5, field: sketchedField(16, -60, 0.8) },
+    { lifetime: 4, field: sketchedField(16, 70, 0.8) },
+    { lifetime: 6, field: sketchedField(16, 0, 1.2) },
+  ],
+};
+
+// Figure 13: a stroke anchored at both ends, a smoke brush from bottom to top, then swirl and wind.
+const smoke = scene(
+  'Figure 13: a stroke anchored at both ends rises and curls under smoke, swirl and wind brushes.',
+  {
+    width: 800,
+    height: 600,
+    seed: 13,
+    layers: [
+      layer('smoke', 'Smoke', {
+        stretch: 1,
+        rigidity: 0,
+        strokes: [
+          stroke(
+            'filament',
+            polyline(20, (t) => [180 + 440 * t, 420 + 10 * Math.sin(t * Math.PI * 3)]),
+            {
+              color: '#334155',
+              width: 4,
+              anchors: [
+                [0, 0.03],
+                [0.97, 1],
+              ],
+            },
+          ),
+        ],
+        brushes: [
+          brush(
+            'rise',
+            'smoke',
+            [
+              [400, 580],
+              [395, 400],
+              [405, 220],
+              [400, 40],
+            ],
+            {
+              interval: 16,
+              speed: 2.5,
+              strength: 0.25,
+              size: 90,
+              randomness: { interval: 0.1, speed: 0.1, strength: 0.1, size: 0.1 },
+              fade: { strength: { in: 0.1, out: 0.3 } },
+            },
+          ),
+          brush(
+            'curl',
+            'swirl',
+            [
+              [300, 480],
+              [320, 300],
+              [300, 120],
+            ],
+            { interval: 30, speed: 2, strength: 0.25, size: 70, clockwise: false },
+          ),
+          brush(
+            'drift',
+            'wind',
+            [
+              [150, 300],
+              [650, 250],
+            ],
+            { interval: 24, speed: 3, strength: 0.12, size: 110 },
+          ),
+        ],
+      }),
+    ],
+  },
+);
+
+// Figure 15: a flag anchored to its pole, strong stretch so it keeps its length and waves.
+const flagTop = 140;
+const flagH = 180;
+const flagW = 300;
+const poleX = 200;
+const flag = scene(
+  'Figure 15: a flag fixed to its pole waves in the wind; strong stretch keeps its size.',
+  {
+    width: 800,
+    height: 600,
+    seed: 15,
+    layers: [
+      layer('pole', 'Pole', {
+        strokes: [
+          stroke(
+            'pole',
+            [
+              [poleX - 4, flagTop - 20],
+              [poleX - 4, 560],
+            ],
+            { dynamic: false, color: '#57534e', width: 8 },
+          ),
+        ],
+      }),
+      layer('flag', 'Flag', {
+        stretch: 40,
+        rigidity: 0.3,
+        strokes: [
+          // Drawn from the top at the pole, along the top, down the fly end, back along the bottom, up the pole.
+          stroke(
+            'cloth',
+            [
+              [poleX, flagTop],
+              [poleX + flagW, flagTop],
+              [poleX + flagW, flagTop + flagH],
+              [poleX, flagTop + flagH],
+            ],
+            {
+              closed: true,
+              fill: '#dc2626',
+              color: '#7f1d1d',
+              width: 2,
+              anchors: [
+                [0, 0.01],
+                [0.76, 1],
+              ],
+            },
+          ),
+        ],
+        brushes: [
+          brush(
+            'gust',
+            'wind',
+            [
+              [120, 230],
+              [760, 230],
+            ],
+            {
+              interval: 14,
+              speed: 4,
+              strength: 0.05,
+              size: 130,
+              randomness: { interval: 0.2, speed: 0, strength: 0.2, size: 0.1 },
+            },
+          ),
+          brush(
+            'ripple',
+            'swirl',
+            [
+              [180, 150],
+              [760, 150],
+            ],
+            { interval: 30, speed: 4, strength: 0.5, size: 70, clockwise: true },
+          ),
+          brush(
+            'ripple2',
+            'swirl',
+            [
+              [180, 310],
+              [760, 310],
+            ],
+            { interval: 30, speed: 4, strength: 0.5, size: 70, clockwise: false },
+          ),
+        ],
+      }),
+    ],
+  },
+);
+
+// Figure 7 / 24: falling water split in the middle by two brushes that part left and right.
+const strands: Stroke[] = [];
+for (let k = 0; k < 7; k++) {
+  const x = 370 + k * 10;
+  strands.push(
+    stroke(
+      `water${k}`,
+      polyline(12, (t) => [x, 60 + 380 * t]),
+      {
+        color: k % 2 ? '#0284c7' : '#38bdf8',
+        width: 3,
+        anchors: [[0, 0.04]],
+      },
+    ),
+  );
+}
+const water = scene(
+  'Figure 7: a falling stream of water, split in the middle by brushes that part left and right.',
+  {
+    width: 800,
+    height: 600,
+    seed: 7,
+    layers: [
+      layer('water', 'Water', {
+        stretch: 6,
+        rigidity: 0,
+        strokes: strands,
+        brushes: [
+          brush(
+            'fall',
+            'wind',
+            [
+              [400, 40],
+              [400, 300],
+            ],
+            { interval: 10, speed: 4, strength: 0.15, size: 80 },
+          ),
+          brush(
+            'left',
+            'wind',
+            [
+              [400, 260],
+              [360, 380],
+              [230, 520],
+            ],
+            {
+              interval: 12,
+              speed: 4,
+              strength: 0.18,
+              size: 60,
+              randomness: { interval: 0.2, speed: 0.1, strength: 0.2, size: 0.2 },
+            },
+          ),
+          brush(
+            'right',
+            'wind',
+            [
+              [400, 260],
+              [440, 380],
+              [570, 520],
+            ],
+            {
+              interval: 12,
+              speed: 4,
+              strength: 0.18,
+              size: 60,
+              randomness: { interval: 0.2, speed: 0.1, strength: 0.2, size: 0.2 },
+            },
+          ),
+          brush(
+            'ripple',
+            'swirl',
+            [
+              [400, 120],
+              [400, 420],
+            ],
+            { interval: 40, speed: 3, strength: 0.15, size: 40, clockwise: true },
+          ),
+        ],
+      }),
+    ],
+  },
+);
+
+// Figures 16–17: a red filled stroke anchored at its base; wind and explosion brushes.
+const fireOutline = (cx: number, base: number, w: number, h: number): XY[] =>
+  polyline(24, (t) => {
+    // Start at the base's left corner, go up and over the flame's tip, back down to the base.
+    const a = Math.PI * t;
+    return [cx - Math.cos(a) * w * (1 - 0.3 * Math.sin(a)), base - Math.sin(a) ** 1.5 * h];
+  });
+/** Anchors for a closed outline whose last edge (closing back to the start) is its base. */
+function baseAnchors(outline: XY[]): [number, number][] {
+  let curve = 0;
+  for (let i = 1; i < outline.length; i++) {
+    curve += Math.hypot(outline[i][0] - outline[i - 1][0], outline[i][1] - outline[i - 1][1]);
+  }
+  const a = outline[0];
+  const b = outline[outline.length - 1];
+  const total = curve + Math.hypot(a[0] - b[0], a[1] - b[1]);
+  const corner = curve / total;
+  return [
+    [0, 0.02],
+    [Math.floor((corner - 0.02) * 1000) / 1000, 1],
+  ];
+}
+
+const fire = scene(
+  'Figures 16–17: a red filled stroke flickers under wind and the custom explosion particle.',
+  {
+    width: 800,
+    height: 600,
+    seed: 16,
+    particles: [explosion],
+    layers: [
+      layer('fire', 'Fire', {
+        stretch: 8,
+        rigidity: 0,
+        strokes: [
+          stroke('flame', fireOutline(400, 480, 110, 220), {
+            closed: true,
+            fill: '#ef4444',
+            color: '#b91c1c',
+            width: 2,
+            anchors: baseAnchors(fireOutline(400, 480, 110, 220)),
+          }),
+          stroke('core', fireOutline(400, 480, 55, 120), {
+            closed: true,
+            fill: '#fbbf24',
+            color: '#f59e0b',
+            width: 1.5,
+            anchors: baseAnchors(fireOutline(400, 480, 55, 120)),
+          }),
+        ],
+        brushes: [
+          brush(
+            'updraft',
+            'wind',
+            [
+              [400, 520],
+              [400, 120],
+            ],
+            { interval: 10, speed: 3, strength: 0.05, size: 120 },
+          ),
+          brush(
+            'curl-left',
+            'swirl',
+            [
+              [330, 500],
+              [360, 150],
+            ],
+            {
+              interval: 26,
+              speed: 3,
+              strength: 0.5,
+              size: 60,
+              clockwise: false,
+              randomness: { interval: 0.3, speed: 0.2, strength: 0.3, size: 0.2 },
+            },
+          ),
+          brush(
+            'curl-right',
+            'swirl',
+            [
+              [470, 500],
+              [440, 150],
+            ],
+            {
+              interval: 30,
+              speed: 3,
+              strength: 0.5,
+              size: 60,
+              clockwise: true,
+              randomness: { interval: 0.3, speed: 0.2, strength: 0.3, size: 0.2 },
+            },
+          ),
+          brush(
+            'burst',
+            'explosion',
+            [
+              [400, 470],
+              [400, 200],
+            ],
+            {
+              interval: 28,
+              speed: 4,
+              strength: 1.6,
+              size: 70,
+              fade: { strength: { in: 0, out: 0.5 } },
+              randomness: { interval: 0.5, speed: 0.3, strength: 0.4, size: 0.3 },
+            },
+          ),
+          brush(
+            'lick-left',
+            'explosion',
+            [
+              [350, 420],
+              [320, 250],
+            ],
+            {
+              interval: 21,
+              speed: 3,
+              strength: 1.6,
+              size: 35,
+              fade: { strength: { in: 0, out: 0.5 } },
+              randomness: { interval: 0.5, speed: 0.3, strength: 0.4, size: 0.3 },
+            },
+          ),
+          brush(
+            'lick-right',
+            'explosion',
+            [
+              [450, 420],
+              [480, 260],
+            ],
+            {
+              interval: 25,
+              speed: 3,
+              strength: 1.6,
+              size: 35,
+              fade: { strength: { in: 0, out: 0.5 } },
+              randomness: { interval: 0.5, speed: 0.3, strength: 0.4, size: 0.3 },
+            },
+          ),
+        ],
+      }),
+    ],
+  },
+);
+
+// Figure 1: hair strands in layers, each layer with its own brushes.
+function hairStrands(
+  prefix: string,
+  n: number,
+  x0: number,
+  x1: number,
+  color: string,
+  seed: number,
+): Stroke[] {
+  let s = seed;
+  const rnd = () => (s = (s * 16807) % 2147483647) / 2147483647;
+  return Array.from({ length: n }, (_, k) => {
+    const x = x0 + ((x1 - x0) * k) / (n - 1);
+    const len = 260 + rnd() * 120;
+    const bend = (rnd() - 0.5) * 60;
+    return stroke(
+      `${prefix}${k}`,
+      polyline(14, (t) => [x + bend * t * t + 30 * Math.sin(t * 3 + k), 140 + len * t]),
+      {
+        color,
+        width: 2.5 + rnd() * 1.5,
+        anchors: [[0, 0.05]],
+        rigid: k % 3 === 0 ? [[0.8, 1]] : [],
+      },
+    );
+  });
+}
+const hair = scene(
+  'Figure 1: hair strands in two layers, blown by wind and swirls that act on their own layer only.',
+  {
+    width: 800,
+    height: 600,
+    seed: 1,
+    layers: [
+      layer('back', 'Back hair', {
+        stretch: 8,
+        rigidity: 0.6,
+        strokes: hairStrands('back', 10, 260, 540, '#78350f', 3),
+        brushes: [
+          brush(
+            'breeze',
+            'wind',
+            [
+              [200, 300],
+              [700, 360],
+            ],
+            {
+              interval: 18,
+              speed: 3,
+              strength: 0.03,
+              size: 150,
+              randomness: { interval: 0.3, speed: 0.1, strength: 0.3, size: 0.1 },
+            },
+          ),
+        ],
+      }),
+      layer('front', 'Front hair', {
+        stretch: 8,
+        rigidity: 0.6,
+        strokes: hairStrands('front', 8, 290, 510, '#b45309', 11),
+        brushes: [
+          brush(
+            'twirl',
+            'swirl',
+            [
+              [300, 520],
+              [420, 380],
+              [560, 520],
+            ],
+            { interval: 30, speed: 2, strength: 0.15, size: 110, clockwise: true },
+          ),
+          brush(
+            'lift',
+            'smoke',
+            [
+              [400, 600],
+              [400, 300],
+            ],
+            { interval: 26, speed: 2.5, strength: 0.12, size: 100 },
+          ),
+        ],
+      }),
+    ],
+  },
+);
+
+// Figure 18: a torch carried along a motion path; the flame trails behind it.
+const torchMotion: [number, number, number][] = [];
+for (let f = 0; f <= 480; f += 10) {
+  const t = (f / 480) * Math.PI * 2;
+  torchMotion.push([f, r1(Math.sin(t) * 160), r1(-Math.abs(Math.sin(t)) * 30)]);
+}
+const torch = scene('Figure 18: a torch moved by a motion script; its flame trails behind it.', {
+  width: 800,
+  height: 600,
+  seed: 18,
+  layers: [
+    layer('torch', 'Torch', {
+      stretch: 6,
+      rigidity: 0,
+      motion: { points: torchMotion, speed: 1 },
+      strokes: [
+        stroke(
+          'handle',
+          [
+            [400, 380],
+            [392, 560],
+          ],
+          { dynamic: false, color: '#78350f', width: 14 },
+        ),
+        stroke('flame', fireOutline(400, 380, 45, 150), {
+          closed: true,
+          fill: '#f97316',
+          color: '#c2410c',
+          width: 2,
+          anchors: baseAnchors(fireOutline(400, 380, 45, 150)),
+        }),
+      ],
+      brushes: [
+        brush(
+          'updraft',
+          'smoke',
+          [
+            [400, 400],
+            [400, 180],
+          ],
+          {
+            interval: 8,
+            speed: 3,
+            strength: 0.3,
+            size: 70,
+            randomness: { interval: 0.3, speed: 0.2, strength: 0.3, size: 0.2 },
+          },
+        ),
+      ],
+    }),
+  ],
+});
+
+const examples = { smoke, flag, water, fire, hair, torch };
+for (const [name, doc] of Object.entries(examples)) {
+  const check = loadScene(doc);
+  if (!check.ok) {
+    console.error(`${name}: ${check.errors.map(formatSceneError).join('\n')}`);
+    process.exit(1);
+  }
+  writeFileSync(`examples/${name}.json`, saveScene(check.scene));
+  console.log(`examples/${name}.json`);
+}
