@@ -416,3 +416,69 @@ describe('the step', () => {
     expect(v).toEqual({ x: 0, y: 0 });
   });
 });
+
+describe('textured strokes', () => {
+  it('get texture coordinates from the placement, carried through resampling', () => {
+    const texture = {
+      image: 'data:image/png;base64,iVBORw0KGgo=',
+      x: 100,
+      y: 100,
+      width: 200,
+      height: 100,
+    };
+    const sc = scene({
+      layers: [
+        layer({
+          stretch: 0,
+          strokes: [
+            stroke({
+              points: [
+                [120, 110],
+                [280, 110],
+                [280, 190],
+                [120, 190],
+              ],
+              closed: true,
+              texture,
+              anchors: [[0, 0.02]],
+            }),
+          ],
+          brushes: [
+            brush({
+              particle: 'swirl',
+              path: [
+                [150, 150],
+                [250, 150],
+              ],
+              strength: 0.5,
+              size: 50,
+            }),
+          ],
+        }),
+      ],
+    });
+    const w = compile(sc);
+    const f0 = frameOf(w).layers[0].strokes[0];
+    expect(f0.texture).not.toBeNull();
+    for (let i = 0; i < f0.count; i++) {
+      expect(f0.texture!.uv[i * 2]).toBeCloseTo((f0.xy[i * 2] - 100) / 200);
+      expect(f0.texture!.uv[i * 2 + 1]).toBeCloseTo((f0.xy[i * 2 + 1] - 100) / 100);
+    }
+    expect(f0.triangles!.length).toBeGreaterThan(0);
+    run(w, 60);
+    const f1 = frameOf(w).layers[0].strokes[0];
+    expect(f1.count).not.toBe(f0.count); // resampled
+    // Texture coordinates stay those of the lassoed region (interpolated, never extrapolated).
+    for (let i = 0; i < f1.count; i++) {
+      expect(f1.texture!.uv[i * 2]).toBeGreaterThanOrEqual(0.1 - 1e-9);
+      expect(f1.texture!.uv[i * 2]).toBeLessThanOrEqual(0.9 + 1e-9);
+      expect(f1.texture!.uv[i * 2 + 1]).toBeGreaterThanOrEqual(0.1 - 1e-9);
+      expect(f1.texture!.uv[i * 2 + 1]).toBeLessThanOrEqual(0.9 + 1e-9);
+    }
+    // The shape moved, so positions no longer follow the placement mapping everywhere.
+    let off = 0;
+    for (let i = 0; i < f1.count; i++)
+      off = Math.max(off, Math.abs(f1.texture!.uv[i * 2] - (f1.xy[i * 2] - 100) / 200));
+    expect(off).toBeGreaterThan(0.01);
+  });
+});
