@@ -127,15 +127,17 @@ export function emitParticles(
     const rnd = d.randomness;
     while (br.nextEmit <= frame) {
       const interval = Math.max(MIN_INTERVAL, jitter(br.rng, d.interval, rnd.interval));
-      const speed = Math.max(0, jitter(br.rng, d.speed, rnd.speed));
-      const strength = jitter(br.rng, d.strength, rnd.strength);
-      const size = Math.max(1e-3, jitter(br.rng, d.size, rnd.size));
+      // Speed, strength and size are kept as factors of the brush's own values, so a
+      // change to the brush applies at once to the particles already on their way.
+      const speed = Math.max(0, jitter(br.rng, 1, rnd.speed));
+      const strength = jitter(br.rng, 1, rnd.strength);
+      const size = Math.max(1e-6, jitter(br.rng, 1, rnd.size));
       const late = frame - br.nextEmit;
       br.nextEmit += interval;
       if (br.length <= 0 || br.live >= MAX_PARTICLES_PER_BRUSH) continue;
       const i = reserveParticle(particles);
       particles.brush[i] = b;
-      particles.s[i] = late * speed;
+      particles.s[i] = late * speed * d.speed;
       particles.speed[i] = speed;
       particles.strength[i] = strength;
       particles.size[i] = size;
@@ -176,7 +178,7 @@ export function moveParticles(
     const fade = br.doc.fade;
     if (advance) {
       const t0 = particles.s[i] / br.length;
-      particles.s[i] += particles.speed[i] * Math.max(MIN_SPEED_FADE, fadeFactor(fade.speed, t0));
+      particles.s[i] += br.doc.speed * particles.speed[i] * Math.max(MIN_SPEED_FADE, fadeFactor(fade.speed, t0));
       particles.age[i] += 1;
     }
     const s = particles.s[i];
@@ -202,8 +204,8 @@ export function moveParticles(
     particles.dx[i] = len > 0 ? ex / len : 0;
     particles.dy[i] = len > 0 ? ey / len : 1;
     const t = s / br.length;
-    particles.curSize[i] = particles.size[i] * fadeFactor(fade.size, t);
-    particles.curStrength[i] = particles.strength[i] * fadeFactor(fade.strength, t);
+    particles.curSize[i] = Math.max(1e-3, br.doc.size * particles.size[i] * fadeFactor(fade.size, t));
+    particles.curStrength[i] = br.doc.strength * particles.strength[i] * fadeFactor(fade.strength, t);
   }
   if (dead > 0) compactParticles(particles);
 }

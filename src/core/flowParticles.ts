@@ -1,7 +1,8 @@
 /**
  * The live flow particles of one layer, as parallel typed arrays (structure of
  * arrays): each particle q carries its brush, its distance along the brush's path,
- * its own speed, strength and size (randomness applied at emission), the layer's
+ * its own speed, strength and size as factors of its brush's (the randomness drawn
+ * at emission; 1 without randomness), the layer's
  * motion offset when it was emitted (so it keeps its own trajectory, paper Fig. 18),
  * and its age (for time-varying particles). Position, direction and the faded size
  * and strength are recomputed by the move stage every frame.

@@ -21,6 +21,7 @@ export type { Migration } from './migrations.ts';
 export { sceneJsonSchema } from './sceneSchema.ts';
 export { isCssColor } from './isCssColor.ts';
 export { compile, step, reset, frameOf, sampleCount, particleCount, STAGES } from './world.ts';
+export { patchWorld } from './patchWorld.ts';
 export type { World, Stage } from './world.ts';
 export { projectDivergenceFree, gridDivergence, divergenceNorm } from './projectDivergenceFree.ts';
 export { PARTICLE_COLORS } from './energyBrush.ts';

@@ -1,0 +1,141 @@
+import type { Layer, Scene, Stroke } from './scene.ts';
+import { compileStroke, type StrokeState } from './strokeState.ts';
+import { compileBrush, compileParticle, type BrushState } from './energyBrush.ts';
+import { compactParticles, createFlowParticles } from './flowParticles.ts';
+import { createParticleGrid } from './particleGrid.ts';
+import { motionOffset } from './motion.ts';
+import { triangulateOutline } from './triangulate.ts';
+import type { LayerState, World } from './world.ts';
+
+/**
+ * Bring a running world in line with an edited document without restarting the
+ * animation (the paper: changes apply instantly, with real-time feedback).
+ * Objects are matched by id; an unchanged object (the same reference, as an
+ * immutable edit leaves it) keeps its state. A stroke whose geometry or
+ * constraints changed starts again from its drawn shape; one whose style changed
+ * keeps its current shape. Brushes keep their live particles and random streams
+ * whatever changed (a new path takes effect for the particles already on it);
+ * particles of a removed brush disappear. Returns the same world, patched.
+ */
+export function patchWorld(world: World, scene: Scene): World {
+  const particles = new Map(scene.particles.map((p) => [p.id, compileParticle(p)]));
+  const oldLayers = new Map(world.layers.map((l) => [l.doc.id, l]));
+  world.layers = scene.layers.map((doc) => {
+    const old = oldLayers.get(doc.id);
+    return old
+      ? patchLayer(old, doc, scene, particles, world.frame)
+      : newLayer(doc, scene, particles, world.frame);
+  });
+  world.scene = scene;
+  world.particles = particles;
+  return world;
+}
+
+const GEOMETRY: (keyof Stroke)[] = [
+  'points',
+  'closed',
+  'anchors',
+  'rigid',
+  'dynamic',
+  'texture',
+  'width',
+];
+
+function patchLayer(
+  layer: LayerState,
+  doc: Layer,
+  scene: Scene,
+  particles: World['particles'],
+  frame: number,
+): LayerState {
+  if (layer.doc === doc) {
+    // Custom particle definitions may still have changed: take their compiled form anew.
+    for (const b of layer.brushes) if (b.custom) b.custom = particles.get(b.custom.id) ?? b.custom;
+    return layer;
+  }
+  const oldStrokes = new Map(layer.strokes.map((s) => [s.id, s]));
+  layer.strokes = doc.strokes.map((sdoc) => {
+    const old = oldStrokes.get(sdoc.id);
+    if (old && old.doc === sdoc) return old;
+    if (old && GEOMETRY.every((k) => sameValue(old.doc[k], sdoc[k]))) return restyle(old, sdoc);
+    const st = compileStroke(sdoc);
+    placeAtOffset(st, layer.offset.x, layer.offset.y);
+    if (st.meshed) st.triangleCount = triangulateOutline(st.s.xy, st.count, st.triangles);
+    return st;
+  });
+
+  // Brushes: keep state by id; remap live particles to the new brush indices.
+  const oldIndex = new Map(layer.brushes.map((b, i) => [b.id, i]));
+  const remap = new Int32Array(layer.brushes.length).fill(-1);
+  const brushes: BrushState[] = doc.brushes.map((bdoc, i) => {
+    const j = oldIndex.get(bdoc.id);
+    const fresh = compileBrush(scene, bdoc, particles);
+    // A new brush starts emitting now rather than catching up from frame 0.
+    fresh.nextEmit = frame;
+    if (j === undefined) return fresh;
+    remap[j] = i;
+    const old = layer.brushes[j];
+    // Keep the emission clock, the random stream and the live count; take the rest anew.
+    return { ...fresh, rng: old.rng, nextEmit: old.nextEmit, live: old.live };
+  });
+  const p = layer.particles;
+  for (let k = 0; k < p.count; k++) {
+    const to = remap[p.brush[k]];
+    p.alive[k] = to >= 0 ? 1 : 0;
+    if (to >= 0) {
+      p.brush[k] = to;
+      p.seg[k] = 0; // the path may have changed: search its segment from the start
+    }
+  }
+  compactParticles(p);
+  layer.brushes = brushes;
+  layer.doc = doc;
+  return layer;
+}
+
+/** Equal as data: the same reference (an untouched immutable edit) or the same JSON. */
+function sameValue(a: unknown, b: unknown): boolean {
+  return a === b || JSON.stringify(a) === JSON.stringify(b);
+}
+
+/** A stroke whose style changed: same samples, the new document for colour, fill and the like. */
+function restyle(st: StrokeState, doc: Stroke): StrokeState {
+  st.doc = doc;
+  const meshed = (doc.fill !== null || doc.texture !== null) && st.count >= 3;
+  if (meshed && !st.meshed) st.triangleCount = triangulateOutline(st.s.xy, st.count, st.triangles);
+  st.meshed = meshed;
+  return st;
+}
+
+function placeAtOffset(st: StrokeState, dx: number, dy: number): void {
+  const { xy, home, anchored } = st.s;
+  for (let i = 0; i < st.count; i++) {
+    if (st.dynamic && !anchored[i]) continue;
+    xy[i * 2] = home[i * 2] + dx;
+    xy[i * 2 + 1] = home[i * 2 + 1] + dy;
+  }
+}
+
+function newLayer(
+  doc: Layer,
+  scene: Scene,
+  particles: World['particles'],
+  frame: number,
+): LayerState {
+  const layer: LayerState = {
+    doc,
+    strokes: doc.strokes.map(compileStroke),
+    brushes: doc.brushes.map((b) => compileBrush(scene, b, particles)),
+    particles: createFlowParticles(),
+    grid: createParticleGrid(),
+    offset: { x: 0, y: 0 },
+  };
+  // Brushes of a layer added mid-animation start emitting now, not back at frame 0.
+  for (const b of layer.brushes) b.nextEmit = frame;
+  motionOffset(doc.motion, frame, layer.offset);
+  for (const st of layer.strokes) {
+    placeAtOffset(st, layer.offset.x, layer.offset.y);
+    if (st.meshed) st.triangleCount = triangulateOutline(st.s.xy, st.count, st.triangles);
+  }
+  return layer;
+}

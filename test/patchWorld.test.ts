@@ -1,0 +1,136 @@
+import { describe, expect, it } from 'vitest';
+import { compile, frameOf, step, type World } from '../src/core/world.ts';
+import { patchWorld } from '../src/core/patchWorld.ts';
+import { brush, layer, line, scene, stroke } from './support/makeScene.ts';
+import type { Scene } from '../src/core/scene.ts';
+
+function base(): Scene {
+  return scene({
+    layers: [
+      layer({
+        strokes: [stroke({ id: 'a', points: line(100, 500, 300), anchors: [[0, 0.05]] })],
+        brushes: [
+          brush({
+            id: 'w',
+            particle: 'smoke',
+            path: [
+              [300, 450],
+              [300, 50],
+            ],
+            strength: 0.3,
+          }),
+        ],
+      }),
+    ],
+  });
+}
+
+function run(w: World, n: number) {
+  for (let i = 0; i < n; i++) step(w);
+}
+
+const xy = (w: World, l = 0, s = 0) => Array.from(frameOf(w).layers[l].strokes[s].xy);
+
+describe('patchWorld', () => {
+  it('an identical document changes nothing: the run continues as if untouched', () => {
+    const doc = base();
+    const a = compile(doc);
+    const b = compile(doc);
+    run(a, 50);
+    run(b, 50);
+    patchWorld(b, doc);
+    run(a, 30);
+    run(b, 30);
+    expect(xy(b)).toEqual(xy(a));
+  });
+
+  it('a brush parameter change keeps the live particles and the shape, and takes effect', () => {
+    const doc = base();
+    const w = compile(doc);
+    run(w, 60);
+    const before = xy(w);
+    const count = frameOf(w).layers[0].particles.length;
+    const edited = structuredClone(doc);
+    edited.layers[0].strokes = doc.layers[0].strokes; // unchanged stroke, same reference
+    edited.layers[0].brushes[0].strength = 0.9;
+    patchWorld(w, edited);
+    expect(xy(w)).toEqual(before);
+    expect(frameOf(w).layers[0].particles.length).toBe(count);
+    step(w);
+    expect(frameOf(w).layers[0].particles[0].strength).toBeCloseTo(0.9);
+  });
+
+  it('adding a stroke keeps the others where they are; removing a brush removes its particles', () => {
+    const doc = base();
+    const w = compile(doc);
+    run(w, 60);
+    const before = xy(w);
+    const edited: Scene = {
+      ...doc,
+      layers: [
+        {
+          ...doc.layers[0],
+          strokes: [...doc.layers[0].strokes, stroke({ id: 'b', points: line(100, 500, 200) })],
+          brushes: [],
+        },
+      ],
+    };
+    patchWorld(w, edited);
+    expect(xy(w, 0, 0)).toEqual(before);
+    expect(frameOf(w).layers[0].strokes.length).toBe(2);
+    expect(frameOf(w).layers[0].particles.length).toBe(0);
+    run(w, 10);
+    expect(xy(w, 0, 1)).toEqual(
+      Array.from(compile(edited).layers[0].strokes[1].s.xy.subarray(0, xy(w, 0, 1).length)),
+    );
+  });
+
+  it('a style change keeps the stroke’s current shape; a geometry change starts it from its drawn shape', () => {
+    const doc = base();
+    const w = compile(doc);
+    run(w, 60);
+    const moved = xy(w);
+    const restyled: Scene = structuredClone(doc);
+    restyled.layers[0].brushes = doc.layers[0].brushes;
+    restyled.layers[0].strokes[0].color = '#ff0000';
+    patchWorld(w, restyled);
+    expect(xy(w)).toEqual(moved);
+    expect(frameOf(w).layers[0].strokes[0].color).toBe('#ff0000');
+    const reshaped: Scene = structuredClone(restyled);
+    reshaped.layers[0].strokes[0].anchors = [[0, 1]];
+    patchWorld(w, reshaped);
+    expect(xy(w)).toEqual(
+      Array.from(compile(reshaped).layers[0].strokes[0].s.xy.subarray(0, moved.length)).slice(
+        0,
+        xy(w).length,
+      ),
+    );
+  });
+
+  it('a new layer starts from its drawn shapes and its brushes start emitting now', () => {
+    const doc = base();
+    const w = compile(doc);
+    run(w, 100);
+    const edited: Scene = {
+      ...doc,
+      layers: [
+        ...doc.layers,
+        layer({
+          id: 'l2',
+          brushes: [
+            brush({
+              id: 'n',
+              path: [
+                [0, 0],
+                [600, 0],
+              ],
+            }),
+          ],
+        }),
+      ],
+    };
+    patchWorld(w, edited);
+    step(w);
+    expect(frameOf(w).layers[1].particles.length).toBe(1);
+  });
+});
