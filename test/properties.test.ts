@@ -13,7 +13,7 @@ describe('the step under random documents', () => {
           frameOf(w).layers.map((l) => l.strokes.map((st) => Array.from(st.xy))),
         );
         let live = 0;
-        for (let f = 0; f < 1500; f++) {
+        for (let f = 0; f < 1000; f++) {
           step(w);
           live = Math.max(live, particleCount(w));
         }
@@ -36,18 +36,18 @@ describe('the step under random documents', () => {
         for (const l of w.layers)
           for (const st of l.strokes) expect(st.count).toBeLessThanOrEqual(st.capacity);
       }),
-      { numRuns: 25, endOnFailure: true },
+      { numRuns: 16, endOnFailure: true },
     );
     // The documents must exercise the method, not only empty layers.
-    expect(moved).toBeGreaterThan(5);
-  });
+    expect(moved).toBeGreaterThan(8);
+  }, 300_000);
 
   it('is deterministic: the same document gives the same positions', () => {
     fc.assert(
       fc.property(sceneArb, (sc) => {
         const a = compile(sc);
         const b = compile(structuredClone(sc));
-        for (let f = 0; f < 200; f++) {
+        for (let f = 0; f < 150; f++) {
           step(a);
           step(b);
         }

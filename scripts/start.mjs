@@ -1,0 +1,69 @@
+#!/usr/bin/env node
+/**
+ * `npm start`: installs the dependencies if they are missing, builds the page and
+ * serves it on 127.0.0.1 (PORT, default 5173), where the default example plays.
+ */
+import { spawnSync } from 'node:child_process';
+import { existsSync, statSync } from 'node:fs';
+import { dirname, join } from 'node:path';
+import { fileURLToPath } from 'node:url';
+
+const root = join(dirname(fileURLToPath(import.meta.url)), '..');
+process.chdir(root);
+
+const HOST = '127.0.0.1';
+const port = Number(process.env.PORT ?? 5173);
+if (!Number.isInteger(port) || port <= 0 || port > 65535) {
+  console.error(`PORT must be a port number, not "${process.env.PORT}".`);
+  process.exit(1);
+}
+
+/** node_modules is missing, or older than the lock file (someone added a package). */
+function needsInstall() {
+  const installed = join('node_modules', '.package-lock.json');
+  if (!existsSync(installed) || !existsSync(join('node_modules', 'vite'))) return true;
+  return (
+    existsSync('package-lock.json') &&
+    statSync('package-lock.json').mtimeMs > statSync(installed).mtimeMs
+  );
+}
+
+if (needsInstall()) {
+  console.log('Installing dependencies (npm ci)…');
+  const npm = process.platform === 'win32' ? 'npm.cmd' : 'npm';
+  const install = spawnSync(npm, ['ci', '--no-audit', '--no-fund'], { stdio: 'inherit' });
+  if (install.status !== 0) {
+    console.error('npm ci failed; see above.');
+    process.exit(install.status ?? 1);
+  }
+}
+
+// Imported only now: before the install there may be no vite to import.
+const vite = await import('vite');
+
+try {
+  console.log('Building the page…');
+  await vite.build({ logLevel: 'warn' });
+  const server = await vite.preview({
+    preview: { host: HOST, port, strictPort: true, open: false },
+    logLevel: 'warn',
+  });
+  const url = server.resolvedUrls?.local[0] ?? `http://${HOST}:${port}/`;
+  console.log('');
+  console.log(`Energy Brushes is running at ${url}`);
+  console.log('Open it in a browser; press Ctrl+C to stop.');
+  const stop = () => {
+    server.httpServer.close();
+    process.exit(0);
+  };
+  process.on('SIGINT', stop);
+  process.on('SIGTERM', stop);
+} catch (e) {
+  const message = e instanceof Error ? e.message : String(e);
+  if (/EADDRINUSE|already in use/i.test(message)) {
+    console.error(`Port ${port} is taken; run with another one, e.g. PORT=5174 npm start.`);
+  } else {
+    console.error(`Could not start: ${message}`);
+  }
+  process.exit(1);
+}
