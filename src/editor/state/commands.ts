@@ -1,0 +1,217 @@
+/**
+ * The editor's commands: each a function that changes a draft of the document
+ * (immer), so every edit is undoable by the history. Commands find objects by id
+ * and do nothing when the id is gone (a stale UI event must not throw).
+ */
+import type { Draft } from 'immer';
+import {
+  defaultBrush,
+  defaultLayer,
+  defaultStroke,
+  type EnergyBrush,
+  type FadedParameter,
+  type Layer,
+  type Point,
+  type Range,
+  type Scene,
+  type Stroke,
+} from '../../core/index.ts';
+
+type D = Draft<Scene>;
+
+/** A fresh id with the prefix, not used by any object of the kind in the scene. */
+export function freshId(doc: Scene, prefix: 'l' | 's' | 'b' | 'p'): string {
+  const used = new Set<string>();
+  for (const l of doc.layers) {
+    used.add(l.id);
+    for (const s of l.strokes) used.add(s.id);
+    for (const b of l.brushes) used.add(b.id);
+  }
+  for (const p of doc.particles) used.add(p.id);
+  let n = 1;
+  while (used.has(`${prefix}${n}`)) n++;
+  return `${prefix}${n}`;
+}
+
+export function findLayer(doc: D | Scene, id: string): Draft<Layer> | undefined {
+  return (doc.layers as Draft<Layer>[]).find((l) => l.id === id);
+}
+
+export function findStroke(doc: D | Scene, id: string): Draft<Stroke> | undefined {
+  for (const l of doc.layers as Draft<Layer>[]) for (const s of l.strokes) if (s.id === id) return s;
+  return undefined;
+}
+
+export function findBrush(doc: D | Scene, id: string): { layer: Draft<Layer>; brush: Draft<EnergyBrush> } | undefined {
+  for (const l of doc.layers as Draft<Layer>[]) for (const b of l.brushes) if (b.id === id) return { layer: l, brush: b };
+  return undefined;
+}
+
+export const addLayer =
+  (id: string, name: string) =>
+  (d: D): void => {
+    d.layers.push(defaultLayer(id, name));
+  };
+
+export const removeLayer =
+  (id: string) =>
+  (d: D): void => {
+    d.layers = d.layers.filter((l) => l.id !== id);
+  };
+
+/** Empties a layer of its strokes and brushes, keeping its settings. */
+export const clearLayer =
+  (id: string) =>
+  (d: D): void => {
+    const l = findLayer(d, id);
+    if (l) {
+      l.strokes = [];
+      l.brushes = [];
+    }
+  };
+
+export const setLayer =
+  <K extends 'name' | 'visible' | 'running' | 'stretch' | 'rigidity'>(id: string, key: K, value: Layer[K]) =>
+  (d: D): void => {
+    const l = findLayer(d, id);
+    if (l) (l as Layer)[key] = value;
+  };
+
+export const moveLayer =
+  (id: string, toIndex: number) =>
+  (d: D): void => {
+    const from = d.layers.findIndex((l) => l.id === id);
+    if (from < 0) return;
+    const [l] = d.layers.splice(from, 1);
+    d.layers.splice(Math.max(0, Math.min(d.layers.length, toIndex)), 0, l);
+  };
+
+export const addStroke =
+  (layerId: string, stroke: Stroke) =>
+  (d: D): void => {
+    findLayer(d, layerId)?.strokes.push(stroke);
+  };
+
+export const removeStroke =
+  (id: string) =>
+  (d: D): void => {
+    for (const l of d.layers) l.strokes = l.strokes.filter((s) => s.id !== id);
+  };
+
+export function newStroke(id: string, points: Point[], style: Partial<Stroke>): Stroke {
+  return { ...defaultStroke(id, points), ...style };
+}
+
+export const addBrush =
+  (layerId: string, brush: EnergyBrush) =>
+  (d: D): void => {
+    findLayer(d, layerId)?.brushes.push(brush);
+  };
+
+export function newBrush(id: string, particle: string, path: [number, number][], settings: Partial<EnergyBrush> = {}): EnergyBrush {
+  return { ...defaultBrush(id, path, particle), ...settings };
+}
+
+export const removeBrush =
+  (id: string) =>
+  (d: D): void => {
+    for (const l of d.layers) l.brushes = l.brushes.filter((b) => b.id !== id);
+  };
+
+/** Moves a whole brush path by (dx, dy): dragging it by its handle. */
+export const translateBrush =
+  (id: string, dx: number, dy: number) =>
+  (d: D): void => {
+    const found = findBrush(d, id);
+    if (!found) return;
+    for (const p of found.brush.path) {
+      p[0] += dx;
+      p[1] += dy;
+    }
+  };
+
+export type BrushNumber = 'interval' | 'speed' | 'strength' | 'size';
+
+export const setBrush =
+  <K extends BrushNumber | 'clockwise' | 'particle'>(id: string, key: K, value: EnergyBrush[K]) =>
+  (d: D): void => {
+    const found = findBrush(d, id);
+    if (found) (found.brush as EnergyBrush)[key] = value;
+  };
+
+export const setRandomness =
+  (id: string, key: BrushNumber, value: number) =>
+  (d: D): void => {
+    const found = findBrush(d, id);
+    if (found) found.brush.randomness[key] = value;
+  };
+
+export const setFade =
+  (id: string, key: FadedParameter, end: 'in' | 'out', value: number) =>
+  (d: D): void => {
+    const found = findBrush(d, id);
+    if (!found) return;
+    const fade = (found.brush.fade[key] ??= { in: 0, out: 0 });
+    fade[end] = value;
+  };
+
+export const setStroke =
+  <K extends 'color' | 'width' | 'opacity' | 'dynamic' | 'fill'>(id: string, key: K, value: Stroke[K]) =>
+  (d: D): void => {
+    const s = findStroke(d, id);
+    if (s) (s as Stroke)[key] = value;
+  };
+
+/** Union of ranges, merged where they overlap or touch. */
+export function addRange(ranges: readonly Range[], r: Range): Range[] {
+  const all = [...ranges, r].map(([a, b]): Range => [Math.min(a, b), Math.max(a, b)]).sort((x, y) => x[0] - y[0]);
+  const out: Range[] = [];
+  for (const [a, b] of all) {
+    const last = out.at(-1);
+    if (last && a <= last[1] + 1e-9) last[1] = Math.max(last[1], b);
+    else out.push([a, b]);
+  }
+  return out;
+}
+
+/** Ranges with r cut out of them. */
+export function subtractRange(ranges: readonly Range[], r: Range): Range[] {
+  const [lo, hi] = r[0] <= r[1] ? r : [r[1], r[0]];
+  const out: Range[] = [];
+  for (const [a, b] of ranges) {
+    if (b < lo || a > hi) out.push([a, b]);
+    else {
+      if (a < lo) out.push([a, lo]);
+      if (b > hi) out.push([hi, b]);
+    }
+  }
+  return out;
+}
+
+/** Brushing constraints over a stroke: add or erase an arc-length range of anchor or rigidity. */
+export const paintConstraint =
+  (strokeId: string, kind: 'anchors' | 'rigid' | 'erase', range: Range) =>
+  (d: D): void => {
+    const s = findStroke(d, strokeId);
+    if (!s) return;
+    if (kind === 'erase') {
+      s.anchors = subtractRange(s.anchors, range);
+      s.rigid = subtractRange(s.rigid, range);
+    } else {
+      s[kind] = addRange(s[kind], range);
+    }
+  };
+
+export const setMotion =
+  (layerId: string, points: [number, number, number][] | null, speed = 1) =>
+  (d: D): void => {
+    const l = findLayer(d, layerId);
+    if (l) l.motion = points && points.length > 0 ? { points, speed } : null;
+  };
+
+export const setMotionSpeed =
+  (layerId: string, speed: number) =>
+  (d: D): void => {
+    const l = findLayer(d, layerId);
+    if (l?.motion) l.motion.speed = speed;
+  };

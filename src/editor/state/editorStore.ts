@@ -1,0 +1,120 @@
+/**
+ * The editor's state: the document (the only thing saved), its undo history, and
+ * the UI state around it (tool, modes, selection, view toggles). A vanilla zustand
+ * store, so canvas tools and the animation loop use it as React components do.
+ * Every change to the document goes through `edit`, which records it for undo.
+ */
+import { createStore } from 'zustand/vanilla';
+import type { Draft } from 'immer';
+import type { Scene } from '../../core/index.ts';
+import { commit, emptyHistory, redo, undo, type History } from './history.ts';
+
+export type Tool = 'draw' | 'energy' | 'motion' | 'design';
+/** What the pointer does in the Draw tool. */
+export type DrawMode = 'brush' | 'anchor' | 'rigidity' | 'erase' | 'texture';
+
+export interface DrawStyle {
+  color: string;
+  width: number;
+  opacity: number;
+  dynamic: boolean;
+  /** Fill new closed strokes with this colour, or leave them unfilled (null). */
+  fill: string | null;
+}
+
+export interface ViewOptions {
+  showParticles: boolean;
+  showField: boolean;
+  showFill: boolean;
+}
+
+export interface EditorState {
+  doc: Scene;
+  history: History;
+  tool: Tool;
+  drawMode: DrawMode;
+  drawStyle: DrawStyle;
+  /** The particle type new energy brushes emit: 'wind' | 'swirl' | 'smoke' | a custom id. */
+  brushParticle: string;
+  activeLayerId: string | null;
+  selectedBrushId: string | null;
+  view: ViewOptions;
+  playing: boolean;
+  /** Messages to show the user (load errors, storage errors), newest last. */
+  messages: { id: number; kind: 'error' | 'info'; text: string; details?: string[] }[];
+}
+
+export interface EditorActions {
+  /** Change the document as one undoable command. */
+  edit(label: string, recipe: (draft: Draft<Scene>) => void, mergeKey?: string): void;
+  undo(): void;
+  redo(): void;
+  /** Replace the document (Open, restore): a fresh history, the first layer active. */
+  load(doc: Scene): void;
+  set(partial: Partial<Omit<EditorState, 'doc' | 'history'>>): void;
+  notify(kind: 'error' | 'info', text: string, details?: string[]): void;
+  dismiss(id: number): void;
+}
+
+export type EditorStore = ReturnType<typeof createEditorStore>;
+
+let messageId = 0;
+
+export function createEditorStore(doc: Scene) {
+  return createStore<EditorState & EditorActions>()((set, get) => ({
+    doc,
+    history: emptyHistory(),
+    tool: 'draw',
+    drawMode: 'brush',
+    drawStyle: { color: '#1d4ed8', width: 3, opacity: 1, dynamic: true, fill: null },
+    brushParticle: 'smoke',
+    activeLayerId: doc.layers[0]?.id ?? null,
+    selectedBrushId: null,
+    view: { showParticles: true, showField: false, showFill: true },
+    playing: true,
+    messages: [],
+
+    edit(label, recipe, mergeKey) {
+      const s = get();
+      const result = commit(s.doc, s.history, label, recipe, mergeKey ?? null);
+      if (result) set(keepSelectionValid(result.doc, { doc: result.doc, history: result.history }, s));
+    },
+    undo() {
+      const s = get();
+      const result = undo(s.doc, s.history);
+      if (result) set(keepSelectionValid(result.doc, result, s));
+    },
+    redo() {
+      const s = get();
+      const result = redo(s.doc, s.history);
+      if (result) set(keepSelectionValid(result.doc, result, s));
+    },
+    load(next) {
+      set({
+        doc: next,
+        history: emptyHistory(),
+        activeLayerId: next.layers[0]?.id ?? null,
+        selectedBrushId: null,
+      });
+    },
+    set(partial) {
+      set(partial);
+    },
+    notify(kind, text, details) {
+      set({ messages: [...get().messages, { id: ++messageId, kind, text, details }] });
+    },
+    dismiss(id) {
+      set({ messages: get().messages.filter((m) => m.id !== id) });
+    },
+  }));
+}
+
+/** After a document change, drop a selection or active layer that no longer exists. */
+function keepSelectionValid<T extends object>(doc: Scene, change: T, s: EditorState): T & Partial<EditorState> {
+  const layerIds = new Set(doc.layers.map((l) => l.id));
+  const brushIds = new Set(doc.layers.flatMap((l) => l.brushes.map((b) => b.id)));
+  const out: T & Partial<EditorState> = { ...change };
+  if (s.activeLayerId === null || !layerIds.has(s.activeLayerId)) out.activeLayerId = doc.layers.at(-1)?.id ?? null;
+  if (s.selectedBrushId !== null && !brushIds.has(s.selectedBrushId)) out.selectedBrushId = null;
+  return out;
+}

@@ -1,0 +1,75 @@
+import { applyPatches, enablePatches, produceWithPatches, type Draft, type Patch } from 'immer';
+import type { Scene } from '../../core/index.ts';
+
+enablePatches();
+
+/** One undoable change to the document. */
+export interface HistoryEntry {
+  label: string;
+  /** Patches that redo the change, in order. */
+  redo: Patch[];
+  /** Patches that undo it, in order. */
+  undo: Patch[];
+  /** Consecutive edits with the same key (a slider drag) merge into one entry. */
+  mergeKey: string | null;
+}
+
+export interface History {
+  past: HistoryEntry[];
+  future: HistoryEntry[];
+}
+
+/** How many steps of undo are kept. */
+export const HISTORY_LIMIT = 500;
+
+export function emptyHistory(): History {
+  return { past: [], future: [] };
+}
+
+/**
+ * Apply `recipe` to the document as one command: returns the new document and
+ * history, or null when the recipe changed nothing (no empty undo steps).
+ * An edit with the same mergeKey as the last one joins it, so dragging a slider
+ * from 1 to 5 is undone in one step, back to 1.
+ */
+export function commit(
+  doc: Scene,
+  history: History,
+  label: string,
+  recipe: (draft: Draft<Scene>) => void,
+  mergeKey: string | null = null,
+): { doc: Scene; history: History } | null {
+  const [next, redo, undo] = produceWithPatches(doc, recipe);
+  if (redo.length === 0) return null;
+  const last = history.past.at(-1);
+  if (mergeKey !== null && last && last.mergeKey === mergeKey && history.future.length === 0) {
+    const merged: HistoryEntry = {
+      label: last.label,
+      redo: [...last.redo, ...redo],
+      undo: [...undo, ...last.undo],
+      mergeKey,
+    };
+    return { doc: next, history: { past: [...history.past.slice(0, -1), merged], future: [] } };
+  }
+  const past = [...history.past, { label, redo, undo, mergeKey }];
+  if (past.length > HISTORY_LIMIT) past.splice(0, past.length - HISTORY_LIMIT);
+  return { doc: next, history: { past, future: [] } };
+}
+
+export function undo(doc: Scene, history: History): { doc: Scene; history: History } | null {
+  const entry = history.past.at(-1);
+  if (!entry) return null;
+  return {
+    doc: applyPatches(doc, entry.undo),
+    history: { past: history.past.slice(0, -1), future: [...history.future, { ...entry, mergeKey: null }] },
+  };
+}
+
+export function redo(doc: Scene, history: History): { doc: Scene; history: History } | null {
+  const entry = history.future.at(-1);
+  if (!entry) return null;
+  return {
+    doc: applyPatches(doc, entry.redo),
+    history: { past: [...history.past, entry], future: history.future.slice(0, -1) },
+  };
+}
