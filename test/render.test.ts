@@ -571,3 +571,28 @@ describe('draw: layers and scale', () => {
     expect(near(pixel(c, 200, 100), WHITE)).toBe(true);
   });
 });
+
+describe('offset (the editor’s pan)', () => {
+  it('shifts everything by the offset in device px, particles included', () => {
+    const stroke = makeStroke({
+      points: resample([
+        [20, 100],
+        [180, 100],
+      ]),
+      color: '#ff0000',
+      width: 6,
+    });
+    const frame = makeFrame([
+      makeLayer({
+        strokes: [stroke],
+        particles: [makeParticle('wind', 100, 50, { size: 40, strength: 1 })],
+      }),
+    ]);
+    const canvas = createCanvas(400, 400);
+    draw(canvas.getContext('2d'), frame, { offset: { x: 100, y: 150 }, showParticles: true });
+    expect(near(pixel(canvas, 200, 250), RED)).toBe(true); // the stroke's middle, moved
+    expect(near(pixel(canvas, 100, 100), RED)).toBe(false);
+    expect(near(pixel(canvas, 200, 200), WHITE, 40)).toBe(false); // the wind icon at (100, 50) + offset
+    expect(pixel(canvas, 50, 50)[3]).toBe(0); // outside the scene's rectangle: untouched
+  });
+});

@@ -25,6 +25,11 @@ export interface DrawOptions<Image = unknown> {
   selectedBrush?: string | null;
   /** Decoded textures by data URL; textures not in it are not drawn (yet). */
   images?: ImageLookup<Image> | null;
+  /**
+   * Where the scene's origin lands on the canvas, in device px (default 0, 0): the
+   * editor's pan. Only the scene's rectangle is cleared and painted.
+   */
+  offset?: { x: number; y: number };
   /** Field view grid spacing, scene px. */
   fieldSpacing?: number;
   /**
@@ -45,6 +50,7 @@ export const DEFAULT_DRAW_OPTIONS = {
   showBrushes: false,
   selectedBrush: null,
   images: null,
+  offset: { x: 0, y: 0 },
   fieldSpacing: 24,
   fieldScale: 0.3,
 } as const satisfies Required<DrawOptions>;
@@ -74,15 +80,19 @@ export function draw<Image>(
     images = DEFAULT_DRAW_OPTIONS.images,
     fieldSpacing = DEFAULT_DRAW_OPTIONS.fieldSpacing,
     fieldScale = DEFAULT_DRAW_OPTIONS.fieldScale,
+    offset = DEFAULT_DRAW_OPTIONS.offset,
   } = options;
   // A bad scale would make every later transform singular; fall back to 1.
   const s = Number.isFinite(scale) && scale > 0 ? scale : 1;
 
+  const ox = Number.isFinite(offset.x) ? offset.x : 0;
+  const oy = Number.isFinite(offset.y) ? offset.y : 0;
+
   ctx.save();
   ctx.setTransform(1, 0, 0, 1, 0, 0);
   ctx.globalAlpha = 1;
-  ctx.clearRect(0, 0, Math.ceil(frame.width * s), Math.ceil(frame.height * s));
-  ctx.setTransform(s, 0, 0, s, 0, 0);
+  ctx.clearRect(ox, oy, Math.ceil(frame.width * s), Math.ceil(frame.height * s));
+  ctx.setTransform(s, 0, 0, s, ox, oy);
   if (background) {
     ctx.fillStyle = frame.background;
     ctx.fillRect(0, 0, frame.width, frame.height);
@@ -94,7 +104,7 @@ export function draw<Image>(
     if (images) {
       for (const stroke of layer.strokes) {
         const image = stroke.texture && images.get(stroke.texture.image);
-        if (image) drawMesh(ctx, stroke, image, s);
+        if (image) drawMesh(ctx, stroke, image, s, ox, oy);
       }
     }
     for (const stroke of layer.strokes) drawStroke(ctx, stroke);
@@ -110,7 +120,7 @@ export function draw<Image>(
     for (const layer of visible) drawConstraints(ctx, layer.strokes, s);
   }
   if (showParticles) {
-    for (const layer of visible) drawParticles(ctx, layer.particles, s);
+    for (const layer of visible) drawParticles(ctx, layer.particles, s, ox, oy);
   }
   ctx.restore();
 }

@@ -16,6 +16,8 @@ export function drawMesh<Image>(
   stroke: StrokeView,
   image: Image & DrawableImage,
   scale: number,
+  ox = 0,
+  oy = 0,
 ): void {
   const { xy, triangles, texture } = stroke;
   if (!texture || !triangles || !(image.width > 0) || !(image.height > 0)) return;
@@ -53,14 +55,14 @@ export function drawMesh<Image>(
     if (!growTriangle(xy, i, j, k, grow, clip)) continue;
 
     ctx.save();
-    ctx.setTransform(scale, 0, 0, scale, 0, 0);
+    ctx.setTransform(scale, 0, 0, scale, ox, oy);
     ctx.beginPath();
     ctx.moveTo(clip[0], clip[1]);
     ctx.lineTo(clip[2], clip[3]);
     ctx.lineTo(clip[4], clip[5]);
     ctx.closePath();
     ctx.clip();
-    ctx.setTransform(scale * a, scale * b, scale * c, scale * d, scale * e, scale * f);
+    ctx.setTransform(scale * a, scale * b, scale * c, scale * d, scale * e + ox, scale * f + oy);
     ctx.drawImage(image, 0, 0);
     ctx.restore();
   }

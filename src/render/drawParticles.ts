@@ -20,6 +20,8 @@ export function drawParticles(
   ctx: Canvas2D,
   particles: readonly ParticleView[],
   scale: number,
+  ox = 0,
+  oy = 0,
 ): void {
   ctx.lineCap = 'round';
   ctx.lineJoin = 'round';
@@ -51,8 +53,8 @@ export function drawParticles(
       -mirror * scale * dx,
       scale * dx,
       scale * dy,
-      scale * p.x,
-      scale * p.y,
+      scale * p.x + ox,
+      scale * p.y + oy,
     );
     switch (p.kind) {
       case 'wind':
@@ -69,7 +71,7 @@ export function drawParticles(
     }
   }
   ctx.globalAlpha = 1;
-  ctx.setTransform(scale, 0, 0, scale, 0, 0);
+  ctx.setTransform(scale, 0, 0, scale, ox, oy);
 }
 
 /** An arrow along +y with two shorter streaks beside it. */
