@@ -62,8 +62,11 @@ needs_install() {
 if needs_install; then
   banner "Set-up: npm ci"
   start=$SECONDS
-  if ! npm ci --no-audit --no-fund; then
-    record "npm ci" 0 1 0 $((SECONDS - start))
+  # npm ci refuses a lock that lacks optional packages for other platforms, which
+  # this registry mirror does not serve (e.g. @napi-rs/webcodecs for darwin); then
+  # npm install, which honours the lock for everything it can, does the job.
+  if ! npm ci --no-audit --no-fund && ! npm install --no-audit --no-fund; then
+    record "npm install" 0 1 0 $((SECONDS - start))
     closing_line
     exit 1
   fi
