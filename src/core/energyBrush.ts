@@ -1,7 +1,17 @@
 import type { CustomParticle, EnergyBrush, Fade, Scene } from './scene.ts';
 import type { ParticleKind } from './frame.ts';
 import { createRng, hashString, jitter, type Rng } from './rng.ts';
-import { compactParticles, reserveParticle, type FlowParticles } from './flowParticles.ts';
+import {
+  compactParticles,
+  FIELD_CUSTOM,
+  FIELD_SMOKE,
+  FIELD_SWIRL_CCW,
+  FIELD_SWIRL_CW,
+  FIELD_WIND,
+  reserveParticle,
+  type FlowParticles,
+} from './flowParticles.ts';
+import { length } from './length.ts';
 
 /** Colours of the built-in particle types (the paper colour-codes them). */
 export const PARTICLE_COLORS: Record<'wind' | 'swirl' | 'smoke', string> = {
@@ -44,6 +54,8 @@ export interface BrushState {
   rng: Rng;
   /** Frame of the next emission. */
   nextEmit: number;
+  /** Which field its particles carry (FIELD_* of flowParticles.ts). */
+  field: number;
   live: number;
 }
 
@@ -87,7 +99,7 @@ export function compileBrush(
     path[i * 2 + 1] = doc.path[i][1];
     if (i > 0)
       cum[i] =
-        cum[i - 1] + Math.hypot(path[i * 2] - path[i * 2 - 2], path[i * 2 + 1] - path[i * 2 - 1]);
+        cum[i - 1] + length(path[i * 2] - path[i * 2 - 2], path[i * 2 + 1] - path[i * 2 - 1]);
   }
   const custom = customs.get(doc.particle) ?? null;
   const kind: ParticleKind = custom ? 'custom' : (doc.particle as ParticleKind);
@@ -104,6 +116,15 @@ export function compileBrush(
     rng: createRng(hashString(doc.id, scene.seed)),
     nextEmit: 0,
     live: 0,
+    field: custom
+      ? FIELD_CUSTOM
+      : doc.particle === 'wind'
+        ? FIELD_WIND
+        : doc.particle === 'smoke'
+          ? FIELD_SMOKE
+          : doc.clockwise
+            ? FIELD_SWIRL_CW
+            : FIELD_SWIRL_CCW,
   };
 }
 
@@ -178,7 +199,8 @@ export function moveParticles(
     const fade = br.doc.fade;
     if (advance) {
       const t0 = particles.s[i] / br.length;
-      particles.s[i] += br.doc.speed * particles.speed[i] * Math.max(MIN_SPEED_FADE, fadeFactor(fade.speed, t0));
+      particles.s[i] +=
+        br.doc.speed * particles.speed[i] * Math.max(MIN_SPEED_FADE, fadeFactor(fade.speed, t0));
       particles.age[i] += 1;
     }
     const s = particles.s[i];
@@ -204,8 +226,15 @@ export function moveParticles(
     particles.dx[i] = len > 0 ? ex / len : 0;
     particles.dy[i] = len > 0 ? ey / len : 1;
     const t = s / br.length;
-    particles.curSize[i] = Math.max(1e-3, br.doc.size * particles.size[i] * fadeFactor(fade.size, t));
-    particles.curStrength[i] = br.doc.strength * particles.strength[i] * fadeFactor(fade.strength, t);
+    const r = Math.max(1e-3, br.doc.size * particles.size[i] * fadeFactor(fade.size, t));
+    const e = br.doc.strength * particles.strength[i] * fadeFactor(fade.strength, t);
+    particles.curSize[i] = r;
+    particles.curStrength[i] = e;
+    // What the influence loop needs per particle, worked out once per frame here.
+    particles.invSize[i] = 1 / r;
+    particles.gain[i] = e * r;
+    particles.field[i] = br.field;
+    if (br.custom) particles.keyframe[i] = keyframeAt(br.custom, particles.age[i]);
   }
   if (dead > 0) compactParticles(particles);
 }

@@ -31,7 +31,19 @@ export interface FlowParticles {
   dy: Float64Array;
   curSize: Float64Array;
   curStrength: Float64Array;
+  /** 1 / curSize, and e·r = curStrength·curSize: what the influence loop multiplies by. */
+  invSize: Float64Array;
+  gain: Float64Array;
+  /** The field to evaluate (FIELD_* below) and, for custom particles, the key-frame. */
+  field: Uint8Array;
+  keyframe: Int32Array;
 }
+
+export const FIELD_WIND = 0;
+export const FIELD_SWIRL_CW = 1;
+export const FIELD_SWIRL_CCW = 2;
+export const FIELD_SMOKE = 3;
+export const FIELD_CUSTOM = 4;
 
 const FIELDS = [
   's',
@@ -47,6 +59,8 @@ const FIELDS = [
   'dy',
   'curSize',
   'curStrength',
+  'invSize',
+  'gain',
 ] as const;
 
 export function createFlowParticles(capacity = 64): FlowParticles {
@@ -56,6 +70,8 @@ export function createFlowParticles(capacity = 64): FlowParticles {
     brush: new Int32Array(capacity),
     seg: new Int32Array(capacity),
     alive: new Uint8Array(capacity),
+    field: new Uint8Array(capacity),
+    keyframe: new Int32Array(capacity),
   } as FlowParticles;
   for (const f of FIELDS) p[f] = new Float64Array(capacity);
   return p;
@@ -73,6 +89,8 @@ export function reserveParticle(p: FlowParticles): number {
     p.brush = grow(p.brush);
     p.seg = grow(p.seg);
     p.alive = grow(p.alive);
+    p.field = grow(p.field);
+    p.keyframe = grow(p.keyframe);
     for (const f of FIELDS) p[f] = grow(p[f]);
     p.capacity = cap;
   }
@@ -88,6 +106,8 @@ export function compactParticles(p: FlowParticles): void {
     if (w !== i) {
       p.brush[w] = p.brush[i];
       p.seg[w] = p.seg[i];
+      p.field[w] = p.field[i];
+      p.keyframe[w] = p.keyframe[i];
       for (const f of FIELDS) p[f][w] = p[f][i];
     }
     w++;

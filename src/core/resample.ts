@@ -1,4 +1,5 @@
 import type { Samples, StrokeState } from './strokeState.ts';
+import { length } from './length.ts';
 
 /**
  * Resampling (paper, Figure 23). A stroke splits into runs of anchored or rigid
@@ -126,7 +127,7 @@ function curveLength(st: StrokeState, run: FreeRun, wholeLoop: boolean): number 
   let p = curveIndex(run, 0, wholeLoop);
   for (let c = 1; c < m; c++) {
     const q = curveIndex(run, c, wholeLoop);
-    len += Math.hypot(xy[q * 2] - xy[p * 2], xy[q * 2 + 1] - xy[p * 2 + 1]);
+    len += length(xy[q * 2] - xy[p * 2], xy[q * 2 + 1] - xy[p * 2 + 1]);
     p = q;
   }
   return len;
@@ -193,7 +194,7 @@ function emitRun(
   let p = curveIndex(run, 0, wholeLoop);
   let q = curveIndex(run, 1, wholeLoop);
   let segStart = 0;
-  let segLen = Math.hypot(xy[q * 2] - xy[p * 2], xy[q * 2 + 1] - xy[p * 2 + 1]);
+  let segLen = length(xy[q * 2] - xy[p * 2], xy[q * 2 + 1] - xy[p * 2 + 1]);
   for (let j = jStart; j <= jEnd; j++) {
     const at = j === k ? run.length : j * step;
     while (c < m - 2 && segStart + segLen < at) {
@@ -201,7 +202,7 @@ function emitRun(
       c++;
       p = q;
       q = curveIndex(run, c + 1, wholeLoop);
-      segLen = Math.hypot(xy[q * 2] - xy[p * 2], xy[q * 2 + 1] - xy[p * 2 + 1]);
+      segLen = length(xy[q * 2] - xy[p * 2], xy[q * 2 + 1] - xy[p * 2 + 1]);
     }
     const t = segLen > 0 ? Math.min(1, Math.max(0, (at - segStart) / segLen)) : 0;
     const x = xy[p * 2] + (xy[q * 2] - xy[p * 2]) * t;

@@ -5,6 +5,7 @@ import {
   solveBand,
   type BandMatrix,
 } from './bandedCholesky.ts';
+import { length } from './length.ts';
 
 /**
  * The rigidity constraint: as-rigid-as-possible deformation (Igarashi, Moscovich and
@@ -71,8 +72,8 @@ export function createRigidSegment(
     const ay = p[k * 2 + 1] - p[k * 2 - 1];
     const bx = p[k * 2 + 2] - p[k * 2];
     const by = p[k * 2 + 3] - p[k * 2 + 1];
-    const la = Math.hypot(ax, ay);
-    const lb = Math.hypot(bx, by);
+    const la = length(ax, ay);
+    const lb = length(bx, by);
     const sharp = la > 0 && lb > 0 && (ax * bx + ay * by) / (la * lb) < cosSharp;
     if (!sharp) free[k] = freeCount++;
   }
@@ -93,7 +94,7 @@ export function createRigidSegment(
   for (let k = 0; k < m - 1; k++) {
     restEdge[k * 2] = p[k * 2 + 2] - p[k * 2];
     restEdge[k * 2 + 1] = p[k * 2 + 3] - p[k * 2 + 1];
-    restLength[k] = Math.hypot(restEdge[k * 2], restEdge[k * 2 + 1]);
+    restLength[k] = length(restEdge[k * 2], restEdge[k * 2 + 1]);
   }
   const seg: RigidSegment = {
     m,
@@ -240,7 +241,7 @@ export function solveRigidSegment(
   for (let k = 0; k < m - 1; k++) {
     let ex = v[k * 2 + 2] - v[k * 2];
     let ey = v[k * 2 + 3] - v[k * 2 + 1];
-    const len = Math.hypot(ex, ey);
+    const len = length(ex, ey);
     if (len > 1e-12) {
       ex *= restLength[k] / len;
       ey *= restLength[k] / len;

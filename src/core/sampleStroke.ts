@@ -1,4 +1,5 @@
 import type { Point } from './scene.ts';
+import { length } from './length.ts';
 
 /** The paper's sampling distance, in px. */
 export const SAMPLE_SPACING = 6;
@@ -34,10 +35,10 @@ export function sampleStroke(
   for (let k = 0; k < segs; k++) {
     const a = points[k];
     const b = points[(k + 1) % m];
-    cum[k + 1] = cum[k] + Math.hypot(b[0] - a[0], b[1] - a[1]);
+    cum[k + 1] = cum[k] + length(b[0] - a[0], b[1] - a[1]);
   }
-  const length = segs > 0 ? cum[segs] : 0;
-  if (m === 0 || length < 1e-9) {
+  const total = segs > 0 ? cum[segs] : 0;
+  if (m === 0 || total < 1e-9) {
     // A dot: one sample, nothing to stretch or fill.
     const p = points[0] ?? [0, 0];
     return {
@@ -48,16 +49,16 @@ export function sampleStroke(
       closed: false,
     };
   }
-  const pairs = Math.max(1, Math.round(length / spacing));
+  const pairs = Math.max(1, Math.round(total / spacing));
   const loop = closed && pairs >= 3;
   const count = loop ? pairs : pairs + 1;
-  const step = length / pairs;
+  const step = total / pairs;
   const xy = new Float64Array(count * 2);
   const pressure = new Float64Array(count);
   const u = new Float64Array(count);
   let k = 0;
   for (let i = 0; i < count; i++) {
-    const s = Math.min(length, i * step);
+    const s = Math.min(total, i * step);
     while (k < segs - 1 && cum[k + 1] < s) k++;
     const a = points[k];
     const b = points[(k + 1) % m];
@@ -66,7 +67,7 @@ export function sampleStroke(
     xy[i * 2] = a[0] + (b[0] - a[0]) * t;
     xy[i * 2 + 1] = a[1] + (b[1] - a[1]) * t;
     pressure[i] = (a[2] ?? 1) + ((b[2] ?? 1) - (a[2] ?? 1)) * t;
-    u[i] = s / length;
+    u[i] = s / total;
   }
   return { xy, pressure, u, spacing: step, closed: loop };
 }

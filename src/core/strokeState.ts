@@ -48,6 +48,10 @@ export interface StrokeState {
   segments: RigidSegment[];
   triangles: Uint32Array;
   triangleCount: number;
+  /** The samples moved since the triangles were made (fill-only strokes triangulate on demand). */
+  trianglesStale: boolean;
+  /** Anchored samples; none means the anchor stage can skip the stroke. */
+  anchoredCount: number;
 }
 
 function allocSamples(capacity: number, textured: boolean): Samples {
@@ -128,6 +132,8 @@ export function compileStroke(doc: Stroke): StrokeState {
     segments: [],
     triangles: new Uint32Array(Math.max(0, capacity - 2) * 3),
     triangleCount: 0,
+    trianglesStale: false,
+    anchoredCount: s.anchored.reduce((a, b) => a + b, 0),
   };
   if (doc.dynamic) findRigidSegments(state);
   return state;

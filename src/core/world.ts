@@ -151,8 +151,9 @@ function stepLayer(layer: LayerState, t: number, probe?: (stage: Stage) => void)
 
 /** Anchored samples (and every sample of a static stroke) sit at home + offset. */
 function placeAnchored(st: StrokeState, offset: Vec): void {
-  const { xy, home, anchored } = st.s;
   const all = !st.dynamic;
+  if (!all && st.anchoredCount === 0) return;
+  const { xy, home, anchored } = st.s;
   for (let i = 0; i < st.count; i++) {
     if (!all && !anchored[i]) continue;
     xy[i * 2] = home[i * 2] + offset.x;
@@ -193,7 +194,9 @@ export function frameOf(world: World): Frame {
         fill: d.fill,
         texture:
           d.texture && st.s.uv ? { image: d.texture.image, uv: st.s.uv.subarray(0, n * 2) } : null,
-        triangles: st.meshed ? st.triangles.subarray(0, st.triangleCount * 3) : null,
+        get triangles() {
+          return trianglesOf(st);
+        },
       };
     });
     const p = layer.particles;
@@ -252,6 +255,16 @@ export function frameOf(world: World): Frame {
       if (layer) addVelocity(layer.brushes, layer.particles, layer.grid, x, y, out);
     },
   };
+}
+
+/** A meshed stroke's triangles, made now if its samples moved since; null if it has none. */
+function trianglesOf(st: StrokeState): Uint32Array | null {
+  if (!st.meshed) return null;
+  if (st.trianglesStale) {
+    st.triangleCount = triangulateOutline(st.s.xy, st.count, st.triangles);
+    st.trianglesStale = false;
+  }
+  return st.triangles.subarray(0, st.triangleCount * 3);
 }
 
 /** Total samples in the world, for statistics and benchmarks. */
