@@ -141,10 +141,13 @@ function stepLayer(layer: LayerState, t: number, probe?: (stage: Stage) => void)
   for (const st of strokes) if (st.dynamic) resampleStroke(st);
   probe?.('resample');
 
-  // 9. Re-triangulate filled and textured dynamic strokes.
+  // 9. Re-triangulate filled and textured dynamic strokes. A textured mesh is needed
+  // to draw the frame; a plain fill is drawn from its outline, so its triangles are
+  // made when a frame's `triangles` is first read (see trianglesOf).
   for (const st of strokes) {
-    if (st.meshed && st.dynamic)
-      st.triangleCount = triangulateOutline(st.s.xy, st.count, st.triangles);
+    if (!st.meshed || !st.dynamic) continue;
+    if (st.doc.texture) st.triangleCount = triangulateOutline(st.s.xy, st.count, st.triangles);
+    else st.trianglesStale = true;
   }
   probe?.('triangulate');
 }
