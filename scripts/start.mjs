@@ -34,7 +34,8 @@ if (needsInstall()) {
   let install = spawnSync(npm, ['ci', '--no-audit', '--no-fund'], { stdio: 'inherit' });
   // npm ci refuses a lock lacking other platforms' optional packages (not served by
   // every registry mirror); npm install honours the lock for the rest.
-  if (install.status !== 0) install = spawnSync(npm, ['install', '--no-audit', '--no-fund'], { stdio: 'inherit' });
+  if (install.status !== 0)
+    install = spawnSync(npm, ['install', '--no-audit', '--no-fund'], { stdio: 'inherit' });
   if (install.status !== 0) {
     console.error('Installing dependencies failed; see above.');
     process.exit(install.status ?? 1);

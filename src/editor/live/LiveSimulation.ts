@@ -3,7 +3,15 @@
  * document, patched (not restarted) on every edit so the animation reacts at once,
  * and stepped at the scene's fps by a fixed-step clock while playing.
  */
-import { compile, frameOf, patchWorld, reset, step, type Frame, type World } from '../../core/index.ts';
+import {
+  compile,
+  frameOf,
+  patchWorld,
+  reset,
+  step,
+  type Frame,
+  type World,
+} from '../../core/index.ts';
 import { createClock, restartClock, tick, type FixedStepClock } from '../../player/fixedStep.ts';
 import type { EditorStore } from '../state/editorStore.ts';
 

@@ -38,12 +38,17 @@ export function findLayer(doc: D | Scene, id: string): Draft<Layer> | undefined 
 }
 
 export function findStroke(doc: D | Scene, id: string): Draft<Stroke> | undefined {
-  for (const l of doc.layers as Draft<Layer>[]) for (const s of l.strokes) if (s.id === id) return s;
+  for (const l of doc.layers as Draft<Layer>[])
+    for (const s of l.strokes) if (s.id === id) return s;
   return undefined;
 }
 
-export function findBrush(doc: D | Scene, id: string): { layer: Draft<Layer>; brush: Draft<EnergyBrush> } | undefined {
-  for (const l of doc.layers as Draft<Layer>[]) for (const b of l.brushes) if (b.id === id) return { layer: l, brush: b };
+export function findBrush(
+  doc: D | Scene,
+  id: string,
+): { layer: Draft<Layer>; brush: Draft<EnergyBrush> } | undefined {
+  for (const l of doc.layers as Draft<Layer>[])
+    for (const b of l.brushes) if (b.id === id) return { layer: l, brush: b };
   return undefined;
 }
 
@@ -71,7 +76,11 @@ export const clearLayer =
   };
 
 export const setLayer =
-  <K extends 'name' | 'visible' | 'running' | 'stretch' | 'rigidity'>(id: string, key: K, value: Layer[K]) =>
+  <K extends 'name' | 'visible' | 'running' | 'stretch' | 'rigidity'>(
+    id: string,
+    key: K,
+    value: Layer[K],
+  ) =>
   (d: D): void => {
     const l = findLayer(d, id);
     if (l) (l as Layer)[key] = value;
@@ -108,7 +117,12 @@ export const addBrush =
     findLayer(d, layerId)?.brushes.push(brush);
   };
 
-export function newBrush(id: string, particle: string, path: [number, number][], settings: Partial<EnergyBrush> = {}): EnergyBrush {
+export function newBrush(
+  id: string,
+  particle: string,
+  path: [number, number][],
+  settings: Partial<EnergyBrush> = {},
+): EnergyBrush {
   return { ...defaultBrush(id, path, particle), ...settings };
 }
 
@@ -156,7 +170,11 @@ export const setFade =
   };
 
 export const setStroke =
-  <K extends 'color' | 'width' | 'opacity' | 'dynamic' | 'fill'>(id: string, key: K, value: Stroke[K]) =>
+  <K extends 'color' | 'width' | 'opacity' | 'dynamic' | 'fill'>(
+    id: string,
+    key: K,
+    value: Stroke[K],
+  ) =>
   (d: D): void => {
     const s = findStroke(d, id);
     if (s) (s as Stroke)[key] = value;
@@ -164,7 +182,9 @@ export const setStroke =
 
 /** Union of ranges, merged where they overlap or touch. */
 export function addRange(ranges: readonly Range[], r: Range): Range[] {
-  const all = [...ranges, r].map(([a, b]): Range => [Math.min(a, b), Math.max(a, b)]).sort((x, y) => x[0] - y[0]);
+  const all = [...ranges, r]
+    .map(([a, b]): Range => [Math.min(a, b), Math.max(a, b)])
+    .sort((x, y) => x[0] - y[0]);
   const out: Range[] = [];
   for (const [a, b] of all) {
     const last = out.at(-1);

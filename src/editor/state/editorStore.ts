@@ -77,7 +77,8 @@ export function createEditorStore(doc: Scene) {
     edit(label, recipe, mergeKey) {
       const s = get();
       const result = commit(s.doc, s.history, label, recipe, mergeKey ?? null);
-      if (result) set(keepSelectionValid(result.doc, { doc: result.doc, history: result.history }, s));
+      if (result)
+        set(keepSelectionValid(result.doc, { doc: result.doc, history: result.history }, s));
     },
     undo() {
       const s = get();
@@ -110,11 +111,16 @@ export function createEditorStore(doc: Scene) {
 }
 
 /** After a document change, drop a selection or active layer that no longer exists. */
-function keepSelectionValid<T extends object>(doc: Scene, change: T, s: EditorState): T & Partial<EditorState> {
+function keepSelectionValid<T extends object>(
+  doc: Scene,
+  change: T,
+  s: EditorState,
+): T & Partial<EditorState> {
   const layerIds = new Set(doc.layers.map((l) => l.id));
   const brushIds = new Set(doc.layers.flatMap((l) => l.brushes.map((b) => b.id)));
   const out: T & Partial<EditorState> = { ...change };
-  if (s.activeLayerId === null || !layerIds.has(s.activeLayerId)) out.activeLayerId = doc.layers.at(-1)?.id ?? null;
+  if (s.activeLayerId === null || !layerIds.has(s.activeLayerId))
+    out.activeLayerId = doc.layers.at(-1)?.id ?? null;
   if (s.selectedBrushId !== null && !brushIds.has(s.selectedBrushId)) out.selectedBrushId = null;
   return out;
 }

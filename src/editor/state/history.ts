@@ -61,7 +61,10 @@ export function undo(doc: Scene, history: History): { doc: Scene; history: Histo
   if (!entry) return null;
   return {
     doc: applyPatches(doc, entry.undo),
-    history: { past: history.past.slice(0, -1), future: [...history.future, { ...entry, mergeKey: null }] },
+    history: {
+      past: history.past.slice(0, -1),
+      future: [...history.future, { ...entry, mergeKey: null }],
+    },
   };
 }
 
