@@ -2,15 +2,35 @@ import type { StrokeView } from '../core/index.ts';
 import type { Canvas2D } from './Canvas2D.ts';
 import { traceInkOutline } from './traceInkOutline.ts';
 
-/** Draws a stroke's line: one filled ink outline, in its colour and opacity. */
+/**
+ * Draws a stroke's line in its colour and opacity. A line of one width is one
+ * `stroke()` of its polyline with round caps and joins: the same shape as the ink
+ * outline, painted once, at about a seventh of the canvas calls. A line whose width
+ * varies (pen pressure) is one filled ink outline (see traceInkOutline).
+ */
 export function drawStroke(ctx: Canvas2D, stroke: StrokeView): void {
   const opacity = clamp01(stroke.opacity);
-  if (stroke.count === 0 || opacity === 0) return;
+  const { xy, width, count } = stroke;
+  if (count === 0 || opacity === 0) return;
   ctx.globalAlpha = opacity;
-  ctx.fillStyle = stroke.color;
+  const w = width[0];
+  let uniform = count > 1 && w > 0;
+  for (let i = 1; i < count && uniform; i++) uniform = width[i] === w;
   ctx.beginPath();
-  traceInkOutline(ctx, stroke.xy, stroke.width, stroke.count, stroke.closed);
-  ctx.fill('nonzero');
+  if (uniform) {
+    ctx.strokeStyle = stroke.color;
+    ctx.lineWidth = w;
+    ctx.lineCap = 'round';
+    ctx.lineJoin = 'round';
+    ctx.moveTo(xy[0], xy[1]);
+    for (let i = 1; i < count; i++) ctx.lineTo(xy[2 * i], xy[2 * i + 1]);
+    if (stroke.closed) ctx.closePath();
+    ctx.stroke();
+  } else {
+    ctx.fillStyle = stroke.color;
+    traceInkOutline(ctx, xy, width, count, stroke.closed);
+    ctx.fill('nonzero');
+  }
   ctx.globalAlpha = 1;
 }
 
