@@ -61,7 +61,8 @@ export const addLayer =
 export const removeLayer =
   (id: string) =>
   (d: D): void => {
-    d.layers = d.layers.filter((l) => l.id !== id);
+    const i = d.layers.findIndex((l) => l.id === id);
+    if (i >= 0) d.layers.splice(i, 1);
   };
 
 /** Empties a layer of its strokes and brushes, keeping its settings. */
@@ -69,10 +70,9 @@ export const clearLayer =
   (id: string) =>
   (d: D): void => {
     const l = findLayer(d, id);
-    if (l) {
-      l.strokes = [];
-      l.brushes = [];
-    }
+    // Assign only what changes, so clearing an empty layer adds no undo step.
+    if (l && l.strokes.length > 0) l.strokes = [];
+    if (l && l.brushes.length > 0) l.brushes = [];
   };
 
 export const setLayer =
@@ -104,7 +104,10 @@ export const addStroke =
 export const removeStroke =
   (id: string) =>
   (d: D): void => {
-    for (const l of d.layers) l.strokes = l.strokes.filter((s) => s.id !== id);
+    for (const l of d.layers) {
+      const i = l.strokes.findIndex((s) => s.id === id);
+      if (i >= 0) l.strokes.splice(i, 1);
+    }
   };
 
 export function newStroke(id: string, points: Point[], style: Partial<Stroke>): Stroke {
@@ -129,7 +132,10 @@ export function newBrush(
 export const removeBrush =
   (id: string) =>
   (d: D): void => {
-    for (const l of d.layers) l.brushes = l.brushes.filter((b) => b.id !== id);
+    for (const l of d.layers) {
+      const i = l.brushes.findIndex((b) => b.id === id);
+      if (i >= 0) l.brushes.splice(i, 1);
+    }
   };
 
 /** Moves a whole brush path by (dx, dy): dragging it by its handle. */
@@ -165,6 +171,8 @@ export const setFade =
   (d: D): void => {
     const found = findBrush(d, id);
     if (!found) return;
+    const current = found.brush.fade[key];
+    if ((current?.[end] ?? 0) === value) return; // no step for no change
     const fade = (found.brush.fade[key] ??= { in: 0, out: 0 });
     fade[end] = value;
   };
@@ -180,11 +188,16 @@ export const setStroke =
     if (s) (s as Stroke)[key] = value;
   };
 
-/** Union of ranges, merged where they overlap or touch. */
+const clamp01 = (v: number) => Math.min(1, Math.max(0, v));
+
+/** A range ordered and clamped to 0..1, the only ranges a scene file may hold. */
+export function normalizeRange([a, b]: Range): Range {
+  return [clamp01(Math.min(a, b)), clamp01(Math.max(a, b))];
+}
+
+/** Union of ranges (clamped to 0..1), merged where they overlap or touch. */
 export function addRange(ranges: readonly Range[], r: Range): Range[] {
-  const all = [...ranges, r]
-    .map(([a, b]): Range => [Math.min(a, b), Math.max(a, b)])
-    .sort((x, y) => x[0] - y[0]);
+  const all = [...ranges, r].map(normalizeRange).sort((x, y) => x[0] - y[0]);
   const out: Range[] = [];
   for (const [a, b] of all) {
     const last = out.at(-1);
@@ -196,7 +209,7 @@ export function addRange(ranges: readonly Range[], r: Range): Range[] {
 
 /** Ranges with r cut out of them. */
 export function subtractRange(ranges: readonly Range[], r: Range): Range[] {
-  const [lo, hi] = r[0] <= r[1] ? r : [r[1], r[0]];
+  const [lo, hi] = normalizeRange(r);
   const out: Range[] = [];
   for (const [a, b] of ranges) {
     if (b < lo || a > hi) out.push([a, b]);
@@ -214,11 +227,17 @@ export const paintConstraint =
   (d: D): void => {
     const s = findStroke(d, strokeId);
     if (!s) return;
+    // Assign only ranges that change, so brushing over what is already there adds no undo step.
+    const same = (a: readonly Range[], b: readonly Range[]) =>
+      JSON.stringify(a) === JSON.stringify(b);
     if (kind === 'erase') {
-      s.anchors = subtractRange(s.anchors, range);
-      s.rigid = subtractRange(s.rigid, range);
+      const anchors = subtractRange(s.anchors, range);
+      const rigid = subtractRange(s.rigid, range);
+      if (!same(anchors, s.anchors)) s.anchors = anchors;
+      if (!same(rigid, s.rigid)) s.rigid = rigid;
     } else {
-      s[kind] = addRange(s[kind], range);
+      const next = addRange(s[kind], range);
+      if (!same(next, s[kind])) s[kind] = next;
     }
   };
 
