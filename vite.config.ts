@@ -1,8 +1,11 @@
 import { defineConfig } from 'vite';
+import react from '@vitejs/plugin-react';
 
-// The page (index.html → src/player/main.ts) is a static site: `vite build` writes
-// it to dist/, `vite preview` serves it. Both servers listen on 127.0.0.1 only.
+// Two pages, one static site: the editor (index.html → src/editor/main.tsx) and the
+// player (player.html → src/player/main.ts). `vite build` writes both to dist/,
+// `vite preview` serves them. Both servers listen on 127.0.0.1 only.
 export default defineConfig({
+  plugins: [react()],
   server: { host: '127.0.0.1', port: 5173 },
   preview: { host: '127.0.0.1', port: 4173 },
   build: {
@@ -10,6 +13,9 @@ export default defineConfig({
     emptyOutDir: true,
     // Bundled examples become their own chunks (loaded when picked); some are large.
     chunkSizeWarningLimit: 2048,
-    // Bundler options, if ever needed, go under `rolldownOptions` (Vite 8 bundles with Rolldown).
+    // Vite 8 bundles with Rolldown; every page is an entry of its own.
+    rolldownOptions: {
+      input: { main: 'index.html', player: 'player.html' },
+    },
   },
 });

@@ -148,7 +148,7 @@ test.beforeEach(async ({ page }) => {
   page.on('console', (m) => {
     if (m.type() === 'error') problems.push(m.text());
   });
-  await page.goto('/');
+  await page.goto('/player.html');
   await expect(page.locator('canvas')).toBeVisible();
   // Opening the page starts playing the default example.
   await expect(page.getByRole('button', { name: 'Pause' })).toBeVisible();

@@ -1,0 +1,514 @@
+import { draw } from '../../render/index.ts';
+import type { LiveSimulation } from '../live/LiveSimulation.ts';
+import type { EditorState, EditorStore } from '../state/editorStore.ts';
+import { textureDraft } from '../ui/textureDraft.ts';
+import { ImageCache } from './ImageCache.ts';
+import { panState } from './panState.ts';
+import type { CanvasTool, ToolContext, ToolPointer } from './tools/CanvasTool.ts';
+import { ConstraintTool } from './tools/constraintTool.ts';
+import { EnergyBrushTool } from './tools/energyBrushTool.ts';
+import { MotionTool } from './tools/motionTool.ts';
+import { StrokeTool } from './tools/strokeTool.ts';
+import { TextureTool } from './tools/textureTool.ts';
+import {
+  fitView,
+  panView,
+  screenToScene,
+  wheelZoomFactor,
+  zoomAt,
+  type Vec,
+  type View,
+} from './view.ts';
+
+/** The neutral grey around the scene: the page the artwork lies on. */
+export const PASTEBOARD = '#dfe1e5';
+
+type Pan = { pointerId: number; last: Vec };
+type Pinch = { ids: [number, number]; last: { centre: Vec; distance: number } };
+
+/**
+ * Everything the editor's canvas does, outside React: keeps the backing store at
+ * the element's size in device pixels, runs the animation loop (advance the live
+ * simulation, draw the frame, draw the gesture in progress), pans and zooms the
+ * view, and hands pointer input to the active tool.
+ */
+export class CanvasController {
+  private readonly ctx: CanvasRenderingContext2D;
+  private readonly images: ImageCache;
+  private readonly tools = new Map<string, CanvasTool>();
+  private readonly toolContext: ToolContext;
+  private readonly resizeObserver: ResizeObserver;
+  private readonly disposers: (() => void)[] = [];
+
+  private view: View = { zoom: 1, x: 0, y: 0 };
+  /** Until the user pans or zooms, the view keeps fitting the scene as the canvas resizes. */
+  private fitted = true;
+  private sceneSize = { width: 0, height: 0 };
+  /** CSS size and device pixel ratio the backing store was made for. */
+  private size = { width: 0, height: 0, dpr: 1 };
+  private dirty = true;
+  private drawnFrame = -1;
+  private raf = 0;
+
+  /** The gesture in progress: the tool that took the pointer, and which pointer. */
+  private gesture: { tool: CanvasTool; pointerId: number } | null = null;
+  private pan: Pan | null = null;
+  private pinch: Pinch | null = null;
+  private readonly touches = new Map<number, Vec>();
+  private spaceHeld = false;
+  private hover: ToolPointer | null = null;
+
+  constructor(
+    private readonly canvas: HTMLCanvasElement,
+    private readonly store: EditorStore,
+    private readonly sim: LiveSimulation,
+  ) {
+    const ctx = canvas.getContext('2d');
+    if (!ctx) throw new Error('This browser cannot draw on a canvas (no 2D context).');
+    this.ctx = ctx;
+    this.images = new ImageCache(() => (this.dirty = true));
+    this.toolContext = {
+      store,
+      sim,
+      zoom: () => this.view.zoom,
+      image: (url) => this.images.get(url),
+    };
+
+    this.resizeObserver = new ResizeObserver((entries) => this.onResize(entries));
+    try {
+      // Exact device pixels where the browser tells them (no blur from rounding).
+      this.resizeObserver.observe(canvas, { box: 'device-pixel-content-box' });
+    } catch {
+      this.resizeObserver.observe(canvas);
+    }
+
+    this.listen(canvas, 'pointerdown', this.onPointerDown);
+    this.listen(canvas, 'pointermove', this.onPointerMove);
+    this.listen(canvas, 'pointerup', this.onPointerUp);
+    this.listen(canvas, 'pointercancel', this.onPointerCancel);
+    this.listen(canvas, 'lostpointercapture', this.onLostCapture);
+    this.listen(canvas, 'pointerleave', this.onPointerLeave);
+    // Not passive: the wheel zooms the canvas instead of scrolling (or zooming) the page.
+    this.listen(canvas, 'wheel', this.onWheel, { passive: false });
+    // The middle button's autoscroll and the context menu would fight a pan.
+    this.listen(canvas, 'auxclick', (e: MouseEvent) => e.preventDefault());
+    this.listen(window, 'keydown', this.onKeyDown);
+    this.listen(window, 'keyup', this.onKeyUp);
+    this.listen(window, 'blur', () => this.setSpace(false));
+
+    this.disposers.push(store.subscribe((s, prev) => this.onStoreChange(s, prev)));
+    this.disposers.push(textureDraft.subscribe(() => (this.dirty = true)));
+    this.raf = requestAnimationFrame(this.onFrame);
+  }
+
+  dispose(): void {
+    cancelAnimationFrame(this.raf);
+    this.resizeObserver.disconnect();
+    for (const d of this.disposers) d();
+    this.gesture?.tool.cancel();
+    this.gesture = null;
+  }
+
+  /** Fit the whole scene into the canvas again, as when the editor opens. */
+  fit(): void {
+    this.fitted = true;
+    this.refit();
+  }
+
+  private listen<E extends Event>(
+    target: EventTarget,
+    type: string,
+    handler: (e: E) => void,
+    options?: AddEventListenerOptions,
+  ): void {
+    const h = handler as EventListener;
+    target.addEventListener(type, h, options);
+    this.disposers.push(() => target.removeEventListener(type, h, options));
+  }
+
+  // ——— Drawing ———
+
+  private readonly onFrame = (now: number): void => {
+    this.raf = requestAnimationFrame(this.onFrame);
+    // A zoom of the page or a move to another screen changes the ratio without a resize.
+    if (window.devicePixelRatio !== this.size.dpr && this.size.width > 0) {
+      this.resize(this.size.width, this.size.height, null);
+    }
+    const steps = this.sim.advance(now);
+    this.gesture?.tool.tick?.();
+    // A still scene costs nothing: draw only when something changed (a Reset while
+    // paused changes the frame without a step).
+    const frame = this.sim.world.frame;
+    if (steps === 0 && !this.dirty && frame === this.drawnFrame) return;
+    this.dirty = false;
+    this.drawnFrame = frame;
+    this.render();
+  };
+
+  private render(): void {
+    const { canvas, ctx } = this;
+    if (canvas.width === 0 || canvas.height === 0) return;
+    const s = this.store.getState();
+    const frame = this.sim.frame();
+    const dpr = this.size.dpr;
+    const scale = this.view.zoom * dpr;
+    const offset = { x: this.view.x * dpr, y: this.view.y * dpr };
+    const w = frame.width * scale;
+    const h = frame.height * scale;
+
+    ctx.setTransform(1, 0, 0, 1, 0, 0);
+    ctx.globalAlpha = 1;
+    ctx.fillStyle = PASTEBOARD;
+    ctx.fillRect(0, 0, canvas.width, canvas.height);
+    // A soft shadow lifts the scene off the pasteboard; the renderer paints over its inside.
+    ctx.save();
+    ctx.shadowColor = 'rgba(15, 23, 42, 0.22)';
+    ctx.shadowBlur = 14 * dpr;
+    ctx.shadowOffsetY = 2 * dpr;
+    ctx.fillStyle = frame.background;
+    ctx.fillRect(offset.x, offset.y, w, h);
+    ctx.restore();
+
+    draw(ctx, frame, {
+      scale,
+      offset,
+      showFill: s.view.showFill,
+      showParticles: s.view.showParticles,
+      showField: s.view.showField,
+      showBrushes: s.tool === 'energy',
+      showConstraints: s.tool === 'draw',
+      selectedBrush: s.selectedBrushId,
+      images: this.images,
+    });
+
+    // What lies outside the scene is not in the picture: veil it, still visible.
+    ctx.setTransform(1, 0, 0, 1, 0, 0);
+    ctx.globalAlpha = 0.55;
+    ctx.fillStyle = PASTEBOARD;
+    ctx.beginPath();
+    ctx.rect(0, 0, canvas.width, canvas.height);
+    ctx.rect(offset.x, offset.y, w, h);
+    ctx.fill('evenodd');
+    ctx.globalAlpha = 1;
+
+    // The gesture in progress and the tool's own marks, on top, in scene coordinates.
+    ctx.save();
+    ctx.setTransform(scale, 0, 0, scale, offset.x, offset.y);
+    const current = this.currentTool();
+    if (current && current !== this.gesture?.tool) current.drawOverlay(ctx, scale);
+    this.gesture?.tool.drawOverlay(ctx, scale);
+    ctx.restore();
+  }
+
+  // ——— Size and view ———
+
+  private onResize(entries: ResizeObserverEntry[]): void {
+    const entry = entries[entries.length - 1];
+    const box = entry.contentBoxSize?.[0];
+    const cssW = box ? box.inlineSize : entry.contentRect.width;
+    const cssH = box ? box.blockSize : entry.contentRect.height;
+    const device = entry.devicePixelContentBoxSize?.[0];
+    this.resize(cssW, cssH, device ? { w: device.inlineSize, h: device.blockSize } : null);
+  }
+
+  private resize(cssW: number, cssH: number, device: { w: number; h: number } | null): void {
+    const dpr = window.devicePixelRatio || 1;
+    const old = this.size;
+    this.size = { width: cssW, height: cssH, dpr };
+    // The device box is exact where it agrees with the ratio (an emulated ratio may not).
+    const agrees =
+      device && Math.abs(device.w - cssW * dpr) <= 2 && Math.abs(device.h - cssH * dpr) <= 2;
+    const pw = agrees ? device.w : Math.max(1, Math.round(cssW * dpr));
+    const ph = agrees ? device.h : Math.max(1, Math.round(cssH * dpr));
+    if (this.canvas.width !== pw) this.canvas.width = pw;
+    if (this.canvas.height !== ph) this.canvas.height = ph;
+    if (this.fitted) this.refit();
+    // Otherwise keep what the user looks at in the middle of the canvas.
+    else this.setView(panView(this.view, (cssW - old.width) / 2, (cssH - old.height) / 2), false);
+    this.dirty = true;
+  }
+
+  private refit(): void {
+    const { width, height } = this.store.getState().doc;
+    this.sceneSize = { width, height };
+    if (this.size.width > 0 && this.size.height > 0) {
+      this.setView(fitView(width, height, this.size.width, this.size.height), true);
+    }
+  }
+
+  private setView(view: View, fitted: boolean): void {
+    this.view = view;
+    this.fitted = fitted;
+    this.dirty = true;
+    // For tests and tools outside: where the scene is on screen.
+    const d = this.canvas.dataset;
+    d.zoom = String(view.zoom);
+    d.viewX = String(view.x);
+    d.viewY = String(view.y);
+  }
+
+  private onStoreChange(s: EditorState, prev: EditorState): void {
+    this.dirty = true;
+    if (s.doc !== prev.doc) {
+      // A document of another size (Open, restore) is shown whole again.
+      if (s.doc.width !== this.sceneSize.width || s.doc.height !== this.sceneSize.height)
+        this.fit();
+      this.images.keepOnly(usedImages(s));
+    }
+    if (s.tool !== prev.tool || s.drawMode !== prev.drawMode) this.updateCursor();
+  }
+
+  // ——— Tools ———
+
+  /** The tool the store's tool and draw mode select (one instance each, kept). */
+  private currentTool(): CanvasTool | null {
+    const { tool, drawMode } = this.store.getState();
+    const key = tool === 'draw' ? `draw:${drawMode}` : tool;
+    let t = this.tools.get(key);
+    if (!t) {
+      const c = this.toolContext;
+      if (key === 'draw:brush') t = new StrokeTool(c);
+      else if (key === 'draw:anchor') t = new ConstraintTool(c, 'anchors');
+      else if (key === 'draw:rigidity') t = new ConstraintTool(c, 'rigid');
+      else if (key === 'draw:erase') t = new ConstraintTool(c, 'erase');
+      else if (key === 'draw:texture') t = new TextureTool(c);
+      else if (key === 'energy') t = new EnergyBrushTool(c);
+      else if (key === 'motion') t = new MotionTool(c);
+      // The particle design tool works in its own canvas; here the scene is only shown.
+      else return null;
+      this.tools.set(key, t);
+    }
+    return t;
+  }
+
+  private toolPointer(e: PointerEvent, rect: DOMRect): ToolPointer {
+    const sx = e.clientX - rect.left;
+    const sy = e.clientY - rect.top;
+    const p = screenToScene(this.view, { x: sx, y: sy });
+    return {
+      x: p.x,
+      y: p.y,
+      // Only a pen's pressure is the hand's: a mouse reports 0.5 while pressed, and most
+      // touch screens a constant too, which would thin every stroke to half its width.
+      pressure: e.pointerType === 'pen' && e.pressure > 0 ? e.pressure : undefined,
+      inCanvas: sx >= 0 && sy >= 0 && sx <= rect.width && sy <= rect.height,
+    };
+  }
+
+  private screenPoint(e: PointerEvent | WheelEvent): Vec {
+    const rect = this.canvas.getBoundingClientRect();
+    return { x: e.clientX - rect.left, y: e.clientY - rect.top };
+  }
+
+  private updateCursor(): void {
+    let cursor: string;
+    if (this.pan || this.pinch) cursor = 'grabbing';
+    else if (this.spaceHeld) cursor = 'grab';
+    else if (this.gesture) cursor = this.gesture.tool.cursor(this.hover);
+    else cursor = this.currentTool()?.cursor(this.hover) ?? 'default';
+    if (this.canvas.style.cursor !== cursor) this.canvas.style.cursor = cursor;
+  }
+
+  // ——— Pointer input ———
+
+  private readonly onPointerDown = (e: PointerEvent): void => {
+    // Keys go to the canvas now, not to the last button pressed (Space would press it).
+    this.canvas.focus({ preventScroll: true });
+    if (e.pointerType === 'touch') {
+      this.touches.set(e.pointerId, this.screenPoint(e));
+      if (this.touches.size === 2) {
+        // A second finger turns the gesture into a pinch: what the first drew is dropped.
+        this.gesture?.tool.cancel();
+        this.gesture = null;
+        this.startPinch();
+        this.capture(e);
+        return;
+      }
+      if (this.touches.size > 2 || this.pinch) return;
+    }
+    if (this.gesture || this.pan) return;
+    if (e.button === 1 || (e.button === 0 && this.spaceHeld)) {
+      e.preventDefault();
+      if (this.spaceHeld) panState.spaceDragged = true;
+      this.pan = { pointerId: e.pointerId, last: this.screenPoint(e) };
+      this.capture(e);
+      this.updateCursor();
+      return;
+    }
+    if (e.button !== 0) return;
+    const tool = this.currentTool();
+    if (!tool) return;
+    const p = this.toolPointer(e, this.canvas.getBoundingClientRect());
+    if (!tool.down(p)) return;
+    e.preventDefault();
+    this.gesture = { tool, pointerId: e.pointerId };
+    this.capture(e);
+    this.dirty = true;
+    this.updateCursor();
+  };
+
+  private readonly onPointerMove = (e: PointerEvent): void => {
+    if (this.touches.has(e.pointerId)) this.touches.set(e.pointerId, this.screenPoint(e));
+    if (this.pinch) {
+      this.movePinch();
+      return;
+    }
+    if (this.pan && e.pointerId === this.pan.pointerId) {
+      const p = this.screenPoint(e);
+      this.setView(panView(this.view, p.x - this.pan.last.x, p.y - this.pan.last.y), false);
+      this.pan.last = p;
+      return;
+    }
+    const rect = this.canvas.getBoundingClientRect();
+    if (this.gesture && e.pointerId === this.gesture.pointerId) {
+      // Every position the pointer passed through since the last event, for smooth fast strokes.
+      const events = e.getCoalescedEvents?.() ?? [];
+      for (const ev of events.length > 0 ? events : [e]) {
+        this.gesture.tool.move(this.toolPointer(ev, rect));
+      }
+      this.hover = this.toolPointer(e, rect);
+      this.dirty = true;
+      this.updateCursor();
+      return;
+    }
+    if (e.pointerType === 'touch') return;
+    this.hover = this.toolPointer(e, rect);
+    this.currentTool()?.hover?.(this.hover);
+    this.dirty = true;
+    this.updateCursor();
+  };
+
+  private readonly onPointerUp = (e: PointerEvent): void => {
+    this.touches.delete(e.pointerId);
+    if (this.pinch) {
+      if (this.touches.size < 2) this.pinch = null;
+      this.updateCursor();
+      return;
+    }
+    if (this.pan && e.pointerId === this.pan.pointerId) {
+      this.pan = null;
+      this.updateCursor();
+      return;
+    }
+    if (this.gesture && e.pointerId === this.gesture.pointerId) {
+      const { tool } = this.gesture;
+      this.gesture = null;
+      tool.up(this.toolPointer(e, this.canvas.getBoundingClientRect()));
+      this.dirty = true;
+      this.updateCursor();
+    }
+  };
+
+  private readonly onPointerCancel = (e: PointerEvent): void => {
+    this.touches.delete(e.pointerId);
+    if (this.touches.size < 2) this.pinch = null;
+    if (this.pan?.pointerId === e.pointerId) this.pan = null;
+    if (this.gesture?.pointerId === e.pointerId) this.cancelGesture();
+    this.updateCursor();
+  };
+
+  /** Capture taken away without a pointerup (the element hidden, a system gesture). */
+  private readonly onLostCapture = (e: PointerEvent): void => {
+    if (this.gesture?.pointerId === e.pointerId) this.cancelGesture();
+    if (this.pan?.pointerId === e.pointerId) this.pan = null;
+  };
+
+  private readonly onPointerLeave = (): void => {
+    if (this.gesture) return;
+    this.hover = null;
+    this.currentTool()?.hover?.(null);
+    this.dirty = true;
+  };
+
+  private cancelGesture(): void {
+    this.gesture?.tool.cancel();
+    this.gesture = null;
+    this.dirty = true;
+  }
+
+  private capture(e: PointerEvent): void {
+    try {
+      this.canvas.setPointerCapture(e.pointerId);
+    } catch {
+      // The pointer is already gone (a synthetic or finished event): nothing to capture.
+    }
+  }
+
+  private startPinch(): void {
+    const [a, b] = [...this.touches.keys()];
+    this.pinch = { ids: [a, b], last: this.pinchGeometry(a, b) };
+    this.updateCursor();
+  }
+
+  private pinchGeometry(a: number, b: number): { centre: Vec; distance: number } {
+    const p = this.touches.get(a) ?? { x: 0, y: 0 };
+    const q = this.touches.get(b) ?? p;
+    return {
+      centre: { x: (p.x + q.x) / 2, y: (p.y + q.y) / 2 },
+      distance: Math.max(1, Math.hypot(p.x - q.x, p.y - q.y)),
+    };
+  }
+
+  /** Two fingers: the scene under them follows their centre and their spread. */
+  private movePinch(): void {
+    if (!this.pinch) return;
+    const now = this.pinchGeometry(...this.pinch.ids);
+    const last = this.pinch.last;
+    const moved = panView(this.view, now.centre.x - last.centre.x, now.centre.y - last.centre.y);
+    this.setView(zoomAt(moved, now.centre, now.distance / last.distance), false);
+    this.pinch.last = now;
+  }
+
+  private readonly onWheel = (e: WheelEvent): void => {
+    e.preventDefault();
+    const factor = wheelZoomFactor(e.deltaY, e.deltaMode, e.ctrlKey);
+    this.setView(zoomAt(this.view, this.screenPoint(e), factor), false);
+  };
+
+  // ——— Keys ———
+
+  private readonly onKeyDown = (e: KeyboardEvent): void => {
+    if (isTyping(e.target)) return;
+    if (e.code === 'Space') {
+      // A new press: no pan has happened with it yet (the shortcuts read this on keyup).
+      if (!e.repeat) panState.spaceDragged = false;
+      this.setSpace(true);
+    } else if (e.key === 'Escape' && this.gesture) {
+      this.cancelGesture();
+      this.updateCursor();
+    } else if (e.code === 'Digit1' && e.shiftKey && !e.ctrlKey && !e.metaKey && !e.altKey) {
+      // Shift+1, as in other design tools: the whole scene in view again.
+      e.preventDefault();
+      this.fit();
+    }
+  };
+
+  private readonly onKeyUp = (e: KeyboardEvent): void => {
+    if (e.code === 'Space') this.setSpace(false);
+  };
+
+  private setSpace(held: boolean): void {
+    if (this.spaceHeld === held) return;
+    this.spaceHeld = held;
+    this.updateCursor();
+  }
+}
+
+/** Whether a key goes into a text field (then Space is a space, not the hand). */
+function isTyping(target: EventTarget | null): boolean {
+  if (!(target instanceof HTMLElement)) return false;
+  if (target.isContentEditable || target instanceof HTMLTextAreaElement) return true;
+  if (target instanceof HTMLSelectElement) return true;
+  if (!(target instanceof HTMLInputElement)) return false;
+  return !['checkbox', 'radio', 'range', 'button', 'submit', 'color', 'file'].includes(target.type);
+}
+
+/** Data URLs the document's strokes and the texture being placed use. */
+function usedImages(s: EditorState): Set<string> {
+  const urls = new Set<string>();
+  for (const l of s.doc.layers)
+    for (const st of l.strokes) if (st.texture) urls.add(st.texture.image);
+  const draft = textureDraft.getState().image;
+  if (draft) urls.add(draft);
+  return urls;
+}

@@ -1,0 +1,34 @@
+import { EditorCanvas } from '../canvas/EditorCanvas.tsx';
+import type { LiveSimulation } from '../live/LiveSimulation.ts';
+import type { EditorStore } from '../state/editorStore.ts';
+import { ContextBar } from './ContextBar.tsx';
+import { GlobalToolbar } from './GlobalToolbar.tsx';
+import { LayerPanel } from './LayerPanel.tsx';
+import { Messages } from './Messages.tsx';
+import { TopBar } from './TopBar.tsx';
+import './editor.css';
+
+interface Props {
+  store: EditorStore;
+  sim: LiveSimulation;
+}
+
+/**
+ * The editor's layout, after the paper's Figure 9: the bar that is always there on
+ * top, the global toolbar down the left, the active tool's contextual toolbar
+ * under the top bar, the main canvas, and the layer panel on the right.
+ */
+export function App({ store, sim }: Props) {
+  return (
+    <div className="editor">
+      <TopBar store={store} sim={sim} />
+      <GlobalToolbar store={store} />
+      <ContextBar store={store} sim={sim} />
+      <main className="stage" aria-label="Canvas">
+        <EditorCanvas store={store} sim={sim} />
+        <Messages store={store} />
+      </main>
+      <LayerPanel store={store} />
+    </div>
+  );
+}

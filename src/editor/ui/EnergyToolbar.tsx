@@ -1,0 +1,399 @@
+import type { Draft } from 'immer';
+import { useStore } from 'zustand';
+import {
+  BUILTIN_PARTICLES,
+  type EnergyBrush,
+  type FadedParameter,
+  type Scene,
+} from '../../core/index.ts';
+import { PARTICLE_COLORS } from '../../render/index.ts';
+import type { LiveSimulation } from '../live/LiveSimulation.ts';
+import {
+  findBrush,
+  findLayer,
+  removeBrush,
+  setBrush,
+  setFade,
+  setLayer,
+  setRandomness,
+  type BrushNumber,
+} from '../state/commands.ts';
+import type { EditorStore, ViewOptions } from '../state/editorStore.ts';
+import { brushDefaults, type BrushSettings } from './brushDefaults.ts';
+import { dragKey, endDrag } from './dragKey.ts';
+import { ResetIcon } from './Icons.tsx';
+import { Section } from './Section.tsx';
+import { Slider, percent } from './Slider.tsx';
+import { ToggleButton } from './ToggleButton.tsx';
+
+interface Props {
+  store: EditorStore;
+  sim: LiveSimulation;
+}
+
+type Recipe = (draft: Draft<Scene>) => void;
+
+const BUILTIN_NAMES: Record<string, string> = { wind: 'Wind', swirl: 'Swirl', smoke: 'Smoke' };
+
+interface ParameterRow {
+  key: BrushNumber;
+  label: string;
+  min: number;
+  max: number;
+  step: number;
+  format(v: number): string;
+  hint: string;
+  /** Interval is when particles are emitted, not a property a particle carries: it has no fade. */
+  fades: boolean;
+}
+
+const PARAMETERS: ParameterRow[] = [
+  {
+    key: 'interval',
+    label: 'Interval',
+    min: 1,
+    max: 120,
+    step: 1,
+    format: (v) => `${Math.round(v)} f`,
+    hint: 'Frames between two particles emitted by the brush',
+    fades: false,
+  },
+  {
+    key: 'speed',
+    label: 'Speed',
+    min: 0.2,
+    max: 20,
+    step: 0.1,
+    format: (v) => v.toFixed(1),
+    hint: 'How fast particles travel along the brush, px per frame',
+    fades: true,
+  },
+  {
+    key: 'size',
+    label: 'Size',
+    min: 5,
+    max: 300,
+    step: 1,
+    format: (v) => `${Math.round(v)}`,
+    hint: 'Radius of the particles, px',
+    fades: true,
+  },
+  {
+    key: 'strength',
+    label: 'Strength',
+    min: 0,
+    max: 3,
+    step: 0.05,
+    format: (v) => v.toFixed(2),
+    hint: 'How strongly particles push the strokes',
+    fades: true,
+  },
+];
+
+/**
+ * What the parameter table edits: the selected brush, through undoable commands, or
+ * the settings the next brush will get (not part of the document, so not undoable).
+ */
+interface BrushTarget {
+  settings: BrushSettings;
+  particle: string;
+  setNumber(key: BrushNumber, value: number, committing: boolean): void;
+  setRandomness(key: BrushNumber, value: number, committing: boolean): void;
+  setFade(key: FadedParameter, end: 'in' | 'out', value: number, committing: boolean): void;
+  setClockwise(value: boolean): void;
+}
+
+function brushTarget(store: EditorStore, brush: EnergyBrush): BrushTarget {
+  const id = brush.id;
+  // Each slider drag is one undo step (see dragKey).
+  const edit = (label: string, recipe: Recipe, key: string, committing: boolean) => {
+    store.getState().edit(label, recipe, dragKey(`brush:${id}:${key}`));
+    if (committing) endDrag();
+  };
+  return {
+    settings: brush,
+    particle: brush.particle,
+    setNumber: (key, v, c) => edit(`Change brush ${key}`, setBrush(id, key, v), key, c),
+    setRandomness: (key, v, c) =>
+      edit(`Change ${key} randomness`, setRandomness(id, key, v), `${key}-randomness`, c),
+    setFade: (key, end, v, c) =>
+      edit(`Change ${key} fade ${end}`, setFade(id, key, end, v), `${key}-fade-${end}`, c),
+    setClockwise: (v) =>
+      store.getState().edit('Change swirl direction', setBrush(id, 'clockwise', v)),
+  };
+}
+
+function defaultsTarget(settings: BrushSettings, particle: string): BrushTarget {
+  const update = (patch: Partial<BrushSettings>) => brushDefaults.setState(patch);
+  return {
+    settings,
+    particle,
+    setNumber: (key, v) => update({ [key]: v }),
+    setRandomness: (key, v) => update({ randomness: { ...settings.randomness, [key]: v } }),
+    setFade: (key, end, v) => {
+      const fade = settings.fade[key] ?? { in: 0, out: 0 };
+      update({ fade: { ...settings.fade, [key]: { ...fade, [end]: v } } });
+    },
+    setClockwise: (clockwise) => update({ clockwise }),
+  };
+}
+
+/** The Energy brush tool's contextual toolbar (Figure 12). */
+export function EnergyToolbar({ store, sim }: Props) {
+  const particle = useStore(store, (s) => s.brushParticle);
+  const custom = useStore(store, (s) => s.doc.particles);
+  const selectedId = useStore(store, (s) => s.selectedBrushId);
+  const selected = useStore(store, (s) =>
+    s.selectedBrushId === null ? null : (findBrush(s.doc, s.selectedBrushId)?.brush ?? null),
+  );
+  const defaults = useStore(brushDefaults, (s) => s);
+  const target = selected ? brushTarget(store, selected) : defaultsTarget(defaults, particle);
+
+  return (
+    <div className="context-body">
+      <Section title="Brush type" className="types">
+        <div className="segmented wrap" role="group" aria-label="Particle type of new brushes">
+          {BUILTIN_PARTICLES.map((p) => (
+            <ToggleButton
+              key={p}
+              pressed={particle === p}
+              title={`Paint ${p} brushes`}
+              onClick={() => store.getState().set({ brushParticle: p })}
+            >
+              <span className="dot" style={{ background: PARTICLE_COLORS[p] }} aria-hidden="true" />
+              {BUILTIN_NAMES[p]}
+            </ToggleButton>
+          ))}
+          {custom.map((p) => (
+            <ToggleButton
+              key={p.id}
+              pressed={particle === p.id}
+              title={`Paint brushes of the custom particle ${p.name}`}
+              onClick={() => store.getState().set({ brushParticle: p.id })}
+            >
+              <span className="dot" style={{ background: p.color }} aria-hidden="true" />
+              {p.name}
+            </ToggleButton>
+          ))}
+        </div>
+      </Section>
+
+      <BrushParameters
+        store={store}
+        target={target}
+        selectedName={selected ? particleName(selected.particle, custom) : null}
+        selectedId={selectedId}
+      />
+
+      <LayerConstraints store={store} />
+
+      <Section title="Recovery">
+        <button
+          type="button"
+          title="Put every stroke back to its drawn shape (R)"
+          onClick={() => sim.reset()}
+        >
+          <ResetIcon />
+          Reset
+        </button>
+      </Section>
+
+      <ViewToggles store={store} />
+    </div>
+  );
+}
+
+function particleName(id: string, custom: { id: string; name: string }[]): string {
+  return BUILTIN_NAMES[id] ?? custom.find((p) => p.id === id)?.name ?? id;
+}
+
+interface ParametersProps {
+  store: EditorStore;
+  target: BrushTarget;
+  selectedName: string | null;
+  selectedId: string | null;
+}
+
+/** The control panel (Figure 12d): each parameter with its randomness and fades. */
+function BrushParameters({ store, target, selectedName, selectedId }: ParametersProps) {
+  const { settings } = target;
+  const title = selectedName === null ? 'New brushes' : `Selected brush · ${selectedName}`;
+  return (
+    <Section title={title} className="brush">
+      <div className="params">
+        <span className="params-corner">
+          {selectedId !== null && (
+            <button
+              type="button"
+              className="link"
+              title="Delete the selected brush (Delete)"
+              onClick={() => store.getState().edit('Delete brush', removeBrush(selectedId))}
+            >
+              Delete brush
+            </button>
+          )}
+        </span>
+        <span className="params-head">Value</span>
+        <span className="params-head">Randomness</span>
+        <span className="params-head">Fade in</span>
+        <span className="params-head">Fade out</span>
+        {PARAMETERS.map((p) => (
+          <ParameterRowView key={p.key} row={p} target={target} settings={settings} />
+        ))}
+      </div>
+      {target.particle === 'swirl' && (
+        <label className="check" title="Which way swirl particles turn">
+          <input
+            type="checkbox"
+            checked={settings.clockwise}
+            onChange={(e) => target.setClockwise(e.currentTarget.checked)}
+          />
+          Clockwise
+        </label>
+      )}
+    </Section>
+  );
+}
+
+function ParameterRowView({
+  row,
+  target,
+  settings,
+}: {
+  row: ParameterRow;
+  target: BrushTarget;
+  settings: BrushSettings;
+}) {
+  const fade = settings.fade[row.key] ?? { in: 0, out: 0 };
+  return (
+    <>
+      <span className="params-name" title={row.hint} aria-hidden="true">
+        {row.label}
+      </span>
+      <Slider
+        label={row.label}
+        hideLabel
+        title={row.hint}
+        min={row.min}
+        max={row.max}
+        step={row.step}
+        value={settings[row.key]}
+        format={row.format}
+        onChange={(v, c) => target.setNumber(row.key, v, c)}
+      />
+      <Slider
+        label={`${row.label} randomness`}
+        hideLabel
+        min={0}
+        max={1}
+        step={0.01}
+        value={settings.randomness[row.key]}
+        format={percent}
+        onChange={(v, c) => target.setRandomness(row.key, v, c)}
+      />
+      {row.fades ? (
+        <>
+          <Slider
+            label={`${row.label} fade in`}
+            hideLabel
+            min={0}
+            max={1}
+            step={0.01}
+            value={fade.in}
+            format={percent}
+            onChange={(v, c) => target.setFade(row.key, 'in', v, c)}
+          />
+          <Slider
+            label={`${row.label} fade out`}
+            hideLabel
+            min={0}
+            max={1}
+            step={0.01}
+            value={fade.out}
+            format={percent}
+            onChange={(v, c) => target.setFade(row.key, 'out', v, c)}
+          />
+        </>
+      ) : (
+        <span className="params-none" aria-hidden="true">
+          —
+        </span>
+      )}
+    </>
+  );
+}
+
+/** Stretch and rigidity strength of the active layer (Figure 12f, g; Figure 15). */
+function LayerConstraints({ store }: { store: EditorStore }) {
+  const layer = useStore(store, (s) =>
+    s.activeLayerId === null ? null : (findLayer(s.doc, s.activeLayerId) ?? null),
+  );
+  const id = layer?.id ?? null;
+  const change = (
+    label: string,
+    key: 'stretch' | 'rigidity',
+    value: number,
+    committing: boolean,
+  ) => {
+    if (id === null) return;
+    store.getState().edit(label, setLayer(id, key, value), dragKey(`layer:${id}:${key}`));
+    if (committing) endDrag();
+  };
+  return (
+    <Section title={layer ? `Layer · ${layer.name}` : 'Layer'} className="constraints">
+      <Slider
+        label="Stretch"
+        title="Stretch iterations per frame: higher keeps strokes closer to their length"
+        min={0}
+        max={60}
+        step={1}
+        value={layer?.stretch ?? 0}
+        disabled={!layer}
+        onChange={(v, c) => change('Change stretch', 'stretch', Math.round(v), c)}
+      />
+      <Slider
+        label="Rigidity strength"
+        title="How strongly rigid parts keep their local shape"
+        min={0}
+        max={1}
+        step={0.01}
+        value={layer?.rigidity ?? 0}
+        disabled={!layer}
+        format={(v) => v.toFixed(2)}
+        onChange={(v, c) => change('Change rigidity strength', 'rigidity', v, c)}
+      />
+    </Section>
+  );
+}
+
+const VIEWS: { key: keyof ViewOptions; label: string; hint: string }[] = [
+  {
+    key: 'showParticles',
+    label: 'Show flow particles',
+    hint: 'Particle icons, coloured by type, sized and shaded by size and strength',
+  },
+  { key: 'showField', label: 'Show velocity field', hint: 'Arrows of the flow particles’ field' },
+  { key: 'showFill', label: 'Show fill', hint: 'Draw strokes as filled regions' },
+];
+
+function ViewToggles({ store }: { store: EditorStore }) {
+  const view = useStore(store, (s) => s.view);
+  return (
+    <Section title="View" className="view">
+      {VIEWS.map((v) => (
+        <label key={v.key} className="check" title={v.hint}>
+          <input
+            type="checkbox"
+            checked={view[v.key]}
+            onChange={(e) =>
+              store
+                .getState()
+                .set({ view: { ...store.getState().view, [v.key]: e.currentTarget.checked } })
+            }
+          />
+          {v.label}
+        </label>
+      ))}
+    </Section>
+  );
+}
