@@ -43,6 +43,7 @@ interface DocLayer {
   name: string;
   strokes: DocStroke[];
   brushes: DocBrush[];
+  motion: { points: number[][]; speed: number } | null;
 }
 
 // ——— Reading the page ———
@@ -699,3 +700,38 @@ function hex(css: string): RGB {
   const n = Number.parseInt(css.slice(1), 16);
   return [(n >> 16) & 255, (n >> 8) & 255, n & 255];
 }
+
+test("Motion: a drag records the active layer's path with its timing; Speed and Clear motion", async ({
+  page,
+}) => {
+  await button(page, 'Motion').click();
+  const at = await pageTransform(page);
+  const [sx, sy] = at([400, 300]);
+  await page.mouse.move(sx, sy);
+  await page.mouse.down();
+  for (let i = 1; i <= 20; i++) {
+    const [x, y] = at([400 + i * 8, 300 - i * 2]);
+    await page.mouse.move(x, y);
+    await page.waitForTimeout(15);
+  }
+  await page.mouse.up();
+  const motion = async () =>
+    (await layers(page))[0].motion as { points: number[][]; speed: number } | null;
+  const recorded = (await motion())!;
+  expect(recorded.points.length).toBeGreaterThan(3);
+  // Offsets relative to where the drag began; frames increase with the drag's time.
+  expect(recorded.points[0].slice(1)).toEqual([0, 0]);
+  const last = recorded.points.at(-1)!;
+  expect(last[1]).toBeGreaterThan(120);
+  expect(last[2]).toBeLessThan(-20);
+  expect(last[0]).toBeGreaterThan(recorded.points[0][0]);
+
+  const bar = page.getByRole('toolbar', { name: 'Motion options' });
+  await expect(bar.getByRole('slider', { name: 'Speed' })).toBeEnabled();
+  await bar.getByRole('slider', { name: 'Speed' }).fill('2');
+  await expect.poll(async () => (await motion())?.speed).toBe(2);
+  await bar.getByRole('button', { name: 'Clear motion' }).click();
+  await expect.poll(motion).toBeNull();
+  await button(page, 'Undo').click();
+  await expect.poll(async () => (await motion())?.points.length).toBe(recorded.points.length);
+});

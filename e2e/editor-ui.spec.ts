@@ -201,12 +201,14 @@ test('the global tools switch the contextual toolbar', async ({ page }) => {
   await expect(button(page, 'Smoke')).toHaveAttribute('aria-pressed', 'false');
   await expect(page.getByRole('checkbox', { name: 'Clockwise' })).toBeVisible();
 
-  // Tools of a later version say so and offer no controls.
+  // Motion: the layer's recorded path, its speed and Clear motion (nothing recorded yet).
   await button(page, 'Motion').click();
-  await expect(page.getByRole('toolbar', { name: 'Motion options' })).toContainText(
-    'later version',
-  );
+  const motion = page.getByRole('toolbar', { name: 'Motion options' });
+  await expect(motion).toContainText('Drag on the canvas to record');
+  await expect(motion.getByRole('slider', { name: 'Speed' })).toBeDisabled();
+  await expect(motion.getByRole('button', { name: 'Clear motion' })).toBeDisabled();
   await expect(interval).toHaveCount(0);
+  // A tool of a later version says so and offers no controls.
   await button(page, 'Flow particle design').click();
   await expect(page.getByRole('toolbar', { name: 'Flow particle design options' })).toContainText(
     'later version',
