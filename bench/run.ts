@@ -1,7 +1,7 @@
 /**
  * The benchmarks (STYLE habit 8): `npm run bench` (about two minutes), or
  * `npm run bench -- --quick` for a smoke test (few steps, particles short of steady
- * state; its figures are not comparable). `--only=paper-size,medium,stress,scaling,render`
+ * state; its figures are not comparable). `--only=paper-size,medium,stress,scaling,render,editor`
  * runs a part. Run before and after any change that claims to be faster.
  *
  * 1. The standard scenes of bench/scenes/: each is loaded (it must still validate),
@@ -9,6 +9,8 @@
  *    p10–p90 of the step and of each stage are printed with the issue's target.
  * 2. Scaling, from the medium scene, at equal density (see SCALING_NOTE).
  * 3. The time to draw a 1280×720 frame of each scene with the renderer in Node.
+ * 4. The editor in headless Chromium: frame times and a stroke's input-to-paint
+ *    latency (bench/editorFrames.ts).
  */
 import { readFileSync } from 'node:fs';
 import os from 'node:os';
@@ -37,6 +39,7 @@ import {
   type Workload,
 } from './measure.ts';
 import { timeRender, type RenderTimes } from './renderTime.ts';
+import { editorFrames } from './editorFrames.ts';
 
 const args = process.argv.slice(2);
 const QUICK = args.includes('--quick');
@@ -64,7 +67,7 @@ const SCALING_NOTE = [
   'reference: each sample there meets k× as many particles.',
 ];
 
-function main(): void {
+async function main(): Promise<void> {
   const t0 = performance.now();
   printMachine('start');
   const renders: { name: string; times: RenderTimes }[] = [];
@@ -111,6 +114,9 @@ function main(): void {
       ]),
     );
   }
+
+  // Last: the editor in headless Chromium (a build, a preview server, a browser).
+  if (wanted('editor')) summary.push(...(await editorFrames(QUICK, { heading, printTable, ms })));
 
   heading('summary (medians, one core)');
   for (const line of summary) console.log(`  ${line}`);
@@ -460,4 +466,4 @@ function printTable(header: string[], rows: string[][]): void {
   }
 }
 
-main();
+await main();

@@ -1,0 +1,377 @@
+/**
+ * The editor in a browser: frame rate, frame times and the input-to-paint latency of
+ * a drawn stroke, in headless Chromium (`--only=editor`, and last in a full run).
+ *
+ * The editor (page `/`) is built to .tmp/dist-bench and served by `vite preview` on a
+ * free port. For each standard scene: loaded through the store (`__ebStore`), played,
+ * warmed up, then every requestAnimationFrame is recorded by an in-page script: the
+ * interval between frames (rAF timestamps), and, by wrapping `__ebSim.advance` (the
+ * canvas calls it first in its frame callback), the simulation's time in that frame
+ * and the whole callback's (advance + draw: a microtask queued in advance runs when
+ * the callback returns). The draw there is the 2D calls; rasterizing may come later,
+ * inside the frame interval.
+ *
+ * Latency of a stroke, in the Draw tool, on the paper-size and medium scenes: the mouse
+ * is pressed and moved over the canvas (Playwright, one move every ~25 ms); a
+ * capture-phase `pointermove` listener on the window takes each move's event timeStamp
+ * and requests an animation frame; "drawn" is that rAF callback (it runs after the
+ * canvas's callback of the same frame, which drew the stroke), "painted" a
+ * setTimeout(0) queued from it (runs after the frame's rendering step: an approximation
+ * of the paint; the compositor's own work is not seen).
+ */
+import { spawn, type ChildProcess } from 'node:child_process';
+import { readFileSync } from 'node:fs';
+import { createServer } from 'node:net';
+import { chromium, type Browser, type Page } from '@playwright/test';
+import { formatSceneError, parseSceneText, type Scene } from '../src/core/index.ts';
+import { STANDARD_SCENES } from './standardScenes.ts';
+
+/** The issue's target: p95 frame time on the medium scene. */
+const FRAME_TARGET_MS = 16.7;
+const OUT_DIR = '.tmp/dist-bench';
+const CHROMIUM = process.env.CHROMIUM_PATH ?? '/usr/bin/chromium';
+const VITE = 'node_modules/vite/bin/vite.js';
+const LATENCY_SCENES = ['paper-size', 'medium'];
+
+export interface Printer {
+  heading(text: string): void;
+  printTable(header: string[], rows: string[][]): void;
+  ms(v: number, unit?: boolean): string;
+}
+
+interface FrameRecord {
+  /** rAF timestamp intervals, ms. */
+  intervals: number[];
+  /** Time in `advance` (the simulation steps) per frame, and steps taken, per frame. */
+  advance: number[];
+  steps: number[];
+  /** Whole canvas frame callback (advance + draw), per frame. */
+  work: number[];
+  elapsed: number;
+}
+
+interface LatencyRecord {
+  /** Event timeStamp to the listener (the event waited this long to be dispatched). */
+  dispatch: number[];
+  drawn: number[];
+  painted: number[];
+  strokesAdded: number;
+}
+
+/** Percentile q (0–1), linear between order statistics. */
+function pct(values: readonly number[], q: number): number {
+  const v = [...values].sort((a, b) => a - b);
+  if (v.length === 0) return NaN;
+  const x = q * (v.length - 1);
+  const i = Math.floor(x);
+  return i + 1 < v.length ? v[i] + (v[i + 1] - v[i]) * (x - i) : v[i];
+}
+
+function freePort(): Promise<number> {
+  return new Promise((resolve, reject) => {
+    const srv = createServer();
+    srv.once('error', reject);
+    srv.listen(0, '127.0.0.1', () => {
+      const addr = srv.address();
+      const port = typeof addr === 'object' && addr ? addr.port : 0;
+      srv.close(() => resolve(port));
+    });
+  });
+}
+
+function run(args: string[]): Promise<void> {
+  return new Promise((resolve, reject) => {
+    const child = spawn(process.execPath, [VITE, ...args], { stdio: ['ignore', 'pipe', 'pipe'] });
+    let out = '';
+    child.stdout.on('data', (d: Buffer) => (out += d.toString()));
+    child.stderr.on('data', (d: Buffer) => (out += d.toString()));
+    child.on('error', reject);
+    child.on('exit', (code) =>
+      code === 0 ? resolve() : reject(new Error(`vite ${args[0]} failed (${code}):\n${out}`)),
+    );
+  });
+}
+
+async function startPreview(): Promise<{ url: string; child: ChildProcess }> {
+  const port = await freePort();
+  // Its own outDir, and no lock: another preview (a CI run, a test) may hold the project's.
+  const child = spawn(
+    process.execPath,
+    [
+      VITE,
+      'preview',
+      '--outDir',
+      OUT_DIR,
+      '--port',
+      String(port),
+      '--strictPort',
+      '--host',
+      '127.0.0.1',
+      '--bypass-lock',
+    ],
+    { stdio: ['ignore', 'ignore', 'pipe'] },
+  );
+  let err = '';
+  child.stderr?.on('data', (d: Buffer) => (err += d.toString()));
+  const url = `http://127.0.0.1:${port}/`;
+  for (let i = 0; i < 100; i++) {
+    if (child.exitCode !== null) throw new Error(`vite preview exited:\n${err}`);
+    try {
+      if ((await fetch(url)).ok) return { url, child };
+    } catch {
+      // not listening yet
+    }
+    await new Promise((r) => setTimeout(r, 100));
+  }
+  child.kill();
+  throw new Error(`vite preview did not answer on ${url}:\n${err}`);
+}
+
+function readScene(file: string): Scene {
+  const result = parseSceneText(readFileSync(new URL(`./scenes/${file}`, import.meta.url), 'utf8'));
+  if (!result.ok) {
+    throw new Error(
+      `bench/scenes/${file} does not validate: ${result.errors.map(formatSceneError).join('; ')}`,
+    );
+  }
+  return result.scene;
+}
+
+/** Replace the document with the scene and play it. */
+async function loadScene(page: Page, scene: Scene): Promise<void> {
+  await page.evaluate((doc) => {
+    const w = window as unknown as {
+      __ebStore: { getState(): { load(d: unknown): void; set(p: object): void } };
+    };
+    w.__ebStore.getState().load(doc);
+    w.__ebStore.getState().set({ playing: true });
+  }, scene as unknown);
+}
+
+/** Warm up for `warmMs`, then record every animation frame for `recordMs`. */
+function recordFrames(page: Page, warmMs: number, recordMs: number): Promise<FrameRecord> {
+  return page.evaluate(
+    ({ warmMs, recordMs }) =>
+      new Promise<FrameRecord>((resolve) => {
+        type Sim = { advance(now: number): number };
+        const sim = (window as unknown as { __ebSim: Sim }).__ebSim;
+        const rec: FrameRecord = { intervals: [], advance: [], steps: [], work: [], elapsed: 0 };
+        let recording = false;
+        const original = sim.advance;
+        sim.advance = function (this: Sim, now: number): number {
+          const t0 = performance.now();
+          const steps = original.call(this, now);
+          if (recording) {
+            rec.advance.push(performance.now() - t0);
+            rec.steps.push(steps);
+            // Runs when the canvas's frame callback (advance, then draw) returns.
+            queueMicrotask(() => rec.work.push(performance.now() - t0));
+          }
+          return steps;
+        };
+        setTimeout(() => {
+          let last = -1;
+          let start = 0;
+          const onFrame = (t: number) => {
+            if (last < 0) {
+              start = t;
+              recording = true;
+            } else rec.intervals.push(t - last);
+            last = t;
+            if (t - start < recordMs) requestAnimationFrame(onFrame);
+            else {
+              recording = false;
+              sim.advance = original;
+              rec.elapsed = t - start;
+              resolve(rec);
+            }
+          };
+          requestAnimationFrame(onFrame);
+        }, warmMs);
+      }),
+    { warmMs, recordMs },
+  );
+}
+
+/** Draw a stroke of `moves` mouse moves across the canvas; input-to-paint per move. */
+async function strokeLatency(page: Page, moves: number): Promise<LatencyRecord> {
+  await page.getByRole('button', { name: 'Draw', exact: true }).click();
+  const box = await page.getByRole('application', { name: 'Drawing canvas' }).boundingBox();
+  if (!box) throw new Error('no canvas');
+  const strokes = () =>
+    page.evaluate(() => {
+      const w = window as unknown as {
+        __ebStore: { getState(): { doc: { layers: { strokes: unknown[] }[] } } };
+      };
+      return w.__ebStore.getState().doc.layers.reduce((n, l) => n + l.strokes.length, 0);
+    });
+  const before = await strokes();
+  await page.evaluate(() => {
+    const w = window as unknown as { __ebLatency: Omit<LatencyRecord, 'strokesAdded'> };
+    const rec = { dispatch: [] as number[], drawn: [] as number[], painted: [] as number[] };
+    w.__ebLatency = rec;
+    window.addEventListener(
+      'pointermove',
+      (e) => {
+        if (e.buttons === 0) return;
+        const t = e.timeStamp;
+        rec.dispatch.push(performance.now() - t);
+        requestAnimationFrame(() => {
+          rec.drawn.push(performance.now() - t);
+          setTimeout(() => rec.painted.push(performance.now() - t), 0);
+        });
+      },
+      { capture: true },
+    );
+  });
+  const y0 = box.y + box.height * 0.3;
+  const x0 = box.x + box.width * 0.2;
+  const at = (i: number): [number, number] => {
+    const f = i / moves;
+    return [x0 + box.width * 0.6 * f, y0 + box.height * 0.4 * Math.sin(f * Math.PI)];
+  };
+  await page.mouse.move(...at(0));
+  await page.mouse.down();
+  for (let i = 1; i <= moves; i++) {
+    await page.mouse.move(...at(i));
+    await page.waitForTimeout(25);
+  }
+  await page.mouse.up();
+  await page.waitForTimeout(100);
+  const rec = await page.evaluate(
+    () => (window as unknown as { __ebLatency: Omit<LatencyRecord, 'strokesAdded'> }).__ebLatency,
+  );
+  return { ...rec, strokesAdded: (await strokes()) - before };
+}
+
+function frameNote(version: string, warmMs: number, recordMs: number): string[] {
+  return [
+    `Chromium ${version}, --disable-gpu (software raster); headless, no display: no vsync,`,
+    "the compositor's frame timer aims at 60 Hz. Per scene: loaded through __ebStore, played,",
+    `warmed up ${warmMs / 1000} s, then ${recordMs / 1000} s of requestAnimationFrame recorded. "frame": interval`,
+    'between rAF timestamps; "sim": __ebSim.advance (wrapped), per frame that stepped (the',
+    'scene\'s fixed step is 1/60 s; up to 4 steps per frame to catch up); "sim+draw": the canvas\'s',
+    'frame callback (advance to a microtask queued in it): the JS side of the draw, not the raster.',
+  ];
+}
+
+function latencyNote(moves: number): string[] {
+  return [
+    '',
+    `Stroke latency, Draw tool, the scene playing: ${moves} mouse moves ~25 ms apart, pressed. From each`,
+    'pointermove\'s event timeStamp to: the capture listener ("dispatch"); the next rAF callback,',
+    'after the canvas drew the stroke in that frame ("drawn"); a setTimeout(0) from it ("painted":',
+    "after the frame's rendering step, an approximation of the paint). p50 / p95:",
+  ];
+}
+
+/** Run the section; prints its tables and returns summary lines. */
+export async function editorFrames(quick: boolean, p: Printer): Promise<string[]> {
+  const warmMs = quick ? 1000 : 3000;
+  const recordMs = quick ? 1500 : 5000;
+  const moves = quick ? 20 : 60;
+  p.heading('editor — page / in headless Chromium (vite build + preview), 1280×800 CSS px, dpr 1');
+  const tb = performance.now();
+  await run([
+    'build',
+    '--outDir',
+    OUT_DIR,
+    '--emptyOutDir',
+    '--logLevel',
+    'error',
+    '--bypass-lock',
+  ]);
+  console.log(`  built to ${OUT_DIR} in ${((performance.now() - tb) / 1000).toFixed(1)} s`);
+  const { url, child } = await startPreview();
+  let browser: Browser | null = null;
+  const summary: string[] = [];
+  try {
+    browser = await chromium.launch({
+      executablePath: CHROMIUM,
+      args: [
+        '--no-sandbox',
+        '--disable-gpu',
+        '--disable-quic',
+        '--no-first-run',
+        '--disable-background-networking',
+        '--disable-component-update',
+        '--disable-sync',
+      ],
+    });
+    const page = await browser.newPage({ viewport: { width: 1280, height: 800 } });
+    // tsx (esbuild keepNames) wraps named functions in __name(), also those sent to the page.
+    await page.addInitScript('window.__name = (f) => f;');
+    const errors: string[] = [];
+    page.on('pageerror', (e) => errors.push(e.message));
+    await page.goto(url);
+    await page.waitForFunction(() => '__ebSim' in window && '__ebStore' in window);
+    for (const line of frameNote(browser.version(), warmMs, recordMs)) console.log(`  ${line}`);
+    let mediumVerdict = '';
+    const rows: string[][] = [];
+    const latRows: string[][] = [];
+    for (const s of STANDARD_SCENES) {
+      await loadScene(page, readScene(s.file));
+      const r = await recordFrames(page, warmMs, recordMs);
+      const stepped = r.advance.filter((_, i) => r.steps[i] > 0);
+      const workStepped = r.work.filter((_, i) => r.steps[i] > 0);
+      const totalSteps = r.steps.reduce((a, b) => a + b, 0);
+      const fps = (1000 * r.intervals.length) / r.elapsed;
+      const p95 = pct(r.intervals, 0.95);
+      rows.push([
+        s.name,
+        String(r.intervals.length),
+        fps.toFixed(1),
+        `${p.ms(pct(r.intervals, 0.5))} / ${p.ms(p95)}`,
+        p.ms(Math.max(...r.intervals)),
+        ((1000 * totalSteps) / r.elapsed).toFixed(1),
+        `${p.ms(pct(stepped, 0.5))} / ${p.ms(pct(stepped, 0.95))}`,
+        `${p.ms(pct(workStepped, 0.5))} / ${p.ms(pct(workStepped, 0.95))}`,
+      ]);
+      if (s.name === 'medium') {
+        mediumVerdict =
+          p95 <= FRAME_TARGET_MS
+            ? `met (${((100 * p95) / FRAME_TARGET_MS).toFixed(0)}% of it)`
+            : `MISSED by ×${(p95 / FRAME_TARGET_MS).toFixed(2)} (+${p.ms(p95 - FRAME_TARGET_MS)})`;
+        summary.push(
+          `editor ${'medium'.padEnd(10)} frame p95 ${p.ms(p95)}  target ≤ ${FRAME_TARGET_MS} ms: ${mediumVerdict}`,
+        );
+      }
+      if (LATENCY_SCENES.includes(s.name)) {
+        const l = await strokeLatency(page, moves);
+        const cell = (v: number[]) => `${p.ms(pct(v, 0.5))} / ${p.ms(pct(v, 0.95))}`;
+        latRows.push([
+          s.name,
+          `${l.painted.length} (stroke ${l.strokesAdded === 1 ? 'added' : 'NOT added'})`,
+          cell(l.dispatch),
+          cell(l.drawn),
+          cell(l.painted),
+        ]);
+        summary.push(
+          `editor ${s.name.padEnd(10)} stroke input→painted p95 ${p.ms(pct(l.painted, 0.95))}`,
+        );
+      }
+    }
+    p.printTable(
+      [
+        'scene',
+        'frames',
+        'fps',
+        'frame p50 / p95',
+        'max',
+        'steps/s',
+        'sim p50 / p95',
+        'sim+draw p50 / p95',
+      ],
+      rows,
+    );
+    if (mediumVerdict)
+      console.log(`  target: medium p95 frame ≤ ${FRAME_TARGET_MS} ms: ${mediumVerdict}`);
+    for (const line of latencyNote(moves)) console.log(`  ${line}`);
+    p.printTable(['scene', 'moves', 'dispatch', 'drawn', 'painted'], latRows);
+    if (errors.length > 0) console.log(`  page errors: ${errors.slice(0, 3).join(' | ')}`);
+  } finally {
+    await browser?.close();
+    child.kill();
+  }
+  return summary;
+}
