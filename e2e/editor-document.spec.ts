@@ -338,10 +338,15 @@ test.describe('autosave', () => {
     await a.waitForTimeout(AUTOSAVE_SETTLE_MS);
     expect(JSON.parse((await autosaved(a))!.text)).toEqual(fromB);
 
-    // Reloading A continues with B's version.
-    await a.reload();
-    await openEditor(a);
-    expect(await doc(a)).toEqual(fromB);
+    // The banner's Reload reloads A, which continues with B's version.
+    const reload = paused.getByRole('button', { name: 'Reload', exact: true });
+    await expect(reload).toBeVisible();
+    await Promise.all([a.waitForEvent('load'), reload.click()]);
+    await a.waitForFunction(
+      () => 'getState' in ((window as { __ebStore?: object }).__ebStore ?? {}),
+    );
+    await expect(a.getByRole('button', { name: 'Add layer' })).toBeVisible();
+    await expect.poll(() => doc(a)).toEqual(fromB);
     await expect(a.getByRole('alert')).toHaveCount(0);
   });
 

@@ -455,3 +455,90 @@ test('Show velocity field draws the field over the canvas', async ({ page }) => 
   await field.check();
   await expect.poll(async () => countChanged(before, await stagePixels(page))).toBeGreaterThan(500);
 });
+
+/** The document's layer ids, back to front. */
+async function layerOrder(page: Page): Promise<string[]> {
+  return page.evaluate(() => {
+    const store = (window as unknown as Record<string, { getState(): { doc: unknown } }>).__ebStore;
+    return (store.getState().doc as { layers: { id: string }[] }).layers.map((l) => l.id);
+  });
+}
+
+test('layers: Move layer up / down and Alt+↑ / Alt+↓ reorder them, each one undo step', async ({
+  page,
+}) => {
+  await pause(page);
+  await setView(page, 'Show flow particles', false);
+  await button(page, 'Add layer').click();
+  const [back, front] = await layerOrder(page);
+  expect(back).toBe('smoke');
+  // An opaque red square on the new layer, in front of the example's stroke, hides it.
+  await page.evaluate((layerId) => {
+    const store = (
+      window as unknown as Record<string, { getState(): { edit(l: string, r: unknown): void } }>
+    ).__ebStore;
+    store.getState().edit('Add cover', (d: { layers: { id: string; strokes: unknown[] }[] }) => {
+      d.layers
+        .find((l) => l.id === layerId)!
+        .strokes.push({
+          id: 'cover',
+          points: [
+            [60, 160],
+            [740, 160],
+            [740, 590],
+            [60, 590],
+          ],
+          closed: true,
+          fill: '#ff0000',
+          dynamic: false,
+          color: '#ff0000',
+          width: 2,
+          opacity: 1,
+          texture: null,
+          anchors: [],
+          rigid: [],
+        });
+    });
+  }, front);
+  await expect.poll(async () => countNear(await stagePixels(page), FILAMENT)).toBeLessThan(20);
+
+  // The new layer is active and in front: it can go down, not up.
+  await expect(layerRows(page).first()).toHaveAccessibleName('Layer 2');
+  await expect(button(page, 'Move layer up')).toBeDisabled();
+  await expect(button(page, 'Move layer down')).toBeEnabled();
+  await button(page, 'Move layer down').click();
+  expect(await layerOrder(page)).toEqual([front, back]);
+  await expect(layerRows(page).first()).toHaveAccessibleName('Smoke');
+  await expect(layerRows(page).last()).toHaveAccessibleName('Layer 2');
+  await expect(button(page, 'Move layer down')).toBeDisabled();
+  await expect(button(page, 'Move layer up')).toBeEnabled();
+  await expect(button(page, 'Undo')).toHaveAttribute('title', 'Undo Move layer Layer 2 down');
+  // The example's stroke is drawn over the square now.
+  await expect.poll(async () => countNear(await stagePixels(page), FILAMENT)).toBeGreaterThan(200);
+
+  await button(page, 'Undo').click();
+  expect(await layerOrder(page)).toEqual([back, front]);
+  await expect(layerRows(page).first()).toHaveAccessibleName('Layer 2');
+  await expect.poll(async () => countNear(await stagePixels(page), FILAMENT)).toBeLessThan(20);
+  await button(page, 'Redo').click();
+  expect(await layerOrder(page)).toEqual([front, back]);
+  await button(page, 'Move layer up').click();
+  expect(await layerOrder(page)).toEqual([back, front]);
+
+  // From the keyboard, on a focused row (not necessarily the active one); it keeps the focus.
+  const smoke = layerRow(page, 'Smoke');
+  await smoke.focus();
+  await page.keyboard.press('Alt+ArrowUp');
+  expect(await layerOrder(page)).toEqual([front, back]);
+  await expect(layerRows(page).first()).toHaveAccessibleName('Smoke');
+  await expect(smoke).toBeFocused();
+  // At the front already: nothing happens, and nothing is added to undo.
+  await page.keyboard.press('Alt+ArrowUp');
+  expect(await layerOrder(page)).toEqual([front, back]);
+  await expect(button(page, 'Undo')).toHaveAttribute('title', 'Undo Move layer Smoke up');
+  await page.keyboard.press('Alt+ArrowDown');
+  expect(await layerOrder(page)).toEqual([back, front]);
+  await expect(smoke).toBeFocused();
+  await button(page, 'Undo').click();
+  expect(await layerOrder(page)).toEqual([front, back]);
+});

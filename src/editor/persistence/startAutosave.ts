@@ -16,7 +16,7 @@
  * as a file, and a reload continues with the other tab's version.
  */
 import type { Scene } from '../../core/index.ts';
-import type { EditorStore } from '../state/editorStore.ts';
+import type { EditorStore, MessageAction } from '../state/editorStore.ts';
 import {
   AutosaveConflict,
   TAB_ID,
@@ -35,6 +35,14 @@ export const OTHER_TAB_MESSAGE =
   "This work was changed in another tab. Autosave is paused here: Save a copy, or reload to continue with the other tab's version.";
 const UNREAD_COPY_MESSAGE =
   'Autosaved work that this tab has not opened is in the browser. Autosave is paused here so it is not replaced: Save a copy, or reload to open the autosaved work.';
+
+/** The other tab's version is one reload away. */
+const RELOAD: MessageAction = {
+  label: 'Reload',
+  run() {
+    if (typeof location !== 'undefined') location.reload();
+  },
+};
 
 /** Announced on the channel after each write. */
 export interface SavedAnnouncement {
@@ -64,8 +72,13 @@ export function startAutosave(store: EditorStore, delayMs: number = AUTOSAVE_DEL
   /** The message saying autosave fails, while it does (so it is shown once, and taken back). */
   let failureMessage: number | null = null;
 
-  const notify = (kind: 'error' | 'info', text: string, details?: string[]): number | null => {
-    store.getState().notify(kind, text, details);
+  const notify = (
+    kind: 'error' | 'info',
+    text: string,
+    details?: string[],
+    action?: MessageAction,
+  ): number | null => {
+    store.getState().notify(kind, text, details, action);
     return store.getState().messages.at(-1)?.id ?? null;
   };
 
@@ -182,7 +195,8 @@ export function startAutosave(store: EditorStore, delayMs: number = AUTOSAVE_DEL
     paused = true;
     if (timer !== null) clearTimeout(timer);
     timer = null;
-    notify('error', text);
+    // Both messages offer a reload: it continues with the stored copy.
+    notify('error', text, undefined, RELOAD);
   }
 
   function onAnnouncement(e: MessageEvent): void {

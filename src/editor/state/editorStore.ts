@@ -41,7 +41,21 @@ export interface EditorState {
   view: ViewOptions;
   playing: boolean;
   /** Messages to show the user (load errors, storage errors), newest last. */
-  messages: { id: number; kind: 'error' | 'info'; text: string; details?: string[] }[];
+  messages: Message[];
+}
+
+/** Something the user can do about a message, shown as a button in its banner. */
+export interface MessageAction {
+  label: string;
+  run(): void;
+}
+
+export interface Message {
+  id: number;
+  kind: 'error' | 'info';
+  text: string;
+  details?: string[];
+  action?: MessageAction;
 }
 
 export interface EditorActions {
@@ -52,7 +66,7 @@ export interface EditorActions {
   /** Replace the document (Open, restore): a fresh history, the first layer active. */
   load(doc: Scene): void;
   set(partial: Partial<Omit<EditorState, 'doc' | 'history'>>): void;
-  notify(kind: 'error' | 'info', text: string, details?: string[]): void;
+  notify(kind: 'error' | 'info', text: string, details?: string[], action?: MessageAction): void;
   dismiss(id: number): void;
 }
 
@@ -101,8 +115,10 @@ export function createEditorStore(doc: Scene) {
     set(partial) {
       set(partial);
     },
-    notify(kind, text, details) {
-      set({ messages: [...get().messages, { id: ++messageId, kind, text, details }] });
+    notify(kind, text, details, action) {
+      const message: Message = { id: ++messageId, kind, text, details };
+      if (action) message.action = action;
+      set({ messages: [...get().messages, message] });
     },
     dismiss(id) {
       set({ messages: get().messages.filter((m) => m.id !== id) });

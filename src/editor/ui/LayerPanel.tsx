@@ -1,4 +1,4 @@
-import { useEffect, useId, useRef, useState, type KeyboardEvent } from 'react';
+import { useEffect, useId, useLayoutEffect, useRef, useState, type KeyboardEvent } from 'react';
 import type { Draft } from 'immer';
 import { useStore } from 'zustand';
 import type { Layer, Scene } from '../../core/index.ts';
@@ -18,10 +18,27 @@ import { ClearIcon, PlusIcon, TrashIcon } from './Icons.tsx';
  * top, as drawing tools do: the document draws its layers in order, so the list is
  * the document's layers reversed, and a new layer goes just in front of the active one.
  *
+ * Move layer up / down (or Alt+↑ / Alt+↓ on a focused row) moves a layer one place
+ * toward the front (later in `doc.layers`, higher in the list) or the back, as one
+ * undoable edit; the buttons move the active layer and are disabled at the ends.
+ *
  * The last layer cannot be removed (`Remove layer` is disabled then; `Clear layer`
  * empties it): there is always a layer to draw on. A document opened with no layers
  * shows a hint to add one.
  */
+
+type Direction = 'up' | 'down';
+
+/** Move a layer one place toward the front ('up') or the back; false at the end. */
+function moveOnePlace(store: EditorStore, id: string, direction: Direction): boolean {
+  const { doc, edit } = store.getState();
+  const from = doc.layers.findIndex((l) => l.id === id);
+  if (from < 0) return false;
+  const to = direction === 'up' ? from + 1 : from - 1;
+  if (to < 0 || to >= doc.layers.length) return false;
+  edit(`Move layer ${doc.layers[from].name} ${direction}`, moveLayer(id, to));
+  return true;
+}
 
 /** "Layer N" with the first N not taken, so names stay distinct as layers come and go. */
 function freshLayerName(doc: Scene): string {
@@ -35,6 +52,7 @@ export function LayerPanel({ store }: { store: EditorStore }) {
   const layers = useStore(store, (s) => s.doc.layers);
   const activeId = useStore(store, (s) => s.activeLayerId);
   const active = layers.find((l) => l.id === activeId) ?? null;
+  const activeIndex = active ? layers.indexOf(active) : -1;
 
   const add = () => {
     const { doc, activeLayerId } = store.getState();
@@ -89,6 +107,26 @@ export function LayerPanel({ store }: { store: EditorStore }) {
         <button
           type="button"
           className="icon-button"
+          aria-label="Move layer up"
+          title="Move layer up: toward the front (Alt+↑)"
+          disabled={!active || activeIndex >= layers.length - 1}
+          onClick={() => active && moveOnePlace(store, active.id, 'up')}
+        >
+          <ArrowIcon direction="up" />
+        </button>
+        <button
+          type="button"
+          className="icon-button"
+          aria-label="Move layer down"
+          title="Move layer down: toward the back (Alt+↓)"
+          disabled={!active || activeIndex <= 0}
+          onClick={() => active && moveOnePlace(store, active.id, 'down')}
+        >
+          <ArrowIcon direction="down" />
+        </button>
+        <button
+          type="button"
+          className="icon-button"
           aria-label="Clear layer"
           title={
             active ? `Clear layer: remove the strokes and brushes of ${active.name}` : 'Clear layer'
@@ -127,6 +165,13 @@ function LayerRow({ store, layer, active }: RowProps) {
   const nameId = useId();
   const [renaming, setRenaming] = useState(false);
   const row = useRef<HTMLLIElement>(null);
+  // A moved row is put elsewhere in the list, which can take the focus away from it.
+  const refocus = useRef(false);
+  useLayoutEffect(() => {
+    if (!refocus.current) return;
+    refocus.current = false;
+    if (document.activeElement !== row.current) row.current?.focus();
+  });
 
   const activate = () => store.getState().set({ activeLayerId: layer.id });
   const toggle = (key: 'visible' | 'running', value: boolean) => {
@@ -140,6 +185,9 @@ function LayerRow({ store, layer, active }: RowProps) {
     if (e.key === 'Enter') {
       e.preventDefault();
       activate();
+    } else if (e.altKey && (e.key === 'ArrowUp' || e.key === 'ArrowDown')) {
+      e.preventDefault();
+      refocus.current = moveOnePlace(store, layer.id, e.key === 'ArrowUp' ? 'up' : 'down');
     } else if (e.key === 'F2') {
       e.preventDefault();
       setRenaming(true);
@@ -209,6 +257,26 @@ function LayerRow({ store, layer, active }: RowProps) {
         </span>
       </div>
     </li>
+  );
+}
+
+function ArrowIcon({ direction }: { direction: Direction }) {
+  return (
+    <svg
+      className="icon"
+      viewBox="0 0 24 24"
+      width="18"
+      height="18"
+      fill="none"
+      stroke="currentColor"
+      strokeWidth="1.7"
+      strokeLinecap="round"
+      strokeLinejoin="round"
+      aria-hidden="true"
+      focusable="false"
+    >
+      <path d={direction === 'up' ? 'M12 19V5m-6 6 6-6 6 6' : 'M12 5v14m-6-6 6 6 6-6'} />
+    </svg>
   );
 }
 

@@ -24,7 +24,7 @@ export function Messages({ store }: { store: EditorStore }) {
 }
 
 function Banner({ message, onDismiss }: { message: Message; onDismiss(): void }) {
-  const { kind, text, details = [] } = message;
+  const { kind, text, details = [], action } = message;
   // The timer belongs to the message: a re-render (another message arriving) must not restart it.
   const dismiss = useRef(onDismiss);
   dismiss.current = onDismiss;
@@ -57,6 +57,11 @@ function Banner({ message, onDismiss }: { message: Message; onDismiss(): void })
           </details>
         )}
       </div>
+      {action && (
+        <button type="button" className="banner-action" onClick={() => action.run()}>
+          {action.label}
+        </button>
+      )}
       <button
         type="button"
         className="icon-button"
