@@ -11,7 +11,7 @@ import {
   setLayer,
 } from '../state/commands.ts';
 import type { EditorStore } from '../state/editorStore.ts';
-import { ClearIcon, PlusIcon, TrashIcon } from './Icons.tsx';
+import { ArrowDownIcon, ArrowUpIcon, ClearIcon, PlusIcon, TrashIcon } from './Icons.tsx';
 
 /*
  * The layer panel (the paper's "Layer panel"). The list shows the front layer on
@@ -112,7 +112,7 @@ export function LayerPanel({ store }: { store: EditorStore }) {
           disabled={!active || activeIndex >= layers.length - 1}
           onClick={() => active && moveOnePlace(store, active.id, 'up')}
         >
-          <ArrowIcon direction="up" />
+          <ArrowUpIcon />
         </button>
         <button
           type="button"
@@ -122,7 +122,7 @@ export function LayerPanel({ store }: { store: EditorStore }) {
           disabled={!active || activeIndex <= 0}
           onClick={() => active && moveOnePlace(store, active.id, 'down')}
         >
-          <ArrowIcon direction="down" />
+          <ArrowDownIcon />
         </button>
         <button
           type="button"
@@ -257,26 +257,6 @@ function LayerRow({ store, layer, active }: RowProps) {
         </span>
       </div>
     </li>
-  );
-}
-
-function ArrowIcon({ direction }: { direction: Direction }) {
-  return (
-    <svg
-      className="icon"
-      viewBox="0 0 24 24"
-      width="18"
-      height="18"
-      fill="none"
-      stroke="currentColor"
-      strokeWidth="1.7"
-      strokeLinecap="round"
-      strokeLinejoin="round"
-      aria-hidden="true"
-      focusable="false"
-    >
-      <path d={direction === 'up' ? 'M12 19V5m-6 6 6-6 6 6' : 'M12 5v14m-6-6 6 6 6-6'} />
-    </svg>
   );
 }
 
