@@ -12,9 +12,16 @@ export type BrushSettings = Pick<
   'interval' | 'speed' | 'size' | 'strength' | 'clockwise' | 'randomness' | 'fade'
 >;
 
+/**
+ * A new brush starts gentler than the format's default strength (1): at size 60 a
+ * strength of 1 moves a sample up to 12 px a frame, which throws a freshly drawn
+ * stroke off the canvas; 0.3 bends it visibly and keeps it in view, as the examples do.
+ */
+const NEW_BRUSH_STRENGTH = 0.3;
+
 function initialSettings(): BrushSettings {
-  const { interval, speed, size, strength, clockwise, randomness, fade } = defaultBrush('', []);
-  return { interval, speed, size, strength, clockwise, randomness, fade };
+  const { interval, speed, size, clockwise, randomness, fade } = defaultBrush('', []);
+  return { interval, speed, size, strength: NEW_BRUSH_STRENGTH, clockwise, randomness, fade };
 }
 
 /** Replaced immutably (never mutated), so a brush made from it shares nothing it could change. */
