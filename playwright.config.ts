@@ -1,12 +1,10 @@
 import { defineConfig, devices } from '@playwright/test';
+import { CHROMIUM, CHROMIUM_ARGS } from './e2e/chromium.ts';
 
 const PORT = 4173;
 const BASE_URL = `http://127.0.0.1:${PORT}/`;
 /** Read by scripts/test-all.sh to count the tests. */
 const PLAYWRIGHT_REPORT = 'test-results/playwright.json';
-
-// Debian's chromium, never a downloaded browser (`npx playwright install` cannot work here).
-const CHROMIUM = process.env.CHROMIUM_PATH ?? '/usr/bin/chromium';
 
 export default defineConfig({
   testDir: 'e2e',
@@ -33,15 +31,7 @@ export default defineConfig({
         deviceScaleFactor: 1,
         launchOptions: {
           executablePath: CHROMIUM,
-          args: [
-            '--no-sandbox',
-            '--disable-gpu',
-            '--disable-quic',
-            '--no-first-run',
-            '--disable-background-networking',
-            '--disable-component-update',
-            '--disable-sync',
-          ],
+          args: CHROMIUM_ARGS,
         },
       },
     },

@@ -25,11 +25,11 @@ import { createServer } from 'node:net';
 import { chromium, type Browser, type Page } from '@playwright/test';
 import { formatSceneError, parseSceneText, type Scene } from '../src/core/index.ts';
 import { STANDARD_SCENES } from './standardScenes.ts';
+import { CHROMIUM, CHROMIUM_ARGS } from '../e2e/chromium.ts';
 
 /** The target: p95 frame time on the medium scene. */
 const FRAME_TARGET_MS = 16.7;
 const OUT_DIR = '.tmp/dist-bench';
-const CHROMIUM = process.env.CHROMIUM_PATH ?? '/usr/bin/chromium';
 const VITE = 'node_modules/vite/bin/vite.js';
 const LATENCY_SCENES = ['paper-size', 'medium'];
 
@@ -288,15 +288,7 @@ export async function editorFrames(quick: boolean, p: Printer): Promise<string[]
   try {
     browser = await chromium.launch({
       executablePath: CHROMIUM,
-      args: [
-        '--no-sandbox',
-        '--disable-gpu',
-        '--disable-quic',
-        '--no-first-run',
-        '--disable-background-networking',
-        '--disable-component-update',
-        '--disable-sync',
-      ],
+      args: CHROMIUM_ARGS,
     });
     const page = await browser.newPage({ viewport: { width: 1280, height: 800 } });
     // tsx (esbuild keepNames) wraps named functions in __name(), also those sent to the page.

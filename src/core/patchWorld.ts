@@ -1,11 +1,9 @@
 import type { Layer, Scene, Stroke } from './scene.ts';
-import { compileStroke, type StrokeState } from './strokeState.ts';
+import type { StrokeState } from './strokeState.ts';
 import { compileBrush, compileParticle, type BrushState } from './energyBrush.ts';
-import { compactParticles, createFlowParticles } from './flowParticles.ts';
-import { createParticleGrid } from './particleGrid.ts';
-import { motionOffset } from './motion.ts';
+import { compactParticles } from './flowParticles.ts';
 import { triangulateOutline } from './triangulate.ts';
-import type { LayerState, World } from './world.ts';
+import { compileLayer, compileStrokeAt, type LayerState, type World } from './world.ts';
 
 /**
  * Bring a running world in line with an edited document without restarting the
@@ -24,7 +22,7 @@ export function patchWorld(world: World, scene: Scene): World {
     const old = oldLayers.get(doc.id);
     return old
       ? patchLayer(old, doc, scene, particles, world.frame)
-      : newLayer(doc, scene, particles, world.frame);
+      : compileLayer(doc, scene, particles, world.frame);
   });
   world.scene = scene;
   world.particles = particles;
@@ -58,10 +56,7 @@ function patchLayer(
     const old = oldStrokes.get(sdoc.id);
     if (old && old.doc === sdoc) return old;
     if (old && GEOMETRY.every((k) => sameValue(old.doc[k], sdoc[k]))) return restyle(old, sdoc);
-    const st = compileStroke(sdoc);
-    placeAtOffset(st, layer.offset.x, layer.offset.y);
-    if (st.meshed) st.triangleCount = triangulateOutline(st.s.xy, st.count, st.triangles);
-    return st;
+    return compileStrokeAt(sdoc, layer.offset);
   });
 
   // Brushes: keep state by id; remap live particles to the new brush indices.
@@ -105,37 +100,4 @@ function restyle(st: StrokeState, doc: Stroke): StrokeState {
   if (meshed && !st.meshed) st.triangleCount = triangulateOutline(st.s.xy, st.count, st.triangles);
   st.meshed = meshed;
   return st;
-}
-
-function placeAtOffset(st: StrokeState, dx: number, dy: number): void {
-  const { xy, home, anchored } = st.s;
-  for (let i = 0; i < st.count; i++) {
-    if (st.dynamic && !anchored[i]) continue;
-    xy[i * 2] = home[i * 2] + dx;
-    xy[i * 2 + 1] = home[i * 2 + 1] + dy;
-  }
-}
-
-function newLayer(
-  doc: Layer,
-  scene: Scene,
-  particles: World['particles'],
-  frame: number,
-): LayerState {
-  const layer: LayerState = {
-    doc,
-    strokes: doc.strokes.map(compileStroke),
-    brushes: doc.brushes.map((b) => compileBrush(scene, b, particles)),
-    particles: createFlowParticles(),
-    grid: createParticleGrid(),
-    offset: { x: 0, y: 0 },
-  };
-  // Brushes of a layer added mid-animation start emitting now, not back at frame 0.
-  for (const b of layer.brushes) b.nextEmit = frame;
-  motionOffset(doc.motion, frame, layer.offset);
-  for (const st of layer.strokes) {
-    placeAtOffset(st, layer.offset.x, layer.offset.y);
-    if (st.meshed) st.triangleCount = triangulateOutline(st.s.xy, st.count, st.triangles);
-  }
-  return layer;
 }

@@ -1,4 +1,4 @@
-import type { Layer, Scene } from './scene.ts';
+import type { Layer, Scene, Stroke } from './scene.ts';
 import type { Frame, LayerView, StrokeView } from './frame.ts';
 import { compileStroke, type StrokeState } from './strokeState.ts';
 import {
@@ -56,23 +56,40 @@ export interface World {
 /** Build the world for a validated scene: the document's initial shapes, frame 0. */
 export function compile(scene: Scene): World {
   const particles = new Map(scene.particles.map((p) => [p.id, compileParticle(p)]));
-  const layers = scene.layers.map((doc): LayerState => {
-    const layer: LayerState = {
-      doc,
-      strokes: doc.strokes.map(compileStroke),
-      brushes: doc.brushes.map((b) => compileBrush(scene, b, particles)),
-      particles: createFlowParticles(),
-      grid: createParticleGrid(),
-      offset: { x: 0, y: 0 },
-    };
-    motionOffset(doc.motion, 0, layer.offset);
-    for (const st of layer.strokes) {
-      placeAnchored(st, layer.offset);
-      if (st.meshed) st.triangleCount = triangulateOutline(st.s.xy, st.count, st.triangles);
-    }
-    return layer;
-  });
+  const layers = scene.layers.map((doc) => compileLayer(doc, scene, particles, 0));
   return { scene, frame: 0, layers, particles };
+}
+
+/**
+ * A layer as drawn, placed at its motion offset of `frame`; its brushes emit from
+ * that frame on (a layer added mid-animation does not catch up from frame 0).
+ */
+export function compileLayer(
+  doc: Layer,
+  scene: Scene,
+  particles: World['particles'],
+  frame: number,
+): LayerState {
+  const offset = { x: 0, y: 0 };
+  motionOffset(doc.motion, frame, offset);
+  const brushes = doc.brushes.map((b) => compileBrush(scene, b, particles));
+  for (const b of brushes) b.nextEmit = frame;
+  return {
+    doc,
+    strokes: doc.strokes.map((s) => compileStrokeAt(s, offset)),
+    brushes,
+    particles: createFlowParticles(),
+    grid: createParticleGrid(),
+    offset,
+  };
+}
+
+/** A stroke as drawn, its anchored (or, if static, all) samples at the layer's offset, triangulated. */
+export function compileStrokeAt(doc: Stroke, offset: Vec): StrokeState {
+  const st = compileStroke(doc);
+  placeAnchored(st, offset);
+  if (st.meshed) st.triangleCount = triangulateOutline(st.s.xy, st.count, st.triangles);
+  return st;
 }
 
 /** The recovery tool: back to the document's initial shapes, as at frame 0. */
