@@ -1,12 +1,14 @@
 import type { StrokeView } from '../core/index.ts';
 import type { Canvas2D } from './Canvas2D.ts';
+import { traceInkContour } from './traceInkContour.ts';
 import { traceInkOutline } from './traceInkOutline.ts';
 
 /**
  * Draws a stroke's line in its colour and opacity. A line of one width is one
  * `stroke()` of its polyline with round caps and joins: the same shape as the ink
  * outline, painted once, at about a seventh of the canvas calls. A line whose width
- * varies (pen pressure) is one filled ink outline (see traceInkOutline).
+ * varies (pen pressure) is one filled ink outline (traceInkContour; traceInkOutline
+ * where a segment has no tangents).
  */
 export function drawStroke(ctx: Canvas2D, stroke: StrokeView): void {
   const opacity = clamp01(stroke.opacity);
@@ -28,7 +30,9 @@ export function drawStroke(ctx: Canvas2D, stroke: StrokeView): void {
     ctx.stroke();
   } else {
     ctx.fillStyle = stroke.color;
-    traceInkOutline(ctx, xy, width, count, stroke.closed);
+    if (!traceInkContour(ctx, xy, width, count, stroke.closed)) {
+      traceInkOutline(ctx, xy, width, count, stroke.closed);
+    }
     ctx.fill('nonzero');
   }
   ctx.globalAlpha = 1;
