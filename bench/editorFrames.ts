@@ -40,13 +40,17 @@ export interface Printer {
 }
 
 interface FrameRecord {
-  /** rAF timestamp intervals, ms. */
+  /** Whether the animation ran in the scene worker. */
+  worker: boolean;
+  /** The page's rAF timestamp intervals, ms: the main thread's frames. */
   intervals: number[];
-  /** Time in `advance` (the simulation steps) per frame, and steps taken, per frame. */
-  advance: number[];
-  steps: number[];
-  /** Whole canvas frame callback (advance + draw), per frame. */
-  work: number[];
+  /** Intervals between painted frames of the animation, ms. */
+  animation: number[];
+  /** Simulation time per painted frame that stepped, and paint time per painted frame. */
+  sim: number[];
+  paint: number[];
+  /** Steps taken in all. */
+  steps: number;
   elapsed: number;
 }
 
@@ -148,27 +152,58 @@ async function loadScene(page: Page, scene: Scene): Promise<void> {
   }, scene as unknown);
 }
 
-/** Warm up for `warmMs`, then record every animation frame for `recordMs`. */
+/**
+ * Warm up for `warmMs`, then record for `recordMs`: every requestAnimationFrame of
+ * the page (the main thread: input, panels, the tools' overlay), and every frame of
+ * the animation: in the worker, from its reports (`__ebSim.onStats`: steps, sim and
+ * paint time, when it was done); on the main thread, by wrapping `__ebSim.advance`.
+ */
 function recordFrames(page: Page, warmMs: number, recordMs: number): Promise<FrameRecord> {
   return page.evaluate(
     ({ warmMs, recordMs }) =>
       new Promise<FrameRecord>((resolve) => {
-        type Sim = { advance(now: number): number };
+        type Stats = { steps: number; simMs: number; paintMs: number; at: number };
+        type Sim = { advance?(now: number): number; onStats?: ((s: Stats) => void) | null };
         const sim = (window as unknown as { __ebSim: Sim }).__ebSim;
-        const rec: FrameRecord = { intervals: [], advance: [], steps: [], work: [], elapsed: 0 };
-        let recording = false;
-        const original = sim.advance;
-        sim.advance = function (this: Sim, now: number): number {
-          const t0 = performance.now();
-          const steps = original.call(this, now);
-          if (recording) {
-            rec.advance.push(performance.now() - t0);
-            rec.steps.push(steps);
-            // Runs when the canvas's frame callback (advance, then draw) returns.
-            queueMicrotask(() => rec.work.push(performance.now() - t0));
-          }
-          return steps;
+        const rec: FrameRecord = {
+          worker: typeof sim.advance !== 'function',
+          intervals: [],
+          animation: [],
+          sim: [],
+          paint: [],
+          steps: 0,
+          elapsed: 0,
         };
+        let recording = false;
+        let lastPainted = -1;
+        const painted = (at: number) => {
+          if (lastPainted >= 0) rec.animation.push(at - lastPainted);
+          lastPainted = at;
+        };
+        const original = sim.advance;
+        if (rec.worker) {
+          sim.onStats = (st) => {
+            if (!recording || st.paintMs === 0) return;
+            painted(st.at);
+            rec.steps += st.steps;
+            if (st.steps > 0) rec.sim.push(st.simMs);
+            rec.paint.push(st.paintMs);
+          };
+        } else if (original) {
+          sim.advance = function (this: Sim, now: number): number {
+            const t0 = performance.now();
+            const steps = original.call(this, now);
+            if (recording && steps > 0) {
+              const t1 = performance.now();
+              rec.sim.push(t1 - t0);
+              rec.steps += steps;
+              painted(t0);
+              // Runs when the canvas's frame callback (advance, then paint) returns.
+              queueMicrotask(() => rec.paint.push(performance.now() - t1));
+            }
+            return steps;
+          };
+        }
         setTimeout(() => {
           let last = -1;
           let start = 0;
@@ -181,7 +216,8 @@ function recordFrames(page: Page, warmMs: number, recordMs: number): Promise<Fra
             if (t - start < recordMs) requestAnimationFrame(onFrame);
             else {
               recording = false;
-              sim.advance = original;
+              if (original) sim.advance = original;
+              sim.onStats = null;
               rec.elapsed = t - start;
               resolve(rec);
             }
@@ -247,11 +283,13 @@ async function strokeLatency(page: Page, moves: number): Promise<LatencyRecord> 
 function frameNote(version: string, warmMs: number, recordMs: number): string[] {
   return [
     `Chromium ${version}, --disable-gpu (software raster); headless, no display: no vsync,`,
-    "the compositor's frame timer aims at 60 Hz. Per scene: loaded through __ebStore, played,",
-    `warmed up ${warmMs / 1000} s, then ${recordMs / 1000} s of requestAnimationFrame recorded. "frame": interval`,
-    'between rAF timestamps; "sim": __ebSim.advance (wrapped), per frame that stepped (the',
-    'scene\'s fixed step is 1/60 s; up to 4 steps per frame to catch up); "sim+draw": the canvas\'s',
-    'frame callback (advance to a microtask queued in it): the JS side of the draw, not the raster.',
+    "the compositor's frame timer aims at 60 Hz. Per scene and mode (the animation in the scene",
+    'worker, the default; and on the main thread, page /?worker=0): loaded through __ebStore,',
+    `played, warmed up ${warmMs / 1000} s, then ${recordMs / 1000} s recorded. "UI frame": interval between the page's`,
+    'rAF timestamps (the main thread: input, panels, the overlay of the stroke being drawn).',
+    '"animation": interval between painted frames of the animation; "sim": stepping per painted',
+    'frame (the scene\'s fixed step is 1/60 s, up to 4 steps per frame to catch up); "paint": the',
+    "scene's 2D calls (the worker's paint, or the main thread's callback after advance).",
   ];
 }
 
@@ -295,71 +333,73 @@ export async function editorFrames(quick: boolean, p: Printer): Promise<string[]
     await page.addInitScript('window.__name = (f) => f;');
     const errors: string[] = [];
     page.on('pageerror', (e) => errors.push(e.message));
-    await page.goto(url);
-    await page.waitForFunction(() => '__ebSim' in window && '__ebStore' in window);
     for (const line of frameNote(browser.version(), warmMs, recordMs)) console.log(`  ${line}`);
     let mediumVerdict = '';
     const rows: string[][] = [];
     const latRows: string[][] = [];
-    for (const s of STANDARD_SCENES) {
-      await loadScene(page, readScene(s.file));
-      const r = await recordFrames(page, warmMs, recordMs);
-      const stepped = r.advance.filter((_, i) => r.steps[i] > 0);
-      const workStepped = r.work.filter((_, i) => r.steps[i] > 0);
-      const totalSteps = r.steps.reduce((a, b) => a + b, 0);
-      const fps = (1000 * r.intervals.length) / r.elapsed;
-      const p95 = pct(r.intervals, 0.95);
-      rows.push([
-        s.name,
-        String(r.intervals.length),
-        fps.toFixed(1),
-        `${p.ms(pct(r.intervals, 0.5))} / ${p.ms(p95)}`,
-        p.ms(Math.max(...r.intervals)),
-        ((1000 * totalSteps) / r.elapsed).toFixed(1),
-        `${p.ms(pct(stepped, 0.5))} / ${p.ms(pct(stepped, 0.95))}`,
-        `${p.ms(pct(workStepped, 0.5))} / ${p.ms(pct(workStepped, 0.95))}`,
-      ]);
-      if (s.name === 'medium') {
-        mediumVerdict =
-          p95 <= FRAME_TARGET_MS
-            ? `met (${((100 * p95) / FRAME_TARGET_MS).toFixed(0)}% of it)`
-            : `MISSED by ×${(p95 / FRAME_TARGET_MS).toFixed(2)} (+${p.ms(p95 - FRAME_TARGET_MS)})`;
-        summary.push(
-          `editor ${'medium'.padEnd(10)} frame p95 ${p.ms(p95)}  target ≤ ${FRAME_TARGET_MS} ms: ${mediumVerdict}`,
-        );
-      }
-      if (LATENCY_SCENES.includes(s.name)) {
-        const l = await strokeLatency(page, moves);
-        const cell = (v: number[]) => `${p.ms(pct(v, 0.5))} / ${p.ms(pct(v, 0.95))}`;
-        latRows.push([
+    const cell = (v: number[]) => `${p.ms(pct(v, 0.5))} / ${p.ms(pct(v, 0.95))}`;
+    for (const worker of [true, false]) {
+      await page.goto(worker ? url : `${url}?worker=0`);
+      await page.waitForFunction(() => '__ebSim' in window && '__ebStore' in window);
+      const mode = worker ? 'worker' : 'main thread';
+      for (const s of STANDARD_SCENES) {
+        await loadScene(page, readScene(s.file));
+        const r = await recordFrames(page, warmMs, recordMs);
+        if (r.worker !== worker) throw new Error(`the page ran the ${mode} mode wrongly`);
+        const uiP95 = pct(r.intervals, 0.95);
+        const animP95 = pct(r.animation, 0.95);
+        rows.push([
           s.name,
-          `${l.painted.length} (stroke ${l.strokesAdded === 1 ? 'added' : 'NOT added'})`,
-          cell(l.dispatch),
-          cell(l.drawn),
-          cell(l.painted),
+          mode,
+          `${p.ms(pct(r.intervals, 0.5))} / ${p.ms(uiP95)}`,
+          ((1000 * (r.animation.length + 1)) / r.elapsed).toFixed(1),
+          `${p.ms(pct(r.animation, 0.5))} / ${p.ms(animP95)}`,
+          ((1000 * r.steps) / r.elapsed).toFixed(1),
+          cell(r.sim),
+          cell(r.paint),
         ]);
-        summary.push(
-          `editor ${s.name.padEnd(10)} stroke input→painted p95 ${p.ms(pct(l.painted, 0.95))}`,
-        );
+        if (s.name === 'medium') {
+          const verdict = (v: number) =>
+            v <= FRAME_TARGET_MS
+              ? `met (${((100 * v) / FRAME_TARGET_MS).toFixed(0)}%)`
+              : `MISSED ×${(v / FRAME_TARGET_MS).toFixed(2)}`;
+          const line = `UI frame p95 ${p.ms(uiP95)} ${verdict(uiP95)}; animation frame p95 ${p.ms(animP95)} ${verdict(animP95)}`;
+          if (worker) mediumVerdict = line;
+          summary.push(`editor medium (${mode}) ${line}; target ≤ ${FRAME_TARGET_MS} ms`);
+        }
+        if (LATENCY_SCENES.includes(s.name)) {
+          const l = await strokeLatency(page, moves);
+          latRows.push([
+            s.name,
+            mode,
+            `${l.painted.length} (stroke ${l.strokesAdded === 1 ? 'added' : 'NOT added'})`,
+            cell(l.dispatch),
+            cell(l.drawn),
+            cell(l.painted),
+          ]);
+          summary.push(
+            `editor ${s.name} (${mode}) stroke input→painted p95 ${p.ms(pct(l.painted, 0.95))}`,
+          );
+        }
       }
     }
     p.printTable(
       [
         'scene',
-        'frames',
-        'fps',
-        'frame p50 / p95',
-        'max',
+        'mode',
+        'UI frame p50 / p95',
+        'anim fps',
+        'animation p50 / p95',
         'steps/s',
         'sim p50 / p95',
-        'sim+draw p50 / p95',
+        'paint p50 / p95',
       ],
       rows,
     );
     if (mediumVerdict)
-      console.log(`  target: medium p95 frame ≤ ${FRAME_TARGET_MS} ms: ${mediumVerdict}`);
+      console.log(`  target p95 ≤ ${FRAME_TARGET_MS} ms, medium, worker: ${mediumVerdict}`);
     for (const line of latencyNote(moves)) console.log(`  ${line}`);
-    p.printTable(['scene', 'moves', 'dispatch', 'drawn', 'painted'], latRows);
+    p.printTable(['scene', 'mode', 'moves', 'dispatch', 'drawn', 'painted'], latRows);
     if (errors.length > 0) console.log(`  page errors: ${errors.slice(0, 3).join(' | ')}`);
   } finally {
     await browser?.close();

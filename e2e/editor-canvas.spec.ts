@@ -349,13 +349,15 @@ test('Figure 13: draw, anchor both ends, a smoke brush bends the stroke; swirl, 
     .poll(async () => inkSpread(await pixels(page), lineY, middle), { timeout: 15_000 })
     .toBeGreaterThan(drawnSpread + 6);
   await pixels(page, 'canvas-smoke-bends');
-  const ends = await page.evaluate(() => {
+  const ends = await page.evaluate(async () => {
     const sim = (
       window as unknown as {
-        __ebSim: { frame(): { layers: { strokes: { xy: Float64Array; count: number }[] }[] } };
+        __ebSim: {
+          snapshot(): Promise<{ layers: { strokes: { xy: Float64Array; count: number }[] }[] }>;
+        };
       }
     ).__ebSim;
-    const s = sim.frame().layers[0].strokes[0];
+    const s = (await sim.snapshot()).layers[0].strokes[0];
     return [s.xy[0], s.xy[1], s.xy[2 * s.count - 2], s.xy[2 * s.count - 1]];
   });
   expect(ends[0]).toBeCloseTo(200, 0);

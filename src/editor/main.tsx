@@ -7,6 +7,8 @@ import { createRoot } from 'react-dom/client';
 import { formatSceneError, loadScene, type Scene } from '../core/index.ts';
 import smoke from '../../examples/smoke.json';
 import { LiveSimulation } from './live/LiveSimulation.ts';
+import type { Simulation } from './live/Simulation.ts';
+import { WorkerSimulation } from './live/WorkerSimulation.ts';
 import { installShortcuts, restoreAutosave, startAutosave } from './persistence/index.ts';
 import { createEditorStore } from './state/editorStore.ts';
 import { App } from './ui/App.tsx';
@@ -26,7 +28,11 @@ async function start(): Promise<void> {
   }
 
   const store = createEditorStore(restored ?? defaultExample());
-  const sim = new LiveSimulation(store);
+  // The animation runs in a worker where the browser can paint a canvas from one
+  // (?worker=0 keeps it on the main thread, for comparison).
+  const inWorker =
+    WorkerSimulation.supported() && new URLSearchParams(location.search).get('worker') !== '0';
+  const sim: Simulation = inWorker ? new WorkerSimulation(store) : new LiveSimulation(store);
   if (restoreError === null) {
     startAutosave(store);
   } else {

@@ -1,8 +1,10 @@
-import { draw } from '../../render/index.ts';
-import type { LiveSimulation } from '../live/LiveSimulation.ts';
+import { LiveSimulation } from '../live/LiveSimulation.ts';
+import type { FrameNeeds, Simulation } from '../live/Simulation.ts';
+import { WorkerSimulation } from '../live/WorkerSimulation.ts';
 import type { EditorState, EditorStore } from '../state/editorStore.ts';
 import { textureDraft } from '../ui/textureDraft.ts';
 import { ImageCache } from './ImageCache.ts';
+import { paintScene, type ScenePaint } from './paintScene.ts';
 import { panState } from './panState.ts';
 import type { CanvasTool, ToolContext, ToolPointer } from './tools/CanvasTool.ts';
 import { ConstraintTool } from './tools/constraintTool.ts';
@@ -20,20 +22,28 @@ import {
   type View,
 } from './view.ts';
 
-/** The neutral grey around the scene: the page the artwork lies on. */
-export const PASTEBOARD = '#dfe1e5';
+export { PASTEBOARD } from './paintScene.ts';
 
 type Pan = { pointerId: number; last: Vec };
 type Pinch = { ids: [number, number]; last: { centre: Vec; distance: number } };
 
 /**
- * Everything the editor's canvas does, outside React: keeps the backing store at
- * the element's size in device pixels, runs the animation loop (advance the live
- * simulation, draw the frame, draw the gesture in progress), pans and zooms the
- * view, and hands pointer input to the active tool.
+ * Everything the editor's canvas does, outside React: keeps the backing stores at
+ * the element's size in device pixels, pans and zooms the view, hands pointer
+ * input to the active tool and draws the gesture in progress.
+ *
+ * Two canvases lie one on the other. The scene canvas below shows the live
+ * animation: painted by the scene worker where the simulation runs in one
+ * (WorkerSimulation), otherwise here, each animation frame. The overlay canvas on
+ * top takes the pointer and shows the tools' marks, drawn here only when they
+ * change, so a stroke being drawn appears at once whatever the scene costs.
  */
 export class CanvasController {
   private readonly ctx: CanvasRenderingContext2D;
+  /** The scene canvas's context when the scene is painted on this thread. */
+  private readonly sceneCtx: CanvasRenderingContext2D | null = null;
+  /** What the scene worker was last told to paint (sent again only when it changes). */
+  private sentPaint = '';
   private readonly images: ImageCache;
   private readonly tools = new Map<string, CanvasTool>();
   private readonly toolContext: ToolContext;
@@ -46,8 +56,13 @@ export class CanvasController {
   private sceneSize = { width: 0, height: 0 };
   /** CSS size and device pixel ratio the backing store was made for. */
   private size = { width: 0, height: 0, dpr: 1 };
+  /** The overlay needs drawing again. */
   private dirty = true;
-  private drawnFrame = -1;
+  /** A finished gesture's marks stay on the overlay until the scene shows its edit. */
+  private holding = false;
+  /** The scene needs painting again, when it is painted here. */
+  private sceneDirty = true;
+  private paintedFrame = -1;
   private raf = 0;
 
   /** The gesture in progress: the tool that took the pointer, and which pointer. */
@@ -60,13 +75,20 @@ export class CanvasController {
 
   constructor(
     private readonly canvas: HTMLCanvasElement,
+    private readonly sceneCanvas: HTMLCanvasElement,
     private readonly store: EditorStore,
-    private readonly sim: LiveSimulation,
+    private readonly sim: Simulation,
   ) {
     const ctx = canvas.getContext('2d');
     if (!ctx) throw new Error('This browser cannot draw on a canvas (no 2D context).');
     this.ctx = ctx;
-    this.images = new ImageCache(() => (this.dirty = true));
+    if (sim instanceof WorkerSimulation) {
+      sim.attach(sceneCanvas);
+    } else {
+      this.sceneCtx = sceneCanvas.getContext('2d');
+      if (!this.sceneCtx) throw new Error('This browser cannot draw on a canvas (no 2D context).');
+    }
+    this.images = new ImageCache(() => this.invalidate());
     this.toolContext = {
       store,
       sim,
@@ -103,6 +125,7 @@ export class CanvasController {
 
   dispose(): void {
     cancelAnimationFrame(this.raf);
+    if (this.sim instanceof WorkerSimulation) this.sim.detach();
     this.resizeObserver.disconnect();
     for (const d of this.disposers) d();
     this.gesture?.tool.cancel();
@@ -134,66 +157,72 @@ export class CanvasController {
     if (window.devicePixelRatio !== this.size.dpr && this.size.width > 0) {
       this.resize(this.size.width, this.size.height, null);
     }
-    const steps = this.sim.advance(now);
+    const sim = this.sim;
+    const steps = sim instanceof LiveSimulation ? sim.advance(now) : 0;
     this.gesture?.tool.tick?.();
-    // A still scene costs nothing: draw only when something changed (a Reset while
-    // paused changes the frame without a step).
-    const frame = this.sim.world.frame;
-    if (steps === 0 && !this.dirty && frame === this.drawnFrame) return;
-    this.dirty = false;
-    this.drawnFrame = frame;
-    this.render();
+    this.sim.needFrames(this.frameNeeds());
+    const paint = this.scenePaint();
+    if (sim instanceof WorkerSimulation) {
+      const key = `${this.canvas.width}x${this.canvas.height} ${JSON.stringify(paint)}`;
+      if (key !== this.sentPaint) {
+        this.sentPaint = key;
+        sim.setPaint(this.canvas.width, this.canvas.height, paint);
+      }
+    } else if (this.sceneCtx && sim instanceof LiveSimulation) {
+      // A still scene costs nothing: paint only when something changed (a Reset while
+      // paused changes the frame without a step).
+      const frame = sim.frameNumber;
+      if (steps > 0 || this.sceneDirty || frame !== this.paintedFrame) {
+        this.sceneDirty = false;
+        this.paintedFrame = frame;
+        paintScene(this.sceneCtx, sim.frame(), paint, this.images);
+      }
+    }
+    if (this.dirty && !this.holding) {
+      this.dirty = false;
+      this.drawOverlay();
+    }
   };
 
-  private render(): void {
-    const { canvas, ctx } = this;
-    if (canvas.width === 0 || canvas.height === 0) return;
+  /** What the active tool reads of the live frame: brush handles, or the strokes as they move. */
+  private frameNeeds(): FrameNeeds {
+    const { tool, drawMode } = this.store.getState();
+    if (tool === 'energy') return 'brushes';
+    if (tool === 'draw' && drawMode !== 'brush' && drawMode !== 'texture') return 'all';
+    return 'none';
+  }
+
+  /** Scene and overlay both to be drawn again (the view, the document or an image changed). */
+  private invalidate(): void {
+    this.dirty = true;
+    this.sceneDirty = true;
+  }
+
+  /** What the scene canvas shows: the view, and the overlays the tool and view options ask for. */
+  private scenePaint(): ScenePaint {
     const s = this.store.getState();
-    const frame = this.sim.frame();
-    const dpr = this.size.dpr;
-    const scale = this.view.zoom * dpr;
-    const offset = { x: this.view.x * dpr, y: this.view.y * dpr };
-    const w = frame.width * scale;
-    const h = frame.height * scale;
-
-    ctx.setTransform(1, 0, 0, 1, 0, 0);
-    ctx.globalAlpha = 1;
-    ctx.fillStyle = PASTEBOARD;
-    ctx.fillRect(0, 0, canvas.width, canvas.height);
-    // A soft shadow lifts the scene off the pasteboard; the renderer paints over its inside.
-    ctx.save();
-    ctx.shadowColor = 'rgba(15, 23, 42, 0.22)';
-    ctx.shadowBlur = 14 * dpr;
-    ctx.shadowOffsetY = 2 * dpr;
-    ctx.fillStyle = frame.background;
-    ctx.fillRect(offset.x, offset.y, w, h);
-    ctx.restore();
-
-    draw(ctx, frame, {
-      scale,
-      offset,
+    return {
+      view: { zoom: this.view.zoom, x: this.view.x, y: this.view.y },
+      dpr: this.size.dpr,
       showFill: s.view.showFill,
       showParticles: s.view.showParticles,
       showField: s.view.showField,
       showBrushes: s.tool === 'energy',
       showConstraints: s.tool === 'draw',
       selectedBrush: s.selectedBrushId,
-      images: this.images,
-    });
+    };
+  }
 
-    // What lies outside the scene is not in the picture: veil it, still visible.
+  /** The gesture in progress and the tool's own marks, in scene coordinates, over the scene. */
+  private drawOverlay(): void {
+    const { canvas, ctx } = this;
     ctx.setTransform(1, 0, 0, 1, 0, 0);
-    ctx.globalAlpha = 0.55;
-    ctx.fillStyle = PASTEBOARD;
-    ctx.beginPath();
-    ctx.rect(0, 0, canvas.width, canvas.height);
-    ctx.rect(offset.x, offset.y, w, h);
-    ctx.fill('evenodd');
-    ctx.globalAlpha = 1;
-
-    // The gesture in progress and the tool's own marks, on top, in scene coordinates.
+    ctx.clearRect(0, 0, canvas.width, canvas.height);
+    if (canvas.width === 0 || canvas.height === 0) return;
+    const dpr = this.size.dpr;
+    const scale = this.view.zoom * dpr;
     ctx.save();
-    ctx.setTransform(scale, 0, 0, scale, offset.x, offset.y);
+    ctx.setTransform(scale, 0, 0, scale, this.view.x * dpr, this.view.y * dpr);
     const current = this.currentTool();
     if (current && current !== this.gesture?.tool) current.drawOverlay(ctx, scale);
     this.gesture?.tool.drawOverlay(ctx, scale);
@@ -222,10 +251,15 @@ export class CanvasController {
     const ph = agrees ? device.h : Math.max(1, Math.round(cssH * dpr));
     if (this.canvas.width !== pw) this.canvas.width = pw;
     if (this.canvas.height !== ph) this.canvas.height = ph;
+    // The worker sizes its canvas itself (scenePaint carries the size).
+    if (this.sceneCtx) {
+      if (this.sceneCanvas.width !== pw) this.sceneCanvas.width = pw;
+      if (this.sceneCanvas.height !== ph) this.sceneCanvas.height = ph;
+    }
     if (this.fitted) this.refit();
     // Otherwise keep what the user looks at in the middle of the canvas.
     else this.setView(panView(this.view, (cssW - old.width) / 2, (cssH - old.height) / 2), false);
-    this.dirty = true;
+    this.invalidate();
   }
 
   private refit(): void {
@@ -239,7 +273,7 @@ export class CanvasController {
   private setView(view: View, fitted: boolean): void {
     this.view = view;
     this.fitted = fitted;
-    this.dirty = true;
+    this.invalidate();
     // For tests and tools outside: where the scene is on screen.
     const d = this.canvas.dataset;
     d.zoom = String(view.zoom);
@@ -248,7 +282,7 @@ export class CanvasController {
   }
 
   private onStoreChange(s: EditorState, prev: EditorState): void {
-    this.dirty = true;
+    this.invalidate();
     if (s.doc !== prev.doc) {
       // A document of another size (Open, restore) is shown whole again.
       if (s.doc.width !== this.sceneSize.width || s.doc.height !== this.sceneSize.height)
@@ -311,7 +345,18 @@ export class CanvasController {
 
   // ——— Pointer input ———
 
+  /** Keep the overlay as it is until the scene canvas shows the document as it is now. */
+  private holdOverlay(): void {
+    if (this.holding) return;
+    this.holding = true;
+    this.sim.whenPainted(() => {
+      this.holding = false;
+      this.dirty = true;
+    });
+  }
+
   private readonly onPointerDown = (e: PointerEvent): void => {
+    this.holding = false;
     // Keys go to the canvas now, not to the last button pressed (Space would press it).
     this.canvas.focus({ preventScroll: true });
     if (e.pointerType === 'touch') {
@@ -395,6 +440,7 @@ export class CanvasController {
       this.gesture = null;
       tool.up(this.toolPointer(e, this.canvas.getBoundingClientRect()));
       this.dirty = true;
+      this.holdOverlay();
       this.updateCursor();
     }
   };

@@ -1,4 +1,4 @@
-import type { Frame } from '../../core/index.ts';
+import type { FrameSnapshot } from '../live/copyFrame.ts';
 import type { Vec } from './view.ts';
 
 /**
@@ -6,7 +6,7 @@ import type { Vec } from './view.ts';
  * nearest to `p` within `radius` (scene px), among visible layers; null if none.
  * On a tie the later brush wins, as it is drawn on top.
  */
-export function hitBrushHandle(frame: Frame, p: Vec, radius: number): string | null {
+export function hitBrushHandle(frame: FrameSnapshot, p: Vec, radius: number): string | null {
   let best: string | null = null;
   let bestDistance = radius;
   for (const layer of frame.layers) {

@@ -1,7 +1,9 @@
 /**
- * The live animation behind the editor's canvas: a world compiled from the store's
+ * The live animation on the main thread: a world compiled from the store's
  * document, patched (not restarted) on every edit so the animation reacts at once,
- * and stepped at the scene's fps by a fixed-step clock while playing.
+ * and stepped at the scene's fps by a fixed-step clock while playing. The editor
+ * runs it in a worker instead where the browser can (WorkerSimulation); the tests
+ * of the tools use this one directly.
  */
 import {
   compile,
@@ -14,11 +16,14 @@ import {
 } from '../../core/index.ts';
 import { createClock, restartClock, tick, type FixedStepClock } from '../../player/fixedStep.ts';
 import type { EditorStore } from '../state/editorStore.ts';
+import { copyFrame, type FrameSnapshot } from './copyFrame.ts';
+import type { Simulation } from './Simulation.ts';
 
-export class LiveSimulation {
+export class LiveSimulation implements Simulation {
   world: World;
   private clock: FixedStepClock = createClock();
   private unsubscribe: () => void;
+  private readonly listeners = new Set<() => void>();
 
   constructor(private store: EditorStore) {
     this.world = compile(store.getState().doc);
@@ -36,25 +41,52 @@ export class LiveSimulation {
     }
     const steps = tick(this.clock, now, this.world.scene.fps);
     for (let i = 0; i < steps; i++) step(this.world);
+    if (steps > 0) this.changed();
     return steps;
   }
 
-  /** One step, whatever the clock (for stepping while paused). */
-  stepOnce(): void {
-    step(this.world);
+  get frameNumber(): number {
+    return this.world.frame;
   }
 
-  /** The recovery tool: every stroke back to its drawn shape. */
+  stepOnce(): void {
+    step(this.world);
+    this.changed();
+  }
+
   reset(): void {
     reset(this.world);
     restartClock(this.clock);
+    this.changed();
   }
 
+  /** The current frame: a view on the world's arrays, valid until the next step. */
   frame(): Frame {
     return frameOf(this.world);
   }
 
+  /** The scene is painted on this thread, in the same animation frame as the overlay. */
+  whenPainted(callback: () => void): void {
+    callback();
+  }
+
+  /** The live frame is always at hand here. */
+  needFrames(): void {}
+
+  snapshot(): Promise<FrameSnapshot> {
+    return Promise.resolve(copyFrame(this.frame()));
+  }
+
+  subscribe(listener: () => void): () => void {
+    this.listeners.add(listener);
+    return () => this.listeners.delete(listener);
+  }
+
   dispose(): void {
     this.unsubscribe();
+  }
+
+  private changed(): void {
+    for (const l of this.listeners) l();
   }
 }

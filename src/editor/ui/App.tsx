@@ -1,5 +1,5 @@
 import { EditorCanvas } from '../canvas/EditorCanvas.tsx';
-import type { LiveSimulation } from '../live/LiveSimulation.ts';
+import type { Simulation } from '../live/Simulation.ts';
 import type { EditorStore } from '../state/editorStore.ts';
 import { ContextBar } from './ContextBar.tsx';
 import { GlobalToolbar } from './GlobalToolbar.tsx';
@@ -10,7 +10,7 @@ import './editor.css';
 
 interface Props {
   store: EditorStore;
-  sim: LiveSimulation;
+  sim: Simulation;
 }
 
 /**

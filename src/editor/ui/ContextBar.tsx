@@ -1,5 +1,5 @@
 import { useStore } from 'zustand';
-import type { LiveSimulation } from '../live/LiveSimulation.ts';
+import type { Simulation } from '../live/Simulation.ts';
 import type { EditorStore } from '../state/editorStore.ts';
 import { DrawToolbar } from './DrawToolbar.tsx';
 import { EnergyToolbar } from './EnergyToolbar.tsx';
@@ -7,7 +7,7 @@ import { MotionToolbar } from './MotionToolbar.tsx';
 
 interface Props {
   store: EditorStore;
-  sim: LiveSimulation;
+  sim: Simulation;
 }
 
 /** The contextual toolbar (Figure 9d): the controls of the active global tool. */

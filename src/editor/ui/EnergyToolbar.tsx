@@ -7,7 +7,7 @@ import {
   type Scene,
 } from '../../core/index.ts';
 import { PARTICLE_COLORS } from '../../render/index.ts';
-import type { LiveSimulation } from '../live/LiveSimulation.ts';
+import type { Simulation } from '../live/Simulation.ts';
 import {
   findBrush,
   findLayer,
@@ -28,7 +28,7 @@ import { ToggleButton } from './ToggleButton.tsx';
 
 interface Props {
   store: EditorStore;
-  sim: LiveSimulation;
+  sim: Simulation;
 }
 
 type Recipe = (draft: Draft<Scene>) => void;

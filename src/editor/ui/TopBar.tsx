@@ -1,7 +1,7 @@
 import { useEffect, useRef, useState, type KeyboardEvent as ReactKeyboardEvent } from 'react';
 import { useStore } from 'zustand';
 import { openSceneFile, saveSceneFile } from '../persistence/index.ts';
-import type { LiveSimulation } from '../live/LiveSimulation.ts';
+import type { Simulation } from '../live/Simulation.ts';
 import type { EditorStore } from '../state/editorStore.ts';
 import { exportFramePng } from './exportFramePng.ts';
 import {
@@ -17,7 +17,7 @@ import {
 
 interface Props {
   store: EditorStore;
-  sim: LiveSimulation;
+  sim: Simulation;
 }
 
 /** How often the frame counter is read (ms): a few times a second is enough to read. */
@@ -111,11 +111,11 @@ export function TopBar({ store, sim }: Props) {
  * The frame number, read from the world a few times a second and written straight
  * into the element: a React render per animation frame would cost the animation.
  */
-function FrameCounter({ sim }: { sim: LiveSimulation }) {
+function FrameCounter({ sim }: { sim: Simulation }) {
   const output = useRef<HTMLOutputElement>(null);
   useEffect(() => {
     const show = () => {
-      if (output.current) output.current.value = `Frame ${sim.world.frame}`;
+      if (output.current) output.current.value = `Frame ${sim.frameNumber}`;
     };
     show();
     const timer = setInterval(show, COUNTER_PERIOD);

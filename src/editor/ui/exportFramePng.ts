@@ -4,10 +4,10 @@
  */
 import { draw } from '../../render/index.ts';
 import { decodeTexture, textureUrls } from '../../player/textures.ts';
-import type { LiveSimulation } from '../live/LiveSimulation.ts';
+import type { Simulation } from '../live/Simulation.ts';
 import type { EditorStore } from '../state/editorStore.ts';
 
-export async function exportFramePng(store: EditorStore, sim: LiveSimulation): Promise<void> {
+export async function exportFramePng(store: EditorStore, sim: Simulation): Promise<void> {
   const { doc, view } = store.getState();
   const images = new Map<string, HTMLImageElement>();
   // A texture that fails to decode costs its texture only, as on screen.
@@ -19,9 +19,10 @@ export async function exportFramePng(store: EditorStore, sim: LiveSimulation): P
       ),
     ),
   );
-  // The frame is a view on the live world's arrays, so it is taken and drawn at once,
-  // after the (asynchronous) decoding: what is drawn is one consistent frame.
-  const frame = sim.frame();
+  // A copy of the frame on screen; the export shows no velocity field, so the copy's
+  // lack of one (it stays with the live world) costs nothing.
+  const snapshot = await sim.snapshot();
+  const frame = { ...snapshot, velocityAt: noField };
   const canvas = document.createElement('canvas');
   canvas.width = doc.width;
   canvas.height = doc.height;
@@ -31,6 +32,11 @@ export async function exportFramePng(store: EditorStore, sim: LiveSimulation): P
   const blob = await new Promise<Blob | null>((resolve) => canvas.toBlob(resolve, 'image/png'));
   if (!blob) throw new Error('the browser could not encode the PNG');
   download(blob, `energy-brushes-frame-${String(frame.frame).padStart(4, '0')}.png`);
+}
+
+function noField(_layer: number, _x: number, _y: number, out: { x: number; y: number }): void {
+  out.x = 0;
+  out.y = 0;
 }
 
 function download(blob: Blob, name: string): void {

@@ -1,5 +1,5 @@
 import type { EditorStore } from '../../state/editorStore.ts';
-import type { LiveSimulation } from '../../live/LiveSimulation.ts';
+import type { Simulation } from '../../live/Simulation.ts';
 
 /** One pointer position as a tool sees it. */
 export interface ToolPointer {
@@ -15,7 +15,7 @@ export interface ToolPointer {
 /** What tools may use: the document (through the store), the live frame, the zoom. */
 export interface ToolContext {
   store: EditorStore;
-  sim: LiveSimulation;
+  sim: Simulation;
   /** CSS px per scene px: turns on-screen sizes (hit radii, spacing) into scene px. */
   zoom(): number;
   /** A decoded image by data URL, or undefined while it is still decoding. */

@@ -1,0 +1,72 @@
+import type { Frame } from '../../core/index.ts';
+import { draw, type DrawableImage, type ImageLookup } from '../../render/index.ts';
+
+/** The neutral grey around the scene: the page the artwork lies on. */
+export const PASTEBOARD = '#dfe1e5';
+
+/** What the scene canvas shows besides the frame: the view and the overlays switched on. */
+export interface ScenePaint {
+  /** CSS px per scene px, and where the scene's origin is, in CSS px. */
+  view: { zoom: number; x: number; y: number };
+  dpr: number;
+  showFill: boolean;
+  showParticles: boolean;
+  showField: boolean;
+  showBrushes: boolean;
+  showConstraints: boolean;
+  selectedBrush: string | null;
+}
+
+/**
+ * Paints the whole scene canvas (device px): the pasteboard, the scene lifted
+ * off it by a soft shadow, the frame by the renderer, and a veil over what lies
+ * outside the scene. The same code runs on the main thread and in the worker.
+ */
+export function paintScene(
+  ctx: CanvasRenderingContext2D | OffscreenCanvasRenderingContext2D,
+  frame: Frame,
+  paint: ScenePaint,
+  images: ImageLookup<CanvasImageSource & DrawableImage> | null,
+): void {
+  const { canvas } = ctx;
+  if (canvas.width === 0 || canvas.height === 0) return;
+  const scale = paint.view.zoom * paint.dpr;
+  const offset = { x: paint.view.x * paint.dpr, y: paint.view.y * paint.dpr };
+  const w = frame.width * scale;
+  const h = frame.height * scale;
+
+  ctx.setTransform(1, 0, 0, 1, 0, 0);
+  ctx.globalAlpha = 1;
+  ctx.fillStyle = PASTEBOARD;
+  ctx.fillRect(0, 0, canvas.width, canvas.height);
+  // A soft shadow lifts the scene off the pasteboard; the renderer paints over its inside.
+  ctx.save();
+  ctx.shadowColor = 'rgba(15, 23, 42, 0.22)';
+  ctx.shadowBlur = 14 * paint.dpr;
+  ctx.shadowOffsetY = 2 * paint.dpr;
+  ctx.fillStyle = frame.background;
+  ctx.fillRect(offset.x, offset.y, w, h);
+  ctx.restore();
+
+  draw<CanvasImageSource>(ctx, frame, {
+    scale,
+    offset,
+    showFill: paint.showFill,
+    showParticles: paint.showParticles,
+    showField: paint.showField,
+    showBrushes: paint.showBrushes,
+    showConstraints: paint.showConstraints,
+    selectedBrush: paint.selectedBrush,
+    images,
+  });
+
+  // What lies outside the scene is not in the picture: veil it, still visible.
+  ctx.setTransform(1, 0, 0, 1, 0, 0);
+  ctx.globalAlpha = 0.55;
+  ctx.fillStyle = PASTEBOARD;
+  ctx.beginPath();
+  ctx.rect(0, 0, canvas.width, canvas.height);
+  ctx.rect(offset.x, offset.y, w, h);
+  ctx.fill('evenodd');
+  ctx.globalAlpha = 1;
+}

@@ -1,0 +1,34 @@
+import type { FrameSnapshot } from './copyFrame.ts';
+
+/**
+ * The live animation as the editor's UI sees it, wherever it runs: on the main
+ * thread (LiveSimulation) or in a worker (WorkerSimulation). It follows the
+ * store's document and play state by itself.
+ */
+export type FrameNeeds = 'none' | 'brushes' | 'all';
+
+export interface Simulation {
+  /** Frames stepped since compile or the last Reset. */
+  readonly frameNumber: number;
+  /** The recovery tool: every stroke back to its drawn shape. */
+  reset(): void;
+  /** One step, whatever the clock (for stepping while paused). */
+  stepOnce(): void;
+  /**
+   * The frame as the tools see it: the live one on the main thread; from a worker,
+   * the latest copy it sent, with what `needFrames` asked for (nothing until asked).
+   */
+  frame(): FrameSnapshot;
+  /** What the tools need of each frame: nothing, the brushes (handles), or all. */
+  needFrames(needs: FrameNeeds): void;
+  /** A copy of the current frame (for tests and exports that read positions). */
+  snapshot(): Promise<FrameSnapshot>;
+  /**
+   * Calls back once the scene canvas shows the current document: the tools keep
+   * their marks of a finished gesture until then, so what was drawn never blinks.
+   */
+  whenPainted(callback: () => void): void;
+  /** Called after each new frame (a step or a reset). */
+  subscribe(listener: () => void): () => void;
+  dispose(): void;
+}

@@ -1,0 +1,142 @@
+import type { EditorStore } from '../state/editorStore.ts';
+import type { ScenePaint } from '../canvas/paintScene.ts';
+import { emptyFrame, type FrameSnapshot } from './copyFrame.ts';
+import type { FrameNeeds, Simulation } from './Simulation.ts';
+import type { FromWorker, ToWorker } from './workerMessages.ts';
+
+/** What one worker frame cost, for the benchmark and the curious (`__ebSim.stats`). */
+export interface WorkerFrameStats {
+  frame: number;
+  steps: number;
+  simMs: number;
+  paintMs: number;
+  /** performance.now() in the worker when the frame was done (same time origin as the page's). */
+  at: number;
+}
+
+/**
+ * The live animation in a Web Worker (sceneWorker.ts): the main thread keeps the
+ * document, the tools and the overlays; the worker steps the world and paints the
+ * scene canvas it is handed (`attach`). The document and play state are sent on
+ * every change of the store.
+ */
+export class WorkerSimulation implements Simulation {
+  frameNumber = 0;
+  /** Called for each frame the worker reports (the benchmark listens here). */
+  onStats: ((stats: WorkerFrameStats) => void) | null = null;
+  private readonly worker: Worker;
+  private readonly listeners = new Set<() => void>();
+  private readonly snapshots = new Map<number, (frame: FrameSnapshot) => void>();
+  private nextSnapshot = 1;
+  private latest: FrameSnapshot;
+  private needs: FrameNeeds = 'none';
+  private revision = 0;
+  private painted: { revision: number; callback: () => void }[] = [];
+  private readonly unsubscribe: () => void;
+
+  constructor(private readonly store: EditorStore) {
+    this.worker = new Worker(new URL('./sceneWorker.ts', import.meta.url), {
+      type: 'module',
+      name: 'Energy Brushes scene',
+    });
+    this.worker.onmessage = (e: MessageEvent<FromWorker>) => this.receive(e.data);
+    this.worker.onerror = (e) => {
+      store.getState().notify('error', `The animation stopped: ${e.message || 'worker error'}`);
+    };
+    const s = store.getState();
+    this.latest = emptyFrame(s.doc.width, s.doc.height);
+    this.send({ type: 'doc', doc: s.doc, revision: ++this.revision });
+    this.send({ type: 'playing', playing: s.playing });
+    this.unsubscribe = store.subscribe((now, prev) => {
+      if (now.doc !== prev.doc) this.send({ type: 'doc', doc: now.doc, revision: ++this.revision });
+      if (now.playing !== prev.playing) this.send({ type: 'playing', playing: now.playing });
+    });
+  }
+
+  /** Whether this browser can paint a canvas from a worker. */
+  static supported(): boolean {
+    return (
+      typeof Worker !== 'undefined' &&
+      typeof OffscreenCanvas !== 'undefined' &&
+      typeof HTMLCanvasElement.prototype.transferControlToOffscreen === 'function'
+    );
+  }
+
+  /** Hand the scene canvas to the worker (once per canvas element). */
+  attach(canvas: HTMLCanvasElement): void {
+    const offscreen = canvas.transferControlToOffscreen();
+    this.worker.postMessage({ type: 'canvas', canvas: offscreen } satisfies ToWorker, [offscreen]);
+  }
+
+  detach(): void {
+    this.send({ type: 'detach' });
+  }
+
+  /** The backing store's size in device px, the view and the overlays to paint. */
+  setPaint(width: number, height: number, paint: ScenePaint): void {
+    this.send({ type: 'paint', width, height, paint });
+  }
+
+  whenPainted(callback: () => void): void {
+    this.painted.push({ revision: this.revision, callback });
+  }
+
+  frame(): FrameSnapshot {
+    return this.latest;
+  }
+
+  needFrames(needs: FrameNeeds): void {
+    if (needs === this.needs) return;
+    this.needs = needs;
+    this.send({ type: 'needs', needs });
+  }
+
+  reset(): void {
+    this.send({ type: 'reset' });
+  }
+
+  stepOnce(): void {
+    this.send({ type: 'step' });
+  }
+
+  snapshot(): Promise<FrameSnapshot> {
+    const id = this.nextSnapshot++;
+    return new Promise((resolve) => {
+      this.snapshots.set(id, resolve);
+      this.send({ type: 'snapshot', id });
+    });
+  }
+
+  subscribe(listener: () => void): () => void {
+    this.listeners.add(listener);
+    return () => this.listeners.delete(listener);
+  }
+
+  dispose(): void {
+    this.unsubscribe();
+    this.worker.terminate();
+  }
+
+  private send(m: ToWorker): void {
+    this.worker.postMessage(m);
+  }
+
+  private receive(m: FromWorker): void {
+    if (m.type === 'frame') {
+      this.frameNumber = m.frame;
+      if (m.copy) this.latest = m.copy;
+      if (this.painted.length > 0) {
+        const due = this.painted.filter((w) => w.revision <= m.revision);
+        this.painted = this.painted.filter((w) => w.revision > m.revision);
+        for (const w of due) w.callback();
+      }
+      this.onStats?.(m);
+      for (const l of this.listeners) l();
+    } else if (m.type === 'snapshot') {
+      this.snapshots.get(m.id)?.(m.frame);
+      this.snapshots.delete(m.id);
+    } else {
+      this.store.getState().notify('error', `The animation hit an error: ${m.message}`);
+    }
+  }
+}

@@ -1,0 +1,184 @@
+/**
+ * The scene worker: the live world and the painting of the scene canvas, off the
+ * main thread, so that stepping and rasterizing a large scene never holds up the
+ * pointer, the panels or the stroke being drawn. The main thread sends the
+ * document on each edit (patched in, as on the main thread), the play state, the
+ * view; this side steps at the scene's fps with the fixed-step clock and paints
+ * each new frame into the canvas it was handed.
+ */
+import { compile, frameOf, patchWorld, reset, step, type World } from '../../core/index.ts';
+import { createClock, restartClock, tick } from '../../player/fixedStep.ts';
+import { paintScene, type ScenePaint } from '../canvas/paintScene.ts';
+import { copyFrame, frameBuffers } from './copyFrame.ts';
+import type { FrameNeeds } from './Simulation.ts';
+import type { FromWorker, ToWorker } from './workerMessages.ts';
+
+/** What this file uses of a dedicated worker's global scope (the DOM typings lack it). */
+interface WorkerScope {
+  onmessage: ((e: MessageEvent<ToWorker>) => void) | null;
+  postMessage(message: FromWorker, transfer?: Transferable[]): void;
+  requestAnimationFrame?(callback: (now: number) => void): number;
+}
+
+const scope = self as unknown as WorkerScope;
+
+let world: World | null = null;
+let playing = false;
+const clock = createClock();
+let canvas: OffscreenCanvas | null = null;
+let ctx: OffscreenCanvasRenderingContext2D | null = null;
+let paint: ScenePaint | null = null;
+/** Something other than a step changed what the canvas shows. */
+let dirty = true;
+let scheduled = false;
+let needs: FrameNeeds = 'none';
+/** The document revision received, and the one the canvas shows. */
+let revision = 0;
+let paintedRevision = 0;
+
+const bitmaps = new Map<string, ImageBitmap | 'pending' | 'failed'>();
+const images = {
+  get(url: string): ImageBitmap | undefined {
+    const entry = bitmaps.get(url);
+    if (entry === undefined) decode(url);
+    return typeof entry === 'object' ? entry : undefined;
+  },
+};
+
+scope.onmessage = (e: MessageEvent<ToWorker>) => {
+  try {
+    receive(e.data);
+  } catch (error) {
+    post({ type: 'error', message: error instanceof Error ? error.message : String(error) });
+  }
+};
+
+function receive(m: ToWorker): void {
+  switch (m.type) {
+    case 'doc':
+      revision = m.revision;
+      if (world) patchWorld(world, m.doc);
+      else world = compile(m.doc);
+      forgetUnused(m.doc.layers.flatMap((l) => l.strokes.map((s) => s.texture?.image ?? '')));
+      break;
+    case 'playing':
+      playing = m.playing;
+      restartClock(clock);
+      break;
+    case 'reset':
+      if (world) reset(world);
+      restartClock(clock);
+      announce(0, 0, 0);
+      break;
+    case 'step':
+      if (world) step(world);
+      announce(1, 0, 0);
+      break;
+    case 'canvas':
+      canvas = m.canvas;
+      ctx = canvas.getContext('2d');
+      break;
+    case 'detach':
+      canvas = null;
+      ctx = null;
+      break;
+    case 'paint':
+      paint = m.paint;
+      if (canvas && (canvas.width !== m.width || canvas.height !== m.height)) {
+        canvas.width = m.width;
+        canvas.height = m.height;
+      }
+      break;
+    case 'needs':
+      needs = m.needs;
+      announce(0, 0, 0);
+      return;
+    case 'snapshot':
+      if (world) post({ type: 'snapshot', id: m.id, frame: copyFrame(frameOf(world)) });
+      return;
+  }
+  dirty = true;
+  schedule();
+}
+
+/** One animation frame: the steps real time asks for, then a paint if anything changed. */
+function onFrame(now: number): void {
+  scheduled = false;
+  if (!world) return;
+  let steps = 0;
+  let simMs = 0;
+  if (playing) {
+    steps = tick(clock, now, world.scene.fps);
+    const t0 = performance.now();
+    for (let i = 0; i < steps; i++) step(world);
+    simMs = performance.now() - t0;
+    // Keep the clock running while playing, even through frames without a step.
+    schedule();
+  }
+  if (steps === 0 && !dirty) return;
+  dirty = false;
+  let paintMs = 0;
+  if (ctx && paint) {
+    const t0 = performance.now();
+    paintScene(ctx, frameOf(world), paint, images);
+    paintedRevision = revision;
+    paintMs = performance.now() - t0;
+  }
+  if (steps > 0 || paintMs > 0) announce(steps, simMs, paintMs);
+}
+
+function announce(steps: number, simMs: number, paintMs: number): void {
+  if (!world) return;
+  const copy = needs === 'none' ? null : copyFrame(frameOf(world), needs === 'all');
+  const m: FromWorker = {
+    type: 'frame',
+    frame: world.frame,
+    steps,
+    simMs,
+    paintMs,
+    at: performance.now(),
+    revision: paintedRevision,
+    copy,
+  };
+  // The copies are this message's alone: moved, not cloned.
+  scope.postMessage(m, copy ? (frameBuffers(copy) as Transferable[]) : []);
+}
+
+function schedule(): void {
+  if (scheduled) return;
+  scheduled = true;
+  // Dedicated workers have animation frames where OffscreenCanvas is supported.
+  if (typeof scope.requestAnimationFrame === 'function') scope.requestAnimationFrame(onFrame);
+  else setTimeout(() => onFrame(performance.now()), 16);
+}
+
+function decode(url: string): void {
+  bitmaps.set(url, 'pending');
+  fetch(url)
+    .then((r) => r.blob())
+    .then((blob) => createImageBitmap(blob))
+    .then(
+      (bitmap) => {
+        bitmaps.set(url, bitmap);
+        dirty = true;
+        schedule();
+      },
+      () => {
+        // Drawn without its texture, as on the main thread; not tried again.
+        bitmaps.set(url, 'failed');
+      },
+    );
+}
+
+function forgetUnused(used: string[]): void {
+  const keep = new Set(used);
+  for (const [url, entry] of bitmaps) {
+    if (keep.has(url)) continue;
+    if (typeof entry === 'object') entry.close();
+    bitmaps.delete(url);
+  }
+}
+
+function post(m: FromWorker): void {
+  scope.postMessage(m);
+}
