@@ -524,6 +524,54 @@ test('constraints: rigidity is marked green, and Erase constraint takes it off',
   expect((await layers(page))[0].strokes[0].rigid).toHaveLength(1);
 });
 
+test('Select: click a stroke, restyle it, drag it, delete it; each one undo step', async ({
+  page,
+}) => {
+  await startEmpty(page);
+  await pickInk(page);
+  // A static stroke keeps still, so its pixels say where it is.
+  await button(page, 'Static').click();
+  await drag(page, line([200, 300], [600, 300], 20));
+  await drag(page, line([200, 450], [600, 450], 20));
+  await button(page, 'Select').click();
+  await drag(page, [[400, 302]]);
+  const [first, second] = (await layers(page))[0].strokes;
+  expect(await editorState(page, 'selectedStrokeId')).toBe(first.id);
+  // The toolbar now speaks of the selection and edits it, one undo step per change.
+  await expect(page.getByText('Selected stroke', { exact: true })).toBeVisible();
+  // Between the selection box's dashes, which lie 8 px or more off the line.
+  const band = await sceneRect(page, [300, 294], [500, 306]);
+  const thin = inkAmount(await pixels(page), band);
+  const thickness = page.getByRole('slider', { name: 'Thickness' });
+  await thickness.focus();
+  for (let i = 0; i < 6; i++) await thickness.press('ArrowRight');
+  const widths = () =>
+    layers(page).then((l) => l[0].strokes.map((s) => (s as unknown as { width: number }).width));
+  expect(await widths()).toEqual([6, 3]);
+  // Twice the width, about twice the ink.
+  await expect
+    .poll(async () => inkAmount(await pixels(page, 'canvas-select'), band))
+    .toBeGreaterThan(1.6 * thin);
+
+  // A drag moves it, and the picture with it.
+  await drag(page, line([400, 300], [400, 380], 8));
+  expect((await layers(page))[0].strokes[0].points[0][1]).toBeCloseTo(380, 0);
+  const moved = await sceneRect(page, [300, 374], [500, 386]);
+  await expect.poll(async () => inkAmount(await pixels(page), moved)).toBeGreaterThan(thin);
+  expect(inkAmount(await pixels(page), band)).toBeLessThan(thin / 4);
+
+  // Delete removes it; Undo brings it back, then undoes the move.
+  await page.keyboard.press('Delete');
+  expect((await layers(page))[0].strokes.map((s) => s.id)).toEqual([second.id]);
+  await button(page, 'Undo').click();
+  expect((await layers(page))[0].strokes.map((s) => s.id)).toEqual([first.id, second.id]);
+  await button(page, 'Undo').click();
+  expect((await layers(page))[0].strokes[0].points[0][1]).toBeCloseTo(300, 0);
+  // Clicking empty canvas deselects.
+  await drag(page, [[400, 150]]);
+  expect(await editorState(page, 'selectedStrokeId')).toBeNull();
+});
+
 test('pan with Space-drag and the middle button, zoom with the wheel around the pointer', async ({
   page,
 }) => {

@@ -145,6 +145,28 @@ test('opens with the default example playing: the counter runs and the canvas mo
   expect(countChanged(before, after)).toBeGreaterThan(100);
 });
 
+test('the animation runs in the scene worker, and on the main thread with ?worker=0', async ({
+  page,
+}) => {
+  for (const [path, worker] of [
+    ['/', true],
+    ['/?worker=0', false],
+  ] as const) {
+    await page.goto(path);
+    await expect(stage(page).locator('canvas').first()).toBeVisible();
+    // The main-thread simulation is the one with an `advance` for the canvas to call.
+    const inWorker = await page.evaluate(
+      () => typeof (window as unknown as { __ebSim: { advance?: unknown } }).__ebSim.advance,
+    );
+    expect(inWorker === 'undefined').toBe(worker);
+    const first = await frameNumber(page);
+    const before = await stagePixels(page);
+    expect(countNear(before, FILAMENT)).toBeGreaterThan(200);
+    await expect.poll(() => frameNumber(page), { timeout: 10_000 }).toBeGreaterThan(first + 20);
+    expect(countChanged(before, await stagePixels(page))).toBeGreaterThan(100);
+  }
+});
+
 test('the always-there controls of DESIGN §5 are present', async ({ page }) => {
   for (const name of ['Pause', 'Undo', 'Redo', 'Open', 'Save', 'Export']) {
     await expect(button(page, name)).toBeVisible();

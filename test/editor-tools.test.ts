@@ -31,7 +31,9 @@ import type { ToolContext, ToolPointer } from '../src/editor/canvas/tools/Canvas
 import { ConstraintTool } from '../src/editor/canvas/tools/constraintTool.ts';
 import { EnergyBrushTool } from '../src/editor/canvas/tools/energyBrushTool.ts';
 import { MotionTool } from '../src/editor/canvas/tools/motionTool.ts';
+import { SelectTool } from '../src/editor/canvas/tools/selectTool.ts';
 import { StrokeTool } from '../src/editor/canvas/tools/strokeTool.ts';
+import { hitStroke } from '../src/editor/canvas/hitStroke.ts';
 import { TextureTool } from '../src/editor/canvas/tools/textureTool.ts';
 import {
   MAX_ZOOM,
@@ -491,6 +493,21 @@ describe('StrokeTool', () => {
     expect(s).toMatchObject({ closed: true, fill: '#00ff00' });
   });
 
+  it('says so when it draws on a hidden layer, with a button that shows the layer', () => {
+    const { store, ctx } = setup(sceneWith([{ ...defaultLayer('l1', 'Sky'), visible: false }]));
+    store.getState().set({ activeLayerId: 'l1' });
+    drag(new StrokeTool(ctx), line(0, 0, 50, 0, 10));
+    const [message] = store.getState().messages;
+    expect(message.text).toMatch(/hidden/);
+    expect(message.action?.label).toBe('Show layer');
+    message.action?.run();
+    expect(store.getState().doc.layers[0].visible).toBe(true);
+    // The stroke and the show are two undo steps.
+    expect(store.getState().history.past).toHaveLength(2);
+    drag(new StrokeTool(ctx), line(0, 10, 50, 10, 10));
+    expect(store.getState().messages).toHaveLength(1);
+  });
+
   it('adds a layer first when there is none, in the same edit', () => {
     const { store, ctx } = setup(sceneWith([]));
     drag(new StrokeTool(ctx), line(0, 0, 50, 0, 10));
@@ -501,6 +518,77 @@ describe('StrokeTool', () => {
     expect(history.past).toHaveLength(1);
     store.getState().undo();
     expect(store.getState().doc.layers).toHaveLength(0);
+  });
+});
+
+describe('SelectTool', () => {
+  const layerWith = (id: string, strokes: Scene['layers'][0]['strokes']) => ({
+    ...defaultLayer(id, id),
+    strokes,
+  });
+  const flat = (id: string, y: number, over: Partial<Scene['layers'][0]['strokes'][0]> = {}) => ({
+    ...defaultStroke(id, [
+      [100, y],
+      [300, y],
+    ] as Point[]),
+    ...over,
+  });
+
+  it('hits the topmost stroke near its line or inside its fill, never a hidden layer', () => {
+    const square = {
+      ...defaultStroke('sq', [
+        [0, 0],
+        [50, 0],
+        [50, 50],
+        [0, 50],
+      ] as Point[]),
+      closed: true,
+      fill: '#ff0000',
+    };
+    const { sim } = setup(
+      sceneWith([layerWith('l1', [flat('a', 100), square]), layerWith('l2', [flat('b', 102)])]),
+    );
+    const frame = sim.frame();
+    expect(hitStroke(frame, { x: 200, y: 101 }, 3)).toEqual({ layer: 'l2', stroke: 'b' });
+    expect(hitStroke(frame, { x: 200, y: 96 }, 3)).toEqual({ layer: 'l1', stroke: 'a' });
+    expect(hitStroke(frame, { x: 25, y: 25 }, 3)).toEqual({ layer: 'l1', stroke: 'sq' });
+    expect(hitStroke(frame, { x: 200, y: 150 }, 3)).toBeNull();
+    const { sim: hidden } = setup(
+      sceneWith([{ ...layerWith('l1', [flat('a', 100)]), visible: false }]),
+    );
+    expect(hitStroke(hidden.frame(), { x: 200, y: 100 }, 3)).toBeNull();
+  });
+
+  it('selects a stroke and its layer; a drag moves it in one undo step; empty canvas deselects', () => {
+    const { store, ctx } = setup(
+      sceneWith([layerWith('l1', [flat('a', 100)]), layerWith('l2', [flat('b', 200)])]),
+    );
+    store.getState().set({ activeLayerId: 'l2', drawMode: 'select' });
+    const tool = new SelectTool(ctx);
+    drag(tool, line(150, 100, 170, 130, 6));
+    const { doc, selectedStrokeId, activeLayerId, history } = store.getState();
+    expect([selectedStrokeId, activeLayerId]).toEqual(['a', 'l1']);
+    expect(doc.layers[0].strokes[0].points).toEqual([
+      [120, 130],
+      [320, 130],
+    ]);
+    expect(history.past).toHaveLength(1);
+    expect(tool.down(at(200, 160))).toBe(false);
+    expect(store.getState().selectedStrokeId).toBeNull();
+    store.getState().undo();
+    expect(store.getState().doc.layers[0].strokes[0].points[0]).toEqual([100, 100]);
+  });
+
+  it('a cancelled drag puts the stroke back', () => {
+    const { store, ctx } = setup(sceneWith([layerWith('l1', [flat('a', 100)])]));
+    const tool = new SelectTool(ctx);
+    tool.down(at(150, 100));
+    tool.move(at(180, 140));
+    tool.tick();
+    expect(store.getState().doc.layers[0].strokes[0].points[0]).toEqual([130, 140]);
+    tool.cancel();
+    expect(store.getState().doc.layers[0].strokes[0].points[0]).toEqual([100, 100]);
+    expect(store.getState().history.past).toHaveLength(0);
   });
 });
 

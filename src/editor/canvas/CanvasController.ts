@@ -10,6 +10,7 @@ import type { CanvasTool, ToolContext, ToolPointer } from './tools/CanvasTool.ts
 import { ConstraintTool } from './tools/constraintTool.ts';
 import { EnergyBrushTool } from './tools/energyBrushTool.ts';
 import { MotionTool } from './tools/motionTool.ts';
+import { SelectTool } from './tools/selectTool.ts';
 import { StrokeTool } from './tools/strokeTool.ts';
 import { TextureTool } from './tools/textureTool.ts';
 import {
@@ -60,6 +61,8 @@ export class CanvasController {
   private dirty = true;
   /** A finished gesture's marks stay on the overlay until the scene shows its edit. */
   private holding = false;
+  /** The animation frame the overlay was last drawn for. */
+  private overlayFrame = -1;
   /** The scene needs painting again, when it is painted here. */
   private sceneDirty = true;
   private paintedFrame = -1;
@@ -160,7 +163,13 @@ export class CanvasController {
     const sim = this.sim;
     const steps = sim instanceof LiveSimulation ? sim.advance(now) : 0;
     this.gesture?.tool.tick?.();
-    this.sim.needFrames(this.frameNeeds());
+    const needs = this.frameNeeds();
+    this.sim.needFrames(needs);
+    // Marks on the strokes as they move (a selection, constraints being brushed) follow them.
+    if (needs === 'all' && this.sim.frameNumber !== this.overlayFrame) {
+      this.overlayFrame = this.sim.frameNumber;
+      this.dirty = true;
+    }
     const paint = this.scenePaint();
     if (sim instanceof WorkerSimulation) {
       const key = `${this.canvas.width}x${this.canvas.height} ${JSON.stringify(paint)}`;
@@ -302,6 +311,7 @@ export class CanvasController {
     if (!t) {
       const c = this.toolContext;
       if (key === 'draw:brush') t = new StrokeTool(c);
+      else if (key === 'draw:select') t = new SelectTool(c);
       else if (key === 'draw:anchor') t = new ConstraintTool(c, 'anchors');
       else if (key === 'draw:rigidity') t = new ConstraintTool(c, 'rigid');
       else if (key === 'draw:erase') t = new ConstraintTool(c, 'erase');

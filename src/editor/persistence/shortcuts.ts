@@ -10,7 +10,7 @@
  * when the user moved there with the keyboard.
  */
 import type { EditorStore } from '../state/editorStore.ts';
-import { removeBrush } from '../state/commands.ts';
+import { removeBrush, removeStroke } from '../state/commands.ts';
 import { panState } from '../canvas/panState.ts';
 import { openSceneFile } from './openSceneFile.ts';
 import { saveSceneFile } from './saveSceneFile.ts';
@@ -135,14 +135,18 @@ export function installShortcuts(store: EditorStore, sim: ResettableSimulation):
     if (e.repeat) return;
 
     if (e.key === 'Delete' || e.key === 'Backspace') {
-      if (s.selectedBrushId !== null) {
+      if (s.tool === 'draw' && s.drawMode === 'select' && s.selectedStrokeId !== null) {
+        e.preventDefault();
+        s.edit('Delete stroke', removeStroke(s.selectedStrokeId));
+      } else if (s.selectedBrushId !== null) {
         e.preventDefault();
         s.edit('Delete brush', removeBrush(s.selectedBrushId));
       }
       return;
     }
     if (e.key === 'Escape') {
-      if (s.selectedBrushId !== null || s.drawMode !== 'brush') {
+      if (s.selectedStrokeId !== null) s.set({ selectedStrokeId: null });
+      else if (s.selectedBrushId !== null || s.drawMode !== 'brush') {
         s.set({ selectedBrushId: null, drawMode: 'brush' });
       }
       return;
@@ -150,6 +154,9 @@ export function installShortcuts(store: EditorStore, sim: ResettableSimulation):
     switch (key) {
       case 'b':
         s.set({ tool: 'draw', drawMode: 'brush' });
+        break;
+      case 'v':
+        s.set({ tool: 'draw', drawMode: 'select' });
         break;
       case 'e':
         s.set({ tool: 'energy' });

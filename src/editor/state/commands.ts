@@ -254,3 +254,29 @@ export const setMotionSpeed =
     const l = findLayer(d, layerId);
     if (l?.motion) l.motion.speed = speed;
   };
+
+/** Fills a stroke (closing it, as a filled stroke is drawn) or takes its fill away. */
+export const setStrokeFill =
+  (id: string, fill: string | null) =>
+  (d: D): void => {
+    const s = findStroke(d, id);
+    if (!s) return;
+    s.fill = fill;
+    if (fill !== null) s.closed = true;
+  };
+
+/** Moves a stroke's points, and its texture's placement with them, by (dx, dy). */
+export const translateStroke =
+  (id: string, dx: number, dy: number) =>
+  (d: D): void => {
+    const s = findStroke(d, id);
+    if (!s) return;
+    for (const p of s.points) {
+      p[0] = Math.round((p[0] + dx) * 100) / 100;
+      p[1] = Math.round((p[1] + dy) * 100) / 100;
+    }
+    if (s.texture) {
+      s.texture.x += dx;
+      s.texture.y += dy;
+    }
+  };

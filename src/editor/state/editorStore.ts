@@ -11,7 +11,7 @@ import { commit, emptyHistory, redo, undo, type History } from './history.ts';
 
 export type Tool = 'draw' | 'energy' | 'motion' | 'design';
 /** What the pointer does in the Draw tool. */
-export type DrawMode = 'brush' | 'anchor' | 'rigidity' | 'erase' | 'texture';
+export type DrawMode = 'brush' | 'select' | 'anchor' | 'rigidity' | 'erase' | 'texture';
 
 export interface DrawStyle {
   color: string;
@@ -38,6 +38,8 @@ export interface EditorState {
   brushParticle: string;
   activeLayerId: string | null;
   selectedBrushId: string | null;
+  /** The stroke the Draw tool's Select mode picked: the Draw toolbar edits it. */
+  selectedStrokeId: string | null;
   view: ViewOptions;
   playing: boolean;
   /** Messages to show the user (load errors, storage errors), newest last. */
@@ -84,6 +86,7 @@ export function createEditorStore(doc: Scene) {
     brushParticle: 'smoke',
     activeLayerId: doc.layers[0]?.id ?? null,
     selectedBrushId: null,
+    selectedStrokeId: null,
     view: { showParticles: true, showField: false, showFill: true },
     playing: true,
     messages: [],
@@ -110,6 +113,7 @@ export function createEditorStore(doc: Scene) {
         history: emptyHistory(),
         activeLayerId: next.layers[0]?.id ?? null,
         selectedBrushId: null,
+        selectedStrokeId: null,
       });
     },
     set(partial) {
@@ -138,5 +142,10 @@ function keepSelectionValid<T extends object>(
   if (s.activeLayerId === null || !layerIds.has(s.activeLayerId))
     out.activeLayerId = doc.layers.at(-1)?.id ?? null;
   if (s.selectedBrushId !== null && !brushIds.has(s.selectedBrushId)) out.selectedBrushId = null;
+  if (
+    s.selectedStrokeId !== null &&
+    !doc.layers.some((l) => l.strokes.some((st) => st.id === s.selectedStrokeId))
+  )
+    out.selectedStrokeId = null;
   return out;
 }

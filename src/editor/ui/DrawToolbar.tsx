@@ -2,7 +2,10 @@ import { useRef, useState, type ChangeEvent } from 'react';
 import { useStore } from 'zustand';
 import { SCENE_LIMITS } from '../../core/index.ts';
 import { ANCHOR_COLOR, RIGID_COLOR } from '../../render/index.ts';
+import type { Stroke } from '../../core/index.ts';
+import { findStroke, removeStroke, setStroke, setStrokeFill } from '../state/commands.ts';
 import type { DrawMode, DrawStyle, EditorStore } from '../state/editorStore.ts';
+import { dragKey, endDrag } from './dragKey.ts';
 import { Section } from './Section.tsx';
 import { Slider, percent } from './Slider.tsx';
 import { ToggleButton } from './ToggleButton.tsx';
@@ -11,17 +14,40 @@ import { placeTexture } from './textureDraft.ts';
 /** The fill colour offered before the user picks one. */
 const FIRST_FILL = '#93c5fd';
 
-/** The Draw tool's contextual toolbar (Figure 10): what the pointer does and how new strokes look. */
+/** What the style controls edit: the style of new strokes, or the selected stroke. */
+interface StyleTarget {
+  style: DrawStyle;
+  /** `committing`: the end of a drag (or a single change), closing its undo step. */
+  set(patch: Partial<DrawStyle>, committing?: boolean): void;
+}
+
+/**
+ * The Draw tool's contextual toolbar (Figure 10): what the pointer does and how
+ * new strokes look; in Select mode with a stroke selected, that stroke's look.
+ */
 export function DrawToolbar({ store }: { store: EditorStore }) {
   const mode = useStore(store, (s) => s.drawMode);
-  const style = useStore(store, (s) => s.drawStyle);
+  const newStyle = useStore(store, (s) => s.drawStyle);
+  const selected = useStore(store, (s) =>
+    s.drawMode === 'select' && s.selectedStrokeId !== null
+      ? (findStroke(s.doc, s.selectedStrokeId) ?? null)
+      : null,
+  );
+  const target: StyleTarget = selected
+    ? strokeTarget(store, selected)
+    : {
+        style: newStyle,
+        set: (patch) =>
+          store.getState().set({ drawStyle: { ...store.getState().drawStyle, ...patch } }),
+      };
+  const style = target.style;
   // The fill colour is remembered while Fill is off, so turning it on again brings it back.
   const [fillColor, setFillColor] = useState(style.fill ?? FIRST_FILL);
   const file = useRef<HTMLInputElement>(null);
 
   const setMode = (drawMode: DrawMode) => store.getState().set({ drawMode });
-  const setStyle = (patch: Partial<DrawStyle>) =>
-    store.getState().set({ drawStyle: { ...store.getState().drawStyle, ...patch } });
+  const setStyle = target.set;
+  const styleTitle = selected ? 'Selected stroke' : 'New strokes';
 
   const onTexture = (e: ChangeEvent<HTMLInputElement>) => {
     const picked = e.currentTarget.files?.[0];
@@ -53,6 +79,13 @@ export function DrawToolbar({ store }: { store: EditorStore }) {
             onClick={() => setMode('brush')}
           >
             Brush
+          </ToggleButton>
+          <ToggleButton
+            pressed={mode === 'select'}
+            title="Select a stroke to move it (drag) or change its look; Delete removes it (V)"
+            onClick={() => setMode('select')}
+          >
+            Select
           </ToggleButton>
         </div>
         <button
@@ -105,19 +138,31 @@ export function DrawToolbar({ store }: { store: EditorStore }) {
         </div>
       </Section>
 
-      <Section title="New strokes">
+      {selected && (
+        <Section title="Selection">
+          <button
+            type="button"
+            title="Delete the selected stroke (Delete)"
+            onClick={() => store.getState().edit('Delete stroke', removeStroke(selected.id))}
+          >
+            Delete stroke
+          </button>
+        </Section>
+      )}
+
+      <Section title={styleTitle}>
         <div className="segmented">
           <ToggleButton
             pressed={!style.dynamic}
             title="Static strokes are not moved by energy brushes"
-            onClick={() => setStyle({ dynamic: false })}
+            onClick={() => setStyle({ dynamic: false }, true)}
           >
             Static
           </ToggleButton>
           <ToggleButton
             pressed={style.dynamic}
             title="Dynamic strokes are moved by the energy brushes of their layer"
-            onClick={() => setStyle({ dynamic: true })}
+            onClick={() => setStyle({ dynamic: true }, true)}
           >
             Dynamic
           </ToggleButton>
@@ -125,8 +170,12 @@ export function DrawToolbar({ store }: { store: EditorStore }) {
         <div className="segmented">
           <ToggleButton
             pressed={style.fill !== null}
-            title="Close new strokes and fill them with the fill colour"
-            onClick={() => setStyle({ fill: style.fill === null ? fillColor : null })}
+            title={
+              selected
+                ? 'Close the stroke and fill it with the fill colour'
+                : 'Close new strokes and fill them with the fill colour'
+            }
+            onClick={() => setStyle({ fill: style.fill === null ? fillColor : null }, true)}
           >
             Fill
           </ToggleButton>
@@ -140,19 +189,24 @@ export function DrawToolbar({ store }: { store: EditorStore }) {
                 setFillColor(fill);
                 if (style.fill !== null) setStyle({ fill });
               }}
+              onBlur={endDrag}
             />
           </label>
         </div>
       </Section>
 
       <Section title="Style">
-        <label className="colour-field" title="Colour of new strokes">
+        <label
+          className="colour-field"
+          title={selected ? 'Colour of the selected stroke' : 'Colour of new strokes'}
+        >
           <span>Colour</span>
           <span className="swatch">
             <input
               type="color"
               value={style.color}
               onChange={(e) => setStyle({ color: e.currentTarget.value })}
+              onBlur={endDrag}
             />
           </span>
         </label>
@@ -163,7 +217,7 @@ export function DrawToolbar({ store }: { store: EditorStore }) {
           step={0.5}
           value={style.width}
           format={(v) => `${v.toFixed(1)} px`}
-          onChange={(width) => setStyle({ width })}
+          onChange={(width, c) => setStyle({ width }, c)}
         />
         <Slider
           label="Opacity"
@@ -172,11 +226,35 @@ export function DrawToolbar({ store }: { store: EditorStore }) {
           step={0.01}
           value={style.opacity}
           format={percent}
-          onChange={(opacity) => setStyle({ opacity })}
+          onChange={(opacity, c) => setStyle({ opacity }, c)}
         />
       </Section>
     </div>
   );
+}
+
+/** The style controls acting on a stroke: each change an edit, each drag one undo step. */
+function strokeTarget(store: EditorStore, stroke: Stroke): StyleTarget {
+  const id = stroke.id;
+  return {
+    style: {
+      color: stroke.color,
+      width: stroke.width,
+      opacity: stroke.opacity,
+      dynamic: stroke.dynamic,
+      fill: stroke.fill,
+    },
+    set(patch, committing = false) {
+      const { edit } = store.getState();
+      for (const [key, value] of Object.entries(patch) as [keyof DrawStyle, never][]) {
+        if (key === 'fill')
+          edit('Change stroke fill', setStrokeFill(id, value), dragKey(`stroke:${id}:fill`));
+        else
+          edit(`Change stroke ${key}`, setStroke(id, key, value), dragKey(`stroke:${id}:${key}`));
+      }
+      if (committing) endDrag();
+    },
+  };
 }
 
 /** Reads an image file as a data URL and decodes it, to know that it is an image and its size. */

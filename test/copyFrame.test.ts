@@ -1,0 +1,48 @@
+import { describe, expect, it } from 'vitest';
+import { readFileSync } from 'node:fs';
+import { compile, frameOf, parseSceneText, step, type Scene } from '../src/core/index.ts';
+import { copyFrame, frameBuffers } from '../src/editor/live/copyFrame.ts';
+
+function loadExample(name: string): Scene {
+  const result = parseSceneText(readFileSync(`examples/${name}.json`, 'utf8'));
+  if (!result.ok) throw new Error(`examples/${name}.json does not load`);
+  return result.scene;
+}
+
+describe('copyFrame', () => {
+  it('keeps the frame as it was while the world steps on, triangles and all', () => {
+    const world = compile(loadExample('water'));
+    for (let i = 0; i < 30; i++) step(world);
+    const live = frameOf(world);
+    const copy = copyFrame(live);
+    const before = copy.layers.map((l) => l.strokes.map((s) => Array.from(s.xy)));
+    expect(copy.frame).toBe(30);
+    for (let i = 0; i < 30; i++) step(world);
+    // The world's arrays moved on; the copy's did not.
+    expect(copy.layers.map((l) => l.strokes.map((s) => Array.from(s.xy)))).toEqual(before);
+    const moved = frameOf(world).layers[0].strokes[0].xy;
+    expect(Array.from(moved.subarray(0, before[0][0].length))).not.toEqual(before[0][0]);
+    for (const [i, layer] of copy.layers.entries()) {
+      for (const [j, s] of layer.strokes.entries()) {
+        expect(s.xy.length).toBe(2 * s.count);
+        expect(s.width.length).toBe(s.count);
+        expect(s.triangles === null).toBe(live.layers[i].strokes[j].triangles === null);
+      }
+    }
+  });
+
+  it('leaves strokes out when asked, and lists each array once for transfer', () => {
+    const world = compile(loadExample('hair'));
+    const light = copyFrame(frameOf(world), false);
+    expect(light.layers.every((l) => l.strokes.length === 0)).toBe(true);
+    expect(light.layers.flatMap((l) => l.brushes).length).toBeGreaterThan(0);
+    const full = copyFrame(frameOf(world));
+    const buffers = frameBuffers(full);
+    expect(new Set(buffers).size).toBe(buffers.length);
+    // A structured clone that transfers them succeeds (no buffer shared with the world).
+    const { port1 } = new MessageChannel();
+    expect(() => port1.postMessage(full, buffers as ArrayBuffer[])).not.toThrow();
+    port1.close();
+    expect(full.layers[0].strokes[0].xy.length).toBe(0); // moved away
+  });
+});
