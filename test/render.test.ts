@@ -515,6 +515,22 @@ describe('draw: constraints and brushes', () => {
     expect(countNear(render(frame), points[1][0], 100, 4, hex('#dc2626'), 30)).toBe(0);
   });
 
+  it('marks a lone constrained sample with a dot, and a run as one band', () => {
+    const points = resample([
+      [20, 100],
+      [180, 100],
+    ]);
+    const anchored = points.map((_, i) => (i === 8 ? 1 : 0));
+    const rigid = points.map((_, i) => (i >= 12 && i < 20 ? 1 : 0));
+    const s = makeStroke({ points, width: 1, color: '#000000', anchored, rigid });
+    const c = render(makeFrame([makeLayer({ strokes: [s] })]), { showConstraints: true });
+    expect(countNear(c, points[8][0], 100, 3, hex('#dc2626'), 30)).toBeGreaterThan(3);
+    expect(countNear(c, points[6][0], 100, 3, hex('#dc2626'), 30)).toBe(0);
+    // Between two marked samples the band has no gap.
+    const between = (points[15][0] + points[16][0]) / 2;
+    expect(countNear(c, between, 100, 1, hex('#16a34a'), 30)).toBeGreaterThan(0);
+  });
+
   it('draws brush paths in their particle colour with a handle at the start', () => {
     const brush: BrushView = {
       id: 'b1',

@@ -6,29 +6,67 @@ export const RIGID_COLOR = '#16a34a';
 /** Dot radius in device pixels: a view aid, so it does not grow with the zoom. */
 const DOT_RADIUS = 2.5;
 
-/** Marks constrained samples: rigid ones green, anchored ones red (drawn last, on top). */
+/**
+ * Marks constrained samples: rigid ones green, anchored ones red (drawn last, on
+ * top). A run of marked samples is one thick line through them, round at its ends,
+ * the look of a row of overlapping dots at a fraction of the raster work; a lone
+ * sample is a dot.
+ */
 export function drawConstraints(
   ctx: Canvas2D,
   strokes: readonly StrokeView[],
   scale: number,
 ): void {
   const r = DOT_RADIUS / scale;
+  ctx.lineWidth = 2 * r;
+  ctx.lineCap = 'round';
+  ctx.lineJoin = 'round';
   for (const [flag, color] of [
     ['rigid', RIGID_COLOR],
     ['anchored', ANCHOR_COLOR],
   ] as const) {
-    ctx.fillStyle = color;
+    ctx.strokeStyle = color;
     ctx.beginPath();
+    let lone = 0;
     for (const s of strokes) {
       const marks = s[flag];
       for (let i = 0; i < s.count; i++) {
         if (!marks[i]) continue;
-        const x = s.xy[2 * i];
-        const y = s.xy[2 * i + 1];
-        ctx.moveTo(x + r, y);
-        ctx.arc(x, y, r, 0, 2 * Math.PI);
+        if (i + 1 >= s.count || !marks[i + 1]) {
+          lone++;
+          continue;
+        }
+        ctx.moveTo(s.xy[2 * i], s.xy[2 * i + 1]);
+        while (i + 1 < s.count && marks[i + 1]) {
+          i++;
+          ctx.lineTo(s.xy[2 * i], s.xy[2 * i + 1]);
+        }
       }
     }
-    ctx.fill();
+    ctx.stroke();
+    if (lone > 0) drawLoneDots(ctx, strokes, flag, color, r);
   }
+}
+
+/** The marked samples with no marked neighbour after them and none before: dots. */
+function drawLoneDots(
+  ctx: Canvas2D,
+  strokes: readonly StrokeView[],
+  flag: 'rigid' | 'anchored',
+  color: string,
+  r: number,
+): void {
+  ctx.fillStyle = color;
+  ctx.beginPath();
+  for (const s of strokes) {
+    const marks = s[flag];
+    for (let i = 0; i < s.count; i++) {
+      if (!marks[i] || (i > 0 && marks[i - 1]) || (i + 1 < s.count && marks[i + 1])) continue;
+      const x = s.xy[2 * i];
+      const y = s.xy[2 * i + 1];
+      ctx.moveTo(x + r, y);
+      ctx.arc(x, y, r, 0, 2 * Math.PI);
+    }
+  }
+  ctx.fill();
 }
