@@ -333,6 +333,7 @@ function frameWithBrushes(brushes: { id: string; path: number[] }[], visible = t
         visible,
         running: true,
         strokes: [],
+        forces: [],
         particles: [],
         brushes: brushes.map((b) => ({
           id: b.id,

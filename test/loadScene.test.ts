@@ -20,6 +20,7 @@ import {
 import { formatPath } from '../src/core/sceneError.ts';
 import {
   BrushSchema,
+  ForceSchema,
   FadeSchema,
   FadesSchema,
   KeyframeSchema,
@@ -334,6 +335,7 @@ describe('round trips', () => {
         RandomnessSchema,
         FadesSchema,
         FadeSchema,
+        ForceSchema,
       ].flatMap((schema) => Object.keys(schema.shape)),
     );
     const extras = fc

@@ -88,6 +88,7 @@ function makeLayer(more: Partial<LayerView> = {}): LayerView {
     running: true,
     strokes: [],
     brushes: [],
+    forces: [],
     particles: [],
     ...more,
   };

@@ -22,6 +22,7 @@ export function checkSceneConsistency(doc: Record<string, unknown>): SceneError[
     layer: new Map<string, Path>(),
     stroke: new Map<string, Path>(),
     brush: new Map<string, Path>(),
+    force: new Map<string, Path>(),
     particle: new Map<string, Path>(),
   };
   const unique = (kind: keyof typeof ids, obj: Record<string, unknown>, path: Path) => {
@@ -72,6 +73,15 @@ export function checkSceneConsistency(doc: Record<string, unknown>): SceneError[
       samples += n;
       const t = s.texture;
       if (isRecord(t) && typeof t.image === 'string') imageChars += t.image.length;
+    });
+    each(layer.forces, [...lpath, 'forces'], (f, fpath) => {
+      unique('force', f, fpath);
+      const n = Array.isArray(f.path) ? f.path.length : 0;
+      if (f.kind === 'wind' && n < 2) {
+        error([...fpath, 'path'], `a steady wind needs a path of 2 points or more (has ${n})`);
+      } else if ((f.kind === 'attractor' || f.kind === 'repeller') && n < 1) {
+        error([...fpath, 'path'], `an ${f.kind} needs its point, as [[x, y]]`);
+      }
     });
     each(layer.brushes, [...lpath, 'brushes'], (b, bpath) => {
       unique('brush', b, bpath);

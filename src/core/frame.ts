@@ -58,6 +58,18 @@ export interface BrushView {
   size: number;
 }
 
+export interface ForceView {
+  id: string;
+  kind: 'gravity' | 'wind' | 'attractor' | 'repeller';
+  strength: number;
+  /** Gravity's unit direction. */
+  dx: number;
+  dy: number;
+  /** The path (wind) or the point (attractor, repeller) as it stands this frame, [x0, y0, …]. */
+  path: Float64Array;
+  size: number;
+}
+
 export interface LayerView {
   id: string;
   name: string;
@@ -65,6 +77,7 @@ export interface LayerView {
   running: boolean;
   strokes: StrokeView[];
   brushes: BrushView[];
+  forces: ForceView[];
   particles: ParticleView[];
 }
 

@@ -14,6 +14,7 @@ export {
   defaultBrush,
   defaultLayer,
   defaultParticle,
+  defaultForce,
   emptyScene,
 } from './sceneDefaults.ts';
 export { MIGRATIONS, migrateScene } from './migrations.ts';
@@ -27,3 +28,5 @@ export { projectDivergenceFree, gridDivergence, divergenceNorm } from './project
 export { PARTICLE_COLORS } from './energyBrush.ts';
 export { SAMPLE_SPACING } from './sampleStroke.ts';
 export { TIME_STEP } from './influence.ts';
+export { compileForces, addForceVelocity } from './staticForces.ts';
+export type { CompiledForce } from './staticForces.ts';

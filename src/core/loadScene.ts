@@ -144,9 +144,10 @@ function fillIds(parsed: ParsedScene, warnings: SceneError[]): Scene {
     if (layer.id !== undefined) used.add(`l:${layer.id}`);
     for (const s of layer.strokes) if (s.id !== undefined) used.add(`s:${s.id}`);
     for (const b of layer.brushes) if (b.id !== undefined) used.add(`b:${b.id}`);
+    for (const f of layer.forces) if (f.id !== undefined) used.add(`f:${f.id}`);
   }
-  const counters: Record<string, number> = { l: 1, s: 1, b: 1 };
-  const fresh = (prefix: 'l' | 's' | 'b'): string => {
+  const counters: Record<string, number> = { l: 1, s: 1, b: 1, f: 1 };
+  const fresh = (prefix: 'l' | 's' | 'b' | 'f'): string => {
     let n = counters[prefix];
     while (used.has(`${prefix}:${prefix}${n}`)) n++;
     counters[prefix] = n + 1;
@@ -154,7 +155,11 @@ function fillIds(parsed: ParsedScene, warnings: SceneError[]): Scene {
     return `${prefix}${n}`;
   };
   // Rebuilt with the id (and name) first, where a file written by the editor has them.
-  const withId = <T extends { id?: string }>(obj: T, prefix: 'l' | 's' | 'b', path: string) => {
+  const withId = <T extends { id?: string }>(
+    obj: T,
+    prefix: 'l' | 's' | 'b' | 'f',
+    path: string,
+  ) => {
     const { id, ...rest } = obj;
     if (id !== undefined) return { id, ...rest };
     const given = fresh(prefix);
@@ -170,6 +175,7 @@ function fillIds(parsed: ParsedScene, warnings: SceneError[]): Scene {
       ...rest,
       strokes: layer.strokes.map((s, j) => withId(s, 's', `${path}.strokes[${j}]`)),
       brushes: layer.brushes.map((b, j) => withId(b, 'b', `${path}.brushes[${j}]`)),
+      forces: layer.forces.map((f, j) => withId(f, 'f', `${path}.forces[${j}]`)),
     };
   });
   const particles = parsed.particles.map(({ id, name, ...rest }) => ({

@@ -2,6 +2,7 @@ import type { Layer, Scene, Stroke } from './scene.ts';
 import type { StrokeState } from './strokeState.ts';
 import { compileBrush, compileParticle, type BrushState } from './energyBrush.ts';
 import { compactParticles } from './flowParticles.ts';
+import { compileForces } from './staticForces.ts';
 import { triangulateOutline } from './triangulate.ts';
 import { compileLayer, compileStrokeAt, type LayerState, type World } from './world.ts';
 
@@ -84,6 +85,8 @@ function patchLayer(
   }
   compactParticles(p);
   layer.brushes = brushes;
+  // Static forces hold no state: compiled anew (cheap) when the layer changed.
+  if (doc.forces !== layer.doc.forces) layer.forces = compileForces(doc.forces);
   layer.doc = doc;
   return layer;
 }

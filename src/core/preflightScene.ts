@@ -5,6 +5,7 @@ import {
   BrushSchema,
   FadeSchema,
   FadesSchema,
+  ForceSchema,
   KeyframeSchema,
   LayerSchema,
   MotionSchema,
@@ -65,6 +66,10 @@ const BRUSH: Kind = {
   objects: { randomness: { keys: keysOf(RandomnessSchema) }, fade: FADES },
   lists: { path: { max: L.maxBrushPathPoints, items: 'points', total: 'points' } },
 };
+const FORCE: Kind = {
+  keys: keysOf(ForceSchema),
+  lists: { path: { max: L.maxBrushPathPoints, items: 'points', total: 'points' } },
+};
 const LAYER: Kind = {
   keys: keysOf(LayerSchema),
   objects: {
@@ -76,6 +81,7 @@ const LAYER: Kind = {
   lists: {
     strokes: { max: L.maxStrokesPerLayer, items: 'strokes', of: STROKE },
     brushes: { max: L.maxBrushesPerLayer, items: 'brushes', of: BRUSH },
+    forces: { max: L.maxForcesPerLayer, items: 'forces', of: FORCE },
   },
 };
 const PARTICLE: Kind = {

@@ -83,6 +83,27 @@ export interface Motion extends Extra {
   speed: number;
 }
 
+/** What a static force does (see staticForces.ts). */
+export type ForceKind = 'gravity' | 'wind' | 'attractor' | 'repeller';
+
+/**
+ * A force that neither travels nor changes with time (the paper's participants asked
+ * for gravity): a velocity field of the layer, added to its flow particles' in the
+ * influence stage. A v1 extension: layers may carry `forces`, default none.
+ */
+export interface StaticForce extends Extra {
+  id: string;
+  kind: ForceKind;
+  /** Velocity at full effect, px per unit time (the step moves t_g·strength px). */
+  strength: number;
+  /** Gravity: the direction it pulls, [dx, dy] (normalized when compiled). */
+  direction: [number, number];
+  /** Steady wind: the path whose tangent it blows along; attractor/repeller: path[0] is the point. */
+  path: [number, number][];
+  /** Reach in px: the wind's half-width, an attractor's radius. Gravity reaches everywhere. */
+  size: number;
+}
+
 export interface Layer extends Extra {
   id: string;
   name: string;
@@ -93,6 +114,8 @@ export interface Layer extends Extra {
   motion: Motion | null;
   strokes: Stroke[];
   brushes: EnergyBrush[];
+  /** Static forces; the loader always fills it (default none), documents built in code may omit it. */
+  forces?: StaticForce[];
 }
 
 export interface Keyframe extends Extra {

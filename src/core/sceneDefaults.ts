@@ -1,4 +1,13 @@
-import type { CustomParticle, EnergyBrush, Layer, Point, Scene, Stroke } from './scene.ts';
+import type {
+  CustomParticle,
+  EnergyBrush,
+  ForceKind,
+  Layer,
+  Point,
+  Scene,
+  StaticForce,
+  Stroke,
+} from './scene.ts';
 import { SCENE_FORMAT, SCENE_VERSION } from './scene.ts';
 
 /*
@@ -43,6 +52,15 @@ export function defaultBrush(
   };
 }
 
+/** A static force of strength 10 (1 px a step at full effect), reach 80 px; gravity pulls down. */
+export function defaultForce(
+  id: string,
+  kind: ForceKind,
+  path: [number, number][] = [],
+): StaticForce {
+  return { id, kind, strength: 10, direction: [0, 1], path, size: 80 };
+}
+
 /** An empty, visible, running layer: 4 stretch iterations, rigidity 0.6, no motion. */
 export function defaultLayer(id: string, name: string): Layer {
   return {
@@ -55,6 +73,7 @@ export function defaultLayer(id: string, name: string): Layer {
     motion: null,
     strokes: [],
     brushes: [],
+    forces: [],
   };
 }
 

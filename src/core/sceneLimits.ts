@@ -21,6 +21,11 @@ export const SCENE_LIMITS = {
   maxLayers: 64,
   maxStrokesPerLayer: 10_000,
   maxBrushesPerLayer: 1_000,
+  maxForcesPerLayer: 100,
+  /** |strength| of a static force, px per unit time. */
+  maxForceStrength: 10_000,
+  /** Reach of a static force, px. */
+  maxForceSize: 8_192,
   /** Custom flow particles in the scene. */
   maxParticles: 64,
 

@@ -76,6 +76,16 @@ export const brushPath: NumberList<[number, number]> = numberList<[number, numbe
   description: 'Particles travel from the first point to the last.',
 });
 
+export const forcePath: NumberList<[number, number]> = numberList<[number, number]>({
+  columns: [COORD, COORD],
+  min: 0,
+  max: L.maxBrushPathPoints,
+  shape: 'must be [x, y]',
+  items: 'points',
+  description:
+    'Steady wind: the path it follows (2 points or more); attractor, repeller: [[x, y]].',
+});
+
 export const motionPoints: NumberList<[number, number, number]> = numberList<
   [number, number, number]
 >({
@@ -101,6 +111,7 @@ export const fieldValues: NumberList<number> = numberList<number>({
 export const NUMBER_LISTS: readonly NumberList<unknown>[] = [
   strokePoints,
   brushPath,
+  forcePath,
   motionPoints,
   fieldValues,
 ] as NumberList<unknown>[];
@@ -181,6 +192,23 @@ export const BrushSchema = z.looseObject({
   fade: FadesSchema.prefault({}).describe('Fractions of the path over which a parameter ramps.'),
 });
 
+const DIRECTION_MESSAGE = 'must be [dx, dy], not both 0';
+
+export const ForceSchema = z.looseObject({
+  id: idSchema()
+    .optional()
+    .describe('Unique among the static forces of the scene; generated if missing.'),
+  kind: z.enum(['gravity', 'wind', 'attractor', 'repeller']),
+  strength: num({ min: -L.maxForceStrength, max: L.maxForceStrength }).default(10),
+  direction: z
+    .tuple([num(COORD), num(COORD)])
+    .refine(([x, y]) => x !== 0 || y !== 0, { message: DIRECTION_MESSAGE })
+    .default([0, 1])
+    .describe('Gravity: the direction it pulls (y down).'),
+  path: forcePath.schema.default(() => []),
+  size: num({ min: 0, gt: true, max: L.maxForceSize }).default(80),
+});
+
 export const MotionSchema = z.looseObject({
   points: motionPoints.schema,
   speed: num({ min: 0, gt: true, max: L.maxMotionSpeed }).default(1),
@@ -202,6 +230,11 @@ export const LayerSchema = z.looseObject({
     .array(BrushSchema)
     .max(L.maxBrushesPerLayer)
     .default(() => []),
+  forces: z
+    .array(ForceSchema)
+    .max(L.maxForcesPerLayer)
+    .default(() => [])
+    .describe('Static forces (gravity, steady wind, attractors, repellers): an extension of v1.'),
 });
 
 export const KeyframeSchema = z.looseObject({

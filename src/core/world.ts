@@ -17,6 +17,7 @@ import { solveRigidSegment } from './rigidity.ts';
 import { resampleStroke } from './resample.ts';
 import { triangulateOutline } from './triangulate.ts';
 import { motionOffset } from './motion.ts';
+import { addForceVelocity, compileForces, type CompiledForce } from './staticForces.ts';
 import type { Vec } from './fields.ts';
 
 /** The stages of one step, in order (DESIGN §3). */
@@ -40,6 +41,7 @@ export interface LayerState {
   brushes: BrushState[];
   particles: FlowParticles;
   grid: ParticleGrid;
+  forces: CompiledForce[];
   /** The motion-script offset of the current frame. */
   offset: Vec;
 }
@@ -80,6 +82,7 @@ export function compileLayer(
     brushes,
     particles: createFlowParticles(),
     grid: createParticleGrid(),
+    forces: compileForces(doc.forces),
     offset,
   };
 }
@@ -110,7 +113,7 @@ export function step(world: World, probe?: (stage: Stage) => void): void {
 }
 
 function stepLayer(layer: LayerState, t: number, probe?: (stage: Stage) => void): void {
-  const { doc, strokes, brushes, particles, grid, offset } = layer;
+  const { doc, strokes, brushes, particles, grid, forces, offset } = layer;
 
   // 1. Motion script: this frame's offset; emitted particles keep their own.
   motionOffset(doc.motion, t + 1, offset);
@@ -122,9 +125,10 @@ function stepLayer(layer: LayerState, t: number, probe?: (stage: Stage) => void)
   moveParticles(brushes, particles, true);
   probe?.('move');
 
-  // 4. Influence: p′ = p + t_g·v(s) for every free dynamic sample.
+  // 4. Influence: p′ = p + t_g·v(s) for every free dynamic sample, v from the
+  // flow particles and the static forces.
   buildParticleGrid(grid, particles);
-  if (particles.count > 0) {
+  if (particles.count > 0 || forces.length > 0) {
     const v: Vec = { x: 0, y: 0 };
     for (const st of strokes) {
       if (!st.dynamic) continue;
@@ -134,6 +138,8 @@ function stepLayer(layer: LayerState, t: number, probe?: (stage: Stage) => void)
         v.x = 0;
         v.y = 0;
         addVelocity(brushes, particles, grid, xy[i * 2], xy[i * 2 + 1], v);
+        if (forces.length > 0)
+          addForceVelocity(forces, xy[i * 2], xy[i * 2 + 1], offset.x, offset.y, v);
         xy[i * 2] += TIME_STEP * v.x;
         xy[i * 2 + 1] += TIME_STEP * v.y;
       }
@@ -252,6 +258,15 @@ export function frameOf(world: World): Frame {
         size: br.doc.size,
       };
     });
+    const forces = layer.forces.map((f, i) => {
+      const path = new Float64Array(f.path.length);
+      for (let k = 0; k < path.length; k += 2) {
+        path[k] = f.path[k] + layer.offset.x;
+        path[k + 1] = f.path[k + 1] + layer.offset.y;
+      }
+      const id = layer.doc.forces?.[i]?.id ?? '';
+      return { id, kind: f.kind, strength: f.strength, dx: f.dx, dy: f.dy, path, size: f.size };
+    });
     return {
       id: layer.doc.id,
       name: layer.doc.name,
@@ -260,6 +275,7 @@ export function frameOf(world: World): Frame {
       strokes,
       brushes,
       particles,
+      forces,
     };
   });
   return {
@@ -272,7 +288,9 @@ export function frameOf(world: World): Frame {
       out.x = 0;
       out.y = 0;
       const layer = world.layers[layerIndex];
-      if (layer) addVelocity(layer.brushes, layer.particles, layer.grid, x, y, out);
+      if (!layer) return;
+      addVelocity(layer.brushes, layer.particles, layer.grid, x, y, out);
+      addForceVelocity(layer.forces, x, y, layer.offset.x, layer.offset.y, out);
     },
   };
 }

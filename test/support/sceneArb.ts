@@ -1,6 +1,6 @@
 /** Random valid scene documents for property tests (built directly, not through the loader). */
 import fc from 'fast-check';
-import type { EnergyBrush, Scene, Stroke } from '../../src/core/scene.ts';
+import type { EnergyBrush, Scene, StaticForce, Stroke } from '../../src/core/scene.ts';
 import { brush, layer, scene, stroke } from './makeScene.ts';
 
 // Mostly ordinary coordinates, sometimes fast-check's extreme doubles (denormals, exact
@@ -45,6 +45,30 @@ export const brushArb: fc.Arbitrary<EnergyBrush> = fc
     }),
   );
 
+export const forceArb: fc.Arbitrary<
+  Pick<StaticForce, 'kind' | 'strength' | 'direction' | 'path' | 'size'>
+> = fc.oneof(
+  fc.record({
+    kind: fc.constant('gravity' as const),
+    strength: fc.double({ min: 0, max: 3, noNaN: true }),
+    direction: fc
+      .tuple(
+        fc.double({ min: -1, max: 1, noNaN: true }),
+        fc.double({ min: 0.1, max: 1, noNaN: true }),
+      )
+      .map(([x, y]): [number, number] => [x, y]),
+    path: fc.constant([] as [number, number][]),
+    size: fc.constant(80),
+  }),
+  fc.record({
+    kind: fc.constantFrom('wind' as const, 'attractor' as const, 'repeller' as const),
+    strength: fc.double({ min: -30, max: 30, noNaN: true }),
+    direction: fc.constant([0, 1] as [number, number]),
+    path: fc.array(pt, { minLength: 2, maxLength: 5 }),
+    size: fc.integer({ min: 1, max: 200 }),
+  }),
+);
+
 export const sceneArb: fc.Arbitrary<Scene> = fc
   .record({
     seed: fc.nat(),
@@ -54,6 +78,7 @@ export const sceneArb: fc.Arbitrary<Scene> = fc
         rigidity: fc.double({ min: 0, max: 1, noNaN: true }),
         strokes: fc.array(strokeArb, { minLength: 1, maxLength: 3 }),
         brushes: fc.array(brushArb, { minLength: 1, maxLength: 3 }),
+        forces: fc.array(forceArb, { maxLength: 2 }),
         motion: fc.option(
           fc.constant({
             points: [
@@ -71,6 +96,7 @@ export const sceneArb: fc.Arbitrary<Scene> = fc
   .map(({ seed, layers }) => {
     let sid = 0;
     let bid = 0;
+    let fid = 0;
     const custom = {
       id: 'custom',
       name: 'Custom',
@@ -90,6 +116,7 @@ export const sceneArb: fc.Arbitrary<Scene> = fc
           id: `l${i}`,
           strokes: l.strokes.map((s) => ({ ...s, id: `s${sid++}` })),
           brushes: l.brushes.map((b) => ({ ...b, id: `b${bid++}` })),
+          forces: l.forces.map((f) => ({ ...f, id: `f${fid++}` })),
         }),
       ),
     });
