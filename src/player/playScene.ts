@@ -1,8 +1,10 @@
-import { compile, frameOf, reset, step, type Scene, type World } from '../core/index.ts';
+import { compile, frameOf, step, type Scene, type World } from '../core/index.ts';
 import { draw } from '../render/index.ts';
 import { createClock, restartClock, tick } from './fixedStep.ts';
 import { fitCanvas, type CanvasFit } from './fitCanvas.ts';
 import { decodeTexture, textureUrls } from './textures.ts';
+import { Checkpoints } from './checkpoints.ts';
+import { clampFrame, ENDLESS, type PlaybackRange } from './playbackRange.ts';
 
 /** The overlays the player's checkboxes switch. */
 export interface ViewOptions {
@@ -14,24 +16,32 @@ export interface ViewOptions {
 export const DEFAULT_VIEW: ViewOptions = { showFill: true, showParticles: false, showField: false };
 
 export interface PlayerEvents {
-  /** After every drawn frame (and on reset): the world's frame number. */
+  /** After every drawn frame (and on reset or seek): the world's frame number. */
   onFrame?(frame: number): void;
   /** Playing started or stopped. */
   onPlayingChange?(playing: boolean): void;
+  /** Playback reached the range's last frame without a loop, and paused there. */
+  onEnded?(): void;
 }
 
 /**
  * Plays a scene into a canvas: compiles it, steps the world at the scene's fps with
  * a fixed step, and draws each new frame with the renderer, the canvas sized to its
- * container (letterboxed, aspect kept) at the device's pixel ratio.
+ * container (letterboxed, aspect kept) at the device's pixel ratio. Seeks are
+ * deterministic: the world at frame n is the one compiled and stepped n times
+ * (from a snapshot when one is kept, see Checkpoints).
  */
 export class Player {
   private world: World | null = null;
+  private checkpoints: Checkpoints | null = null;
+  private range: PlaybackRange = ENDLESS;
   private images = new Map<string, HTMLImageElement>();
   private view: ViewOptions = { ...DEFAULT_VIEW };
   private fit: CanvasFit | null = null;
   private readonly clock = createClock();
   private playing = false;
+  /** Off screen, time does not advance (nobody sees it; the CPU is shared). */
+  private onScreen = true;
   private animation: number | null = null;
   private redraw: number | null = null;
   private readonly ctx: CanvasRenderingContext2D;
@@ -64,9 +74,20 @@ export class Player {
     return this.world;
   }
 
-  /** Replaces the scene: frame 0 of the new world; playing stays as it was. */
+  get scene(): Scene | null {
+    return this.world?.scene ?? null;
+  }
+
+  get playbackRange(): PlaybackRange {
+    return this.range;
+  }
+
+  /** Replaces the scene: the range's start of the new world; playing stays as it was. */
   setScene(scene: Scene): void {
-    this.world = compile(scene);
+    const world = compile(scene);
+    this.checkpoints = new Checkpoints(scene);
+    this.checkpoints.keep(world);
+    this.world = world;
     this.images = new Map();
     const images = this.images;
     for (const url of textureUrls(scene)) {
@@ -81,12 +102,28 @@ export class Player {
     }
     this.canvas.style.background = scene.background;
     restartClock(this.clock);
+    if (this.range.start > 0) this.moveTo(this.range.start);
     this.resize();
     this.events.onFrame?.(this.frame);
   }
 
+  /**
+   * Which frames play (see PlaybackRange). A current frame outside the new range
+   * moves to its start; the start's world is kept as a snapshot, for the loop.
+   */
+  setRange(range: PlaybackRange): void {
+    this.range = range;
+    const world = this.world;
+    if (!world) return;
+    const outside = world.frame < range.start || (range.last !== null && world.frame > range.last);
+    if (outside) this.seek(range.start);
+  }
+
   play(): void {
     if (this.playing) return;
+    // Play at the end of a range that does not loop starts it again, as a video does.
+    const { start, last, loop } = this.range;
+    if (!loop && last !== null && this.frame >= last) this.seek(start);
     this.playing = true;
     restartClock(this.clock);
     this.animation = requestAnimationFrame(this.animate);
@@ -106,12 +143,27 @@ export class Player {
     else this.play();
   }
 
-  /** The recovery tool: back to the document's initial shapes, frame 0. */
-  reset(): void {
+  /**
+   * Shows frame `frame` (clamped to 0…MAX_FRAME): the document simulated from its
+   * start to there, so it equals what playing to it shows. Synchronous.
+   */
+  seek(frame: number): void {
     if (!this.world) return;
-    reset(this.world);
+    this.moveTo(clampFrame(frame));
     restartClock(this.clock);
     this.render();
+  }
+
+  /** The recovery tool: back to the document's initial shapes, frame 0. */
+  reset(): void {
+    this.seek(0);
+  }
+
+  /** Whether the canvas is in view; off screen, playing holds still until it is back. */
+  setOnScreen(onScreen: boolean): void {
+    if (onScreen === this.onScreen) return;
+    this.onScreen = onScreen;
+    restartClock(this.clock);
   }
 
   setView(view: Partial<ViewOptions>): void {
@@ -154,12 +206,41 @@ export class Player {
   private readonly animate = (now: number): void => {
     this.animation = requestAnimationFrame(this.animate);
     const world = this.world;
-    if (!world) return;
+    if (!world || !this.onScreen) return;
     const steps = tick(this.clock, now, world.scene.fps);
     if (steps === 0) return;
-    for (let i = 0; i < steps; i++) step(world);
+    const { start, last, loop } = this.range;
+    for (let i = 0; i < steps; i++) {
+      if (last !== null && this.frame >= last) {
+        if (loop) {
+          this.moveTo(start);
+          continue;
+        }
+        this.render();
+        this.pause();
+        this.events.onEnded?.();
+        return;
+      }
+      this.stepOnce();
+    }
     this.render();
   };
+
+  /** One step of the current world, keeping the snapshots due on the way. */
+  private stepOnce(): void {
+    const world = this.world;
+    if (!world) return;
+    step(world);
+    this.checkpoints?.offer(world);
+  }
+
+  private moveTo(frame: number): void {
+    if (!this.checkpoints) return;
+    const world = this.checkpoints.worldAt(frame, this.world);
+    this.world = world;
+    // The loop comes back to its start: keep it, so each lap starts from a copy.
+    if (frame === this.range.start && !this.checkpoints.has(frame)) this.checkpoints.keep(world);
+  }
 
   /** Draws once on the next animation frame (when paused, nothing else would). */
   private requestRedraw(): void {

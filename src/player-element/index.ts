@@ -1,0 +1,18 @@
+/**
+ * The embeddable player's entry: defines `<energy-brushes-player>` (once, so two
+ * copies of the script on a page do not clash) and exports its class.
+ */
+import { EnergyBrushesPlayerElement } from './EnergyBrushesPlayerElement.ts';
+
+export { EnergyBrushesPlayerElement };
+export type { PlayerErrorDetail, PlayerFrameDetail } from './EnergyBrushesPlayerElement.ts';
+
+export const TAG_NAME = 'energy-brushes-player';
+
+if (!customElements.get(TAG_NAME)) customElements.define(TAG_NAME, EnergyBrushesPlayerElement);
+
+declare global {
+  interface HTMLElementTagNameMap {
+    'energy-brushes-player': EnergyBrushesPlayerElement;
+  }
+}
