@@ -15,7 +15,7 @@ export default defineConfig({
     chunkSizeWarningLimit: 2048,
     // Vite 8 bundles with Rolldown; every page is an entry of its own.
     rolldownOptions: {
-      input: { main: 'index.html', player: 'player.html' },
+      input: { main: 'index.html', player: 'player.html', demo: 'demo.html' },
     },
   },
 });
