@@ -29,7 +29,7 @@ import { CHROMIUM, CHROMIUM_ARGS } from '../e2e/chromium.ts';
 
 /** The target: p95 frame time on the medium scene. */
 const FRAME_TARGET_MS = 16.7;
-const OUT_DIR = '.tmp/dist-bench';
+export const OUT_DIR = '.tmp/dist-bench';
 const VITE = 'node_modules/vite/bin/vite.js';
 const LATENCY_SCENES = ['paper-size', 'medium'];
 
@@ -59,7 +59,7 @@ interface LatencyRecord {
 }
 
 /** Percentile q (0–1), linear between order statistics. */
-function pct(values: readonly number[], q: number): number {
+export function pct(values: readonly number[], q: number): number {
   const v = [...values].sort((a, b) => a - b);
   if (v.length === 0) return NaN;
   const x = q * (v.length - 1);
@@ -79,7 +79,7 @@ function freePort(): Promise<number> {
   });
 }
 
-function run(args: string[]): Promise<void> {
+export function run(args: string[]): Promise<void> {
   return new Promise((resolve, reject) => {
     const child = spawn(process.execPath, [VITE, ...args], { stdio: ['ignore', 'pipe', 'pipe'] });
     let out = '';
@@ -92,7 +92,7 @@ function run(args: string[]): Promise<void> {
   });
 }
 
-async function startPreview(): Promise<{ url: string; child: ChildProcess }> {
+export async function startPreview(): Promise<{ url: string; child: ChildProcess }> {
   const port = await freePort();
   // Its own outDir, and no lock: another preview (a CI run, a test) may hold the project's.
   const child = spawn(

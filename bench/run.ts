@@ -1,7 +1,7 @@
 /**
  * The benchmarks (STYLE habit 8): `npm run bench` (about two minutes), or
  * `npm run bench -- --quick` for a smoke test (few steps, particles short of steady
- * state; its figures are not comparable). `--only=paper-size,medium,stress,scaling,render,editor`
+ * state; its figures are not comparable). `--only=paper-size,medium,stress,scaling,render,editor,player`
  * runs a part. Run before and after any change that claims to be faster.
  *
  * 1. The standard scenes of bench/scenes/: each is loaded (it must still validate),
@@ -11,6 +11,7 @@
  * 3. The time to draw a 1280×720 frame of each scene with the renderer in Node.
  * 4. The editor in headless Chromium: frame times and a stroke's input-to-paint
  *    latency (bench/editorFrames.ts).
+ * 5. The embeddable player on each bundled example, in headless Chromium (bench/playerFrames.ts).
  */
 import { readFileSync } from 'node:fs';
 import os from 'node:os';
@@ -40,6 +41,7 @@ import {
 } from './measure.ts';
 import { timeRender, type RenderTimes } from './renderTime.ts';
 import { editorFrames } from './editorFrames.ts';
+import { playerFrames } from './playerFrames.ts';
 
 const args = process.argv.slice(2);
 const QUICK = args.includes('--quick');
@@ -117,6 +119,7 @@ async function main(): Promise<void> {
 
   // Last: the editor in headless Chromium (a build, a preview server, a browser).
   if (wanted('editor')) summary.push(...(await editorFrames(QUICK, { heading, printTable, ms })));
+  if (wanted('player')) summary.push(...(await playerFrames(QUICK, { heading, printTable, ms })));
 
   heading('summary (medians, one core)');
   for (const line of summary) console.log(`  ${line}`);
