@@ -1,4 +1,6 @@
+import { spawnSync } from 'node:child_process';
 import { readFileSync } from 'node:fs';
+import { gzipSync } from 'node:zlib';
 import { expect, test, type Locator, type Page } from '@playwright/test';
 
 /*
@@ -351,4 +353,60 @@ test('loop with frames: playback wraps to start; without loop it ends at the las
   expect(await frameOf(once)).toBe(14);
   expect(await once.evaluate((e) => (e as PlayerApi).playing)).toBe(false);
   expect(await eventTypes(once)).toEqual(['load', 'play', 'pause', 'ended']);
+});
+
+test('autoplay waits for a press when the reader asks for reduced motion', async ({ page }) => {
+  await page.emulateMedia({ reducedMotion: 'reduce' });
+  const el = await addPlayer(page, { src: SCENE_URL, autoplay: true, controls: true });
+  await expect.poll(() => el.evaluate((e) => (e as PlayerApi).scene !== null)).toBe(true);
+  await page.waitForTimeout(300);
+  expect(await el.evaluate((e) => (e as PlayerApi).playing)).toBe(false);
+  await el.getByRole('button', { name: 'Play' }).click();
+  await playedTo(el, 5);
+});
+
+test('the standalone build (vite.player.config.ts) plays on a page of its own, within 60 kB gz', async ({
+  page,
+}) => {
+  test.setTimeout(90_000);
+  const outDir = '.tmp/dist-player-e2e';
+  const built = spawnSync(
+    process.execPath,
+    ['node_modules/vite/bin/vite.js', 'build', '-c', 'vite.player.config.ts', '--outDir', outDir],
+    { encoding: 'utf8', env: { ...process.env, NO_COLOR: '1' } },
+  );
+  expect(built.status, built.stderr).toBe(0);
+  const script = readFileSync(`${outDir}/energy-brushes-player.js`);
+  // The issue's budget, without texture images (the examples have none).
+  expect(gzipSync(script, { level: 9 }).length).toBeLessThanOrEqual(60_000);
+
+  // Another site, knowing nothing of this project but the script and a scene file.
+  const site = 'https://embed.test/';
+  await page.route(`${site}**`, (route) => {
+    const path = new URL(route.request().url()).pathname;
+    if (path === '/') {
+      return route.fulfill({
+        contentType: 'text/html',
+        body: `<!doctype html><title>Embed</title>
+          <script type="module" src="/lib/energy-brushes-player.js"></script>
+          <energy-brushes-player src="scenes/smoke.json" autoplay loop controls style="width: 480px">
+          </energy-brushes-player>`,
+      });
+    }
+    if (path === '/lib/energy-brushes-player.js') {
+      return route.fulfill({ contentType: 'text/javascript', body: script });
+    }
+    if (path === '/scenes/smoke.json') {
+      return route.fulfill({ contentType: 'application/json', body: SMOKE });
+    }
+    return route.fulfill({ status: 404, body: 'Not Found' });
+  });
+  await page.goto(site);
+  const el = page.locator('energy-brushes-player');
+  await playedTo(el, 20);
+  await expect(el.getByRole('button', { name: 'Pause' })).toBeAttached();
+  const a = await picture(el);
+  await playedTo(el, (await frameOf(el)) + 20);
+  expect(await changedSince(el, a)).toBeGreaterThan(100);
+  expect((await el.boundingBox())?.height).toBe(360);
 });
