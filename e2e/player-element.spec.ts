@@ -274,8 +274,14 @@ test('a src that is not there, or not JSON, is an error too', async ({ page }) =
   await page.route('**/test-scenes/broken.json', (route) =>
     route.fulfill({ body: '{"format": "energy-brushes-scene", ', contentType: 'application/json' }),
   );
-  const missing = await addPlayer(page, { src: '/test-scenes/missing.json', autoplay: true });
+  const missing = await addPlayer(page, {
+    src: '/test-scenes/missing.json',
+    autoplay: true,
+    controls: true,
+  });
   await expect(missing.getByRole('alert')).toContainText('404');
+  // Nothing to play: no controls.
+  await expect(missing.getByRole('button', { name: 'Play' })).toBeHidden();
   const broken = await addPlayer(page, { src: '/test-scenes/broken.json', autoplay: true });
   await expect(broken.getByRole('alert')).toContainText('not valid JSON');
   expect(await eventTypes(broken)).toEqual(['error']);
@@ -311,6 +317,11 @@ test('controls: Play/Pause, Seek and the Frame readout by their accessible names
   await page.keyboard.press('Home');
   expect(await frameOf(el)).toBe(0);
   // Still paused after scrubbing with the keyboard.
+  await expect(el.getByRole('button', { name: 'Play' })).toBeVisible();
+  // A click on the picture plays, another pauses, as on a <video>.
+  await el.locator('canvas').click();
+  await expect(el.getByRole('button', { name: 'Pause' })).toBeVisible();
+  await el.locator('canvas').click();
   await expect(el.getByRole('button', { name: 'Play' })).toBeVisible();
 });
 

@@ -97,7 +97,11 @@ export class EnergyBrushesPlayerElement extends HTMLElement {
     this.#readout = $('.readout');
     this.#message = $('.message');
     this.#aspect = $('style.aspect');
-    this.#toggle.addEventListener('click', () => (this.playing ? this.pause() : this.play()));
+    this.#toggle.addEventListener('click', () => this.#togglePlaying());
+    // With controls, a click on the picture plays and pauses too, as on a <video>.
+    this.#stage.addEventListener('click', () => {
+      if (this.controls) this.#togglePlaying();
+    });
     this.#scrubber.addEventListener('pointerdown', () => {
       this.#resumeAfterScrub = this.playing;
       this.pause();
@@ -110,7 +114,7 @@ export class EnergyBrushesPlayerElement extends HTMLElement {
   }
 
   connectedCallback(): void {
-    this.#controls.hidden = !this.controls;
+    this.#showControls();
     const player = this.#ensurePlayer();
     this.#visibility = new IntersectionObserver((entries) => {
       for (const e of entries) player.setOnScreen(e.isIntersecting);
@@ -132,7 +136,7 @@ export class EnergyBrushesPlayerElement extends HTMLElement {
 
   attributeChangedCallback(name: string, old: string | null, value: string | null): void {
     if (old === value) return;
-    if (name === 'controls') this.#controls.hidden = value === null;
+    if (name === 'controls') this.#showControls();
     else if (name === 'src') {
       if (value && this.isConnected) void this.#fetch(value);
     } else this.#applyRange();
@@ -229,6 +233,17 @@ export class EnergyBrushesPlayerElement extends HTMLElement {
 
   // ---- inside -----------------------------------------------------------------
 
+  /** Controls when asked for, once there is a scene to control. */
+  #showControls(): void {
+    this.#controls.hidden = !this.controls || !this.#scene;
+    this.#updateControls(this.frame);
+  }
+
+  #togglePlaying(): void {
+    if (this.playing) this.pause();
+    else this.play();
+  }
+
   #ensurePlayer(): Player {
     if (this.#player) return this.#player;
     const player = new Player(this.#canvas, this.#stage, {
@@ -270,6 +285,7 @@ export class EnergyBrushesPlayerElement extends HTMLElement {
     this.#message.textContent = '';
     this.#aspect.textContent = `:host { aspect-ratio: ${scene.width} / ${scene.height}; }`;
     this.#canvas.setAttribute('aria-label', this.#label(scene));
+    this.#showControls();
     const player = this.#ensurePlayer();
     player.pause();
     player.setRange(this.#range());
