@@ -2,7 +2,9 @@ import js from '@eslint/js';
 import tseslint from 'typescript-eslint';
 
 export default tseslint.config(
-  { ignores: ['node_modules', 'dist', 'dist-*', 'out', 'test-results', 'playwright-report', '.tmp'] },
+  {
+    ignores: ['node_modules', 'dist', 'dist-*', 'out', 'test-results', 'playwright-report', '.tmp'],
+  },
   js.configs.recommended,
   ...tseslint.configs.recommended,
   {
