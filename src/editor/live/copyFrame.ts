@@ -18,6 +18,7 @@ export function frameBuffers(frame: FrameSnapshot): ArrayBufferLike[] {
       if (s.triangles) out.push(s.triangles.buffer);
     }
     for (const b of l.brushes) out.push(b.path.buffer);
+    for (const f of l.forces) out.push(f.path.buffer);
   }
   return out;
 }
@@ -57,6 +58,7 @@ export function copyFrame(frame: Frame, strokes = true): FrameSnapshot {
       })),
       brushes: layer.brushes.map((b) => ({ ...b, path: b.path.slice() })),
       particles: layer.particles.map((p) => ({ ...p })),
+      forces: layer.forces.map((f) => ({ ...f, path: f.path.slice() })),
     })),
   };
 }
