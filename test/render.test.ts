@@ -8,7 +8,7 @@ import type {
   ParticleView,
   StrokeView,
 } from '../src/core/index.ts';
-import { draw, PARTICLE_COLORS, type DrawOptions } from '../src/render/index.ts';
+import { draw, FORCE_COLORS, PARTICLE_COLORS, type DrawOptions } from '../src/render/index.ts';
 
 // ---- hand-made frames -------------------------------------------------------
 
@@ -530,6 +530,35 @@ describe('draw: constraints and brushes', () => {
     // Between two marked samples the band has no gap.
     const between = (points[15][0] + points[16][0]) / 2;
     expect(countNear(c, between, 100, 1, hex('#16a34a'), 30)).toBeGreaterThan(0);
+  });
+
+  it('draws static forces with the brushes: a gravity badge, an attractor with its reach', () => {
+    const forces = [
+      {
+        id: 'g',
+        kind: 'gravity' as const,
+        strength: 10,
+        dx: 0,
+        dy: 1,
+        path: new Float64Array(0),
+        size: 80,
+      },
+      {
+        id: 'a',
+        kind: 'attractor' as const,
+        strength: 10,
+        dx: 0,
+        dy: 1,
+        path: Float64Array.from([120, 120]),
+        size: 40,
+      },
+    ];
+    const frame = makeFrame([makeLayer({ forces })]);
+    const c = render(frame, { showBrushes: true });
+    // Gravity's arrow runs down from its badge at (48, 48); the attractor's rim at r = 40.
+    expect(countNear(c, 48, 70, 3, hex(FORCE_COLORS.gravity), 40)).toBeGreaterThan(2);
+    expect(countNear(c, 160, 120, 2, hex(FORCE_COLORS.attractor), 60)).toBeGreaterThan(1);
+    expect(countNear(render(frame), 48, 70, 3, hex(FORCE_COLORS.gravity), 40)).toBe(0);
   });
 
   it('draws brush paths in their particle colour with a handle at the start', () => {

@@ -3,6 +3,7 @@ import type { Canvas2D, DrawableImage, ImageLookup } from './Canvas2D.ts';
 import { drawBrushes } from './drawBrushes.ts';
 import { drawConstraints } from './drawConstraints.ts';
 import { drawField } from './drawField.ts';
+import { drawForces } from './drawForces.ts';
 import { drawFill } from './drawFill.ts';
 import { drawMesh } from './drawMesh.ts';
 import { drawParticles } from './drawParticles.ts';
@@ -19,10 +20,12 @@ export interface DrawOptions<Image = unknown> {
   showField?: boolean;
   /** Anchored samples as red dots, rigid samples as green ones. */
   showConstraints?: boolean;
-  /** Brush paths with their direction and a handle at their start. */
+  /** Brush paths with their direction and a handle at their start, and static forces. */
   showBrushes?: boolean;
   /** Id of the brush to highlight. */
   selectedBrush?: string | null;
+  /** Id of the static force to highlight. */
+  selectedForce?: string | null;
   /** Decoded textures by data URL; textures not in it are not drawn (yet). */
   images?: ImageLookup<Image> | null;
   /**
@@ -49,6 +52,7 @@ export const DEFAULT_DRAW_OPTIONS = {
   showConstraints: false,
   showBrushes: false,
   selectedBrush: null,
+  selectedForce: null,
   images: null,
   offset: { x: 0, y: 0 },
   fieldSpacing: 24,
@@ -77,6 +81,7 @@ export function draw<Image>(
     showConstraints = DEFAULT_DRAW_OPTIONS.showConstraints,
     showBrushes = DEFAULT_DRAW_OPTIONS.showBrushes,
     selectedBrush = DEFAULT_DRAW_OPTIONS.selectedBrush,
+    selectedForce = DEFAULT_DRAW_OPTIONS.selectedForce,
     images = DEFAULT_DRAW_OPTIONS.images,
     fieldSpacing = DEFAULT_DRAW_OPTIONS.fieldSpacing,
     fieldScale = DEFAULT_DRAW_OPTIONS.fieldScale,
@@ -114,7 +119,10 @@ export function draw<Image>(
     drawField(ctx, frame, { spacing: fieldSpacing, lengthPerVelocity: fieldScale, scale: s });
   }
   if (showBrushes) {
-    for (const layer of visible) drawBrushes(ctx, layer.brushes, s, selectedBrush);
+    for (const layer of visible) {
+      drawForces(ctx, layer.forces, s, selectedForce);
+      drawBrushes(ctx, layer.brushes, s, selectedBrush);
+    }
   }
   if (showConstraints) {
     for (const layer of visible) drawConstraints(ctx, layer.strokes, s);

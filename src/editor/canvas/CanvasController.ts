@@ -195,9 +195,11 @@ export class CanvasController {
 
   /** What the active tool reads of the live frame: brush handles, or the strokes as they move. */
   private frameNeeds(): FrameNeeds {
-    const { tool, drawMode } = this.store.getState();
+    const { tool } = this.store.getState();
     if (tool === 'energy') return 'brushes';
-    if (tool === 'draw' && drawMode !== 'brush' && drawMode !== 'texture') return 'all';
+    // All of the Draw tool, not only the modes that read strokes: a person switches
+    // from Brush to Anchor and brushes at once, before a worker could answer a change.
+    if (tool === 'draw') return 'all';
     return 'none';
   }
 
@@ -219,6 +221,7 @@ export class CanvasController {
       showBrushes: s.tool === 'energy',
       showConstraints: s.tool === 'draw',
       selectedBrush: s.selectedBrushId,
+      selectedForce: s.selectedForceId,
     };
   }
 

@@ -15,6 +15,7 @@ export interface ScenePaint {
   showBrushes: boolean;
   showConstraints: boolean;
   selectedBrush: string | null;
+  selectedForce: string | null;
 }
 
 /**
@@ -57,6 +58,7 @@ export function paintScene(
     showBrushes: paint.showBrushes,
     showConstraints: paint.showConstraints,
     selectedBrush: paint.selectedBrush,
+    selectedForce: paint.selectedForce,
     images,
   });
 

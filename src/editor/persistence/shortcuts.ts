@@ -10,7 +10,7 @@
  * when the user moved there with the keyboard.
  */
 import type { EditorStore } from '../state/editorStore.ts';
-import { removeBrush, removeStroke } from '../state/commands.ts';
+import { removeBrush, removeForce, removeStroke } from '../state/commands.ts';
 import { panState } from '../canvas/panState.ts';
 import { openSceneFile } from './openSceneFile.ts';
 import { saveSceneFile } from './saveSceneFile.ts';
@@ -138,6 +138,9 @@ export function installShortcuts(store: EditorStore, sim: ResettableSimulation):
       if (s.tool === 'draw' && s.drawMode === 'select' && s.selectedStrokeId !== null) {
         e.preventDefault();
         s.edit('Delete stroke', removeStroke(s.selectedStrokeId));
+      } else if (s.tool === 'energy' && s.selectedForceId !== null) {
+        e.preventDefault();
+        s.edit('Delete force', removeForce(s.selectedForceId));
       } else if (s.selectedBrushId !== null) {
         e.preventDefault();
         s.edit('Delete brush', removeBrush(s.selectedBrushId));

@@ -14,18 +14,20 @@ import {
   type Point,
   type Range,
   type Scene,
+  type StaticForce,
   type Stroke,
 } from '../../core/index.ts';
 
 type D = Draft<Scene>;
 
 /** A fresh id with the prefix, not used by any object of the kind in the scene. */
-export function freshId(doc: Scene, prefix: 'l' | 's' | 'b' | 'p'): string {
+export function freshId(doc: Scene, prefix: 'l' | 's' | 'b' | 'p' | 'f'): string {
   const used = new Set<string>();
   for (const l of doc.layers) {
     used.add(l.id);
     for (const s of l.strokes) used.add(s.id);
     for (const b of l.brushes) used.add(b.id);
+    for (const f of l.forces ?? []) used.add(f.id);
   }
   for (const p of doc.particles) used.add(p.id);
   let n = 1;
@@ -73,6 +75,7 @@ export const clearLayer =
     // Assign only what changes, so clearing an empty layer adds no undo step.
     if (l && l.strokes.length > 0) l.strokes = [];
     if (l && l.brushes.length > 0) l.brushes = [];
+    if (l && (l.forces?.length ?? 0) > 0) l.forces = [];
   };
 
 export const setLayer =
@@ -278,5 +281,49 @@ export const translateStroke =
     if (s.texture) {
       s.texture.x += dx;
       s.texture.y += dy;
+    }
+  };
+
+export function findForce(
+  doc: D | Scene,
+  id: string,
+): { layer: Draft<Layer>; force: Draft<StaticForce> } | undefined {
+  for (const l of doc.layers as Draft<Layer>[])
+    for (const f of l.forces ?? []) if (f.id === id) return { layer: l, force: f };
+  return undefined;
+}
+
+export const addForce =
+  (layerId: string, force: StaticForce) =>
+  (d: D): void => {
+    const l = findLayer(d, layerId);
+    if (l) (l.forces ??= []).push(force);
+  };
+
+export const removeForce =
+  (id: string) =>
+  (d: D): void => {
+    for (const l of d.layers) {
+      const i = (l.forces ?? []).findIndex((f) => f.id === id);
+      if (i >= 0) l.forces!.splice(i, 1);
+    }
+  };
+
+export const setForce =
+  <K extends 'strength' | 'size' | 'direction'>(id: string, key: K, value: StaticForce[K]) =>
+  (d: D): void => {
+    const found = findForce(d, id);
+    if (found) (found.force as StaticForce)[key] = value;
+  };
+
+/** Moves a force's path or point by (dx, dy): dragging it by its handle. */
+export const translateForce =
+  (id: string, dx: number, dy: number) =>
+  (d: D): void => {
+    const found = findForce(d, id);
+    if (!found) return;
+    for (const p of found.force.path) {
+      p[0] += dx;
+      p[1] += dy;
     }
   };

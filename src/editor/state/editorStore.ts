@@ -6,7 +6,7 @@
  */
 import { createStore } from 'zustand/vanilla';
 import type { Draft } from 'immer';
-import type { Scene } from '../../core/index.ts';
+import type { ForceKind, Scene } from '../../core/index.ts';
 import { commit, emptyHistory, redo, undo, type History } from './history.ts';
 
 export type Tool = 'draw' | 'energy' | 'motion' | 'design';
@@ -38,6 +38,9 @@ export interface EditorState {
   brushParticle: string;
   activeLayerId: string | null;
   selectedBrushId: string | null;
+  /** What a gesture in the Energy brush tool places: a static force of this kind, or (null) a brush. */
+  forceKind: ForceKind | null;
+  selectedForceId: string | null;
   /** The stroke the Draw tool's Select mode picked: the Draw toolbar edits it. */
   selectedStrokeId: string | null;
   view: ViewOptions;
@@ -86,6 +89,8 @@ export function createEditorStore(doc: Scene) {
     brushParticle: 'smoke',
     activeLayerId: doc.layers[0]?.id ?? null,
     selectedBrushId: null,
+    forceKind: null,
+    selectedForceId: null,
     selectedStrokeId: null,
     view: { showParticles: true, showField: false, showFill: true },
     playing: true,
@@ -113,6 +118,7 @@ export function createEditorStore(doc: Scene) {
         history: emptyHistory(),
         activeLayerId: next.layers[0]?.id ?? null,
         selectedBrushId: null,
+        selectedForceId: null,
         selectedStrokeId: null,
       });
     },
@@ -142,6 +148,11 @@ function keepSelectionValid<T extends object>(
   if (s.activeLayerId === null || !layerIds.has(s.activeLayerId))
     out.activeLayerId = doc.layers.at(-1)?.id ?? null;
   if (s.selectedBrushId !== null && !brushIds.has(s.selectedBrushId)) out.selectedBrushId = null;
+  if (
+    s.selectedForceId !== null &&
+    !doc.layers.some((l) => (l.forces ?? []).some((f) => f.id === s.selectedForceId))
+  )
+    out.selectedForceId = null;
   if (
     s.selectedStrokeId !== null &&
     !doc.layers.some((l) => l.strokes.some((st) => st.id === s.selectedStrokeId))

@@ -10,6 +10,7 @@ import { PARTICLE_COLORS } from '../../render/index.ts';
 import type { Simulation } from '../live/Simulation.ts';
 import {
   findBrush,
+  findForce,
   findLayer,
   removeBrush,
   setBrush,
@@ -21,6 +22,7 @@ import {
 import type { EditorStore, ViewOptions } from '../state/editorStore.ts';
 import { brushDefaults, type BrushSettings } from './brushDefaults.ts';
 import { dragKey, endDrag } from './dragKey.ts';
+import { ForceKinds, SelectedForce } from './ForceControls.tsx';
 import { ResetIcon } from './Icons.tsx';
 import { Section } from './Section.tsx';
 import { Slider, percent } from './Slider.tsx';
@@ -141,6 +143,10 @@ function defaultsTarget(settings: BrushSettings, particle: string): BrushTarget 
 /** The Energy brush tool's contextual toolbar (Figure 12). */
 export function EnergyToolbar({ store, sim }: Props) {
   const particle = useStore(store, (s) => s.brushParticle);
+  const placingForce = useStore(store, (s) => s.forceKind !== null);
+  const selectedForce = useStore(store, (s) =>
+    s.selectedForceId === null ? null : (findForce(s.doc, s.selectedForceId)?.force ?? null),
+  );
   const custom = useStore(store, (s) => s.doc.particles);
   const selectedId = useStore(store, (s) => s.selectedBrushId);
   const selected = useStore(store, (s) =>
@@ -156,9 +162,11 @@ export function EnergyToolbar({ store, sim }: Props) {
           {BUILTIN_PARTICLES.map((p) => (
             <ToggleButton
               key={p}
-              pressed={particle === p}
+              pressed={!placingForce && particle === p}
               title={`Paint ${p} brushes`}
-              onClick={() => store.getState().set({ brushParticle: p })}
+              onClick={() =>
+                store.getState().set({ brushParticle: p, forceKind: null, selectedForceId: null })
+              }
             >
               <span className="dot" style={{ background: PARTICLE_COLORS[p] }} aria-hidden="true" />
               {BUILTIN_NAMES[p]}
@@ -167,9 +175,13 @@ export function EnergyToolbar({ store, sim }: Props) {
           {custom.map((p) => (
             <ToggleButton
               key={p.id}
-              pressed={particle === p.id}
+              pressed={!placingForce && particle === p.id}
               title={`Paint brushes of the custom particle ${p.name}`}
-              onClick={() => store.getState().set({ brushParticle: p.id })}
+              onClick={() =>
+                store
+                  .getState()
+                  .set({ brushParticle: p.id, forceKind: null, selectedForceId: null })
+              }
             >
               <span className="dot" style={{ background: p.color }} aria-hidden="true" />
               {p.name}
@@ -178,12 +190,18 @@ export function EnergyToolbar({ store, sim }: Props) {
         </div>
       </Section>
 
-      <BrushParameters
-        store={store}
-        target={target}
-        selectedName={selected ? particleName(selected.particle, custom) : null}
-        selectedId={selectedId}
-      />
+      <ForceKinds store={store} />
+
+      {selectedForce ? (
+        <SelectedForce store={store} force={selectedForce} />
+      ) : (
+        <BrushParameters
+          store={store}
+          target={target}
+          selectedName={selected ? particleName(selected.particle, custom) : null}
+          selectedId={selectedId}
+        />
+      )}
 
       <LayerConstraints store={store} />
 

@@ -129,7 +129,9 @@ export function LayerPanel({ store }: { store: EditorStore }) {
           className="icon-button"
           aria-label="Clear layer"
           title={
-            active ? `Clear layer: remove the strokes and brushes of ${active.name}` : 'Clear layer'
+            active
+              ? `Clear layer: remove the strokes, brushes and forces of ${active.name}`
+              : 'Clear layer'
           }
           disabled={!active}
           onClick={clear}
@@ -196,7 +198,10 @@ function LayerRow({ store, layer, active }: RowProps) {
 
   const strokes = layer.strokes.length;
   const brushes = layer.brushes.length;
-  const summary = `${strokes} ${strokes === 1 ? 'stroke' : 'strokes'} · ${brushes} ${brushes === 1 ? 'brush' : 'brushes'}`;
+  const forces = layer.forces?.length ?? 0;
+  const summary =
+    `${strokes} ${strokes === 1 ? 'stroke' : 'strokes'} · ${brushes} ${brushes === 1 ? 'brush' : 'brushes'}` +
+    (forces > 0 ? ` · ${forces} ${forces === 1 ? 'force' : 'forces'}` : '');
 
   return (
     <li

@@ -1,13 +1,20 @@
 import type { ParticleKind } from '../../../core/index.ts';
-import { particleColor } from '../../../render/index.ts';
+import { FORCE_COLORS, particleColor } from '../../../render/index.ts';
+import { defaultForce, type ForceKind } from '../../../core/index.ts';
 import {
   addBrush,
+  addForce,
   findBrush,
+  findForce,
   freshId,
   newBrush,
   removeBrush,
+  removeForce,
+  setForce,
   translateBrush,
+  translateForce,
 } from '../../state/commands.ts';
+import { hitForceHandle } from '../hitForceHandle.ts';
 import { brushDefaults, newBrushSettings } from '../../ui/brushDefaults.ts';
 import { hitBrushHandle } from '../hitBrushHandle.ts';
 import { polylineLength, simplifyPoints } from '../simplifyPoints.ts';
@@ -28,8 +35,15 @@ const DELETE_COLOR = '#dc2626';
 type State =
   | { kind: 'idle' }
   | { kind: 'sketching'; points: [number, number][] }
+  /** Placing a static force: a steady wind's path, gravity's direction, a point. */
+  | { kind: 'placing'; force: ForceKind; points: [number, number][] }
   | {
       kind: 'moving';
+      /** A brush's handle, or a static force's. */
+      what: 'brush' | 'force';
+      /** Gravity has no place: dragging its badge turns it the way of the drag. */
+      turning: boolean;
+      start: Vec;
       id: string;
       last: Vec;
       /** Movement not yet applied to the document (the next tick applies it). */
@@ -40,6 +54,17 @@ type State =
     };
 
 let gesture = 0;
+
+/** What the toolbar and the undo list call each kind of static force. */
+export const FORCE_NAMES: Record<ForceKind, string> = {
+  gravity: 'Gravity',
+  wind: 'Steady wind',
+  attractor: 'Attractor',
+  repeller: 'Repeller',
+};
+
+const round2 = (v: number) => Math.round(v * 100) / 100;
+const round3 = (v: number) => Math.round(v * 1000) / 1000;
 
 /**
  * The Energy brush tool. Pressing on a brush's handle selects it and dragging
@@ -57,13 +82,29 @@ export class EnergyBrushTool implements CanvasTool {
 
   down(p: ToolPointer): boolean {
     const { store, sim } = this.ctx;
-    const hit = hitBrushHandle(sim.frame(), p, HANDLE_GRAB / this.ctx.zoom());
-    if (hit !== null) {
-      store.getState().set({ selectedBrushId: hit });
-      const key = `move:${hit}:${++gesture}`;
+    const frame = sim.frame();
+    const grab = HANDLE_GRAB / this.ctx.zoom();
+    const force = hitForceHandle(frame, p, grab);
+    const hit = force === null ? hitBrushHandle(frame, p, grab) : null;
+    if (force !== null || hit !== null) {
+      const id = (force ?? hit)!;
+      store
+        .getState()
+        .set(
+          force !== null
+            ? { selectedForceId: id, selectedBrushId: null }
+            : { selectedBrushId: id, selectedForceId: null },
+        );
+      const key = `move:${id}:${++gesture}`;
+      const gravity =
+        force !== null &&
+        frame.layers.some((l) => l.forces.some((f) => f.id === id && f.kind === 'gravity'));
       this.state = {
         kind: 'moving',
-        id: hit,
+        what: force !== null ? 'force' : 'brush',
+        turning: gravity,
+        start: { x: p.x, y: p.y },
+        id,
         last: { x: p.x, y: p.y },
         pending: { x: 0, y: 0 },
         key,
@@ -71,14 +112,17 @@ export class EnergyBrushTool implements CanvasTool {
         outside: false,
       };
     } else {
-      this.state = { kind: 'sketching', points: [[p.x, p.y]] };
+      const placing = store.getState().forceKind;
+      this.state = placing
+        ? { kind: 'placing', force: placing, points: [[p.x, p.y]] }
+        : { kind: 'sketching', points: [[p.x, p.y]] };
     }
     return true;
   }
 
   move(p: ToolPointer): void {
     const s = this.state;
-    if (s.kind === 'sketching') {
+    if (s.kind === 'sketching' || s.kind === 'placing') {
       const last = s.points[s.points.length - 1];
       if (Math.hypot(p.x - last[0], p.y - last[1]) * this.ctx.zoom() >= PATH_SPACING) {
         s.points.push([p.x, p.y]);
@@ -98,7 +142,17 @@ export class EnergyBrushTool implements CanvasTool {
     const { x, y } = s.pending;
     s.pending = { x: 0, y: 0 };
     s.moved = true;
-    this.ctx.store.getState().edit('Move brush', translateBrush(s.id, x, y), s.key);
+    const { edit } = this.ctx.store.getState();
+    if (s.what === 'brush') edit('Move brush', translateBrush(s.id, x, y), s.key);
+    else if (!s.turning) edit('Move force', translateForce(s.id, x, y), s.key);
+    else {
+      const dx = s.last.x - s.start.x;
+      const dy = s.last.y - s.start.y;
+      if (Math.hypot(dx, dy) * this.ctx.zoom() >= CLICK_LENGTH) {
+        const direction: [number, number] = [round3(dx), round3(dy)];
+        edit('Turn gravity', setForce(s.id, 'direction', direction), s.key);
+      }
+    }
   }
 
   up(p: ToolPointer): void {
@@ -113,7 +167,12 @@ export class EnergyBrushTool implements CanvasTool {
       // take back the live moves first, then remove it.
       if (s.moved && store.getState().history.past.at(-1)?.mergeKey === s.key)
         store.getState().undo();
-      store.getState().edit('Delete brush', removeBrush(s.id));
+      if (s.what === 'brush') store.getState().edit('Delete brush', removeBrush(s.id));
+      else store.getState().edit('Delete force', removeForce(s.id));
+      return;
+    }
+    if (s.kind === 'placing') {
+      this.placeForce(s.force, [...s.points, [p.x, p.y]]);
       return;
     }
     if (s.kind !== 'sketching') return;
@@ -123,13 +182,43 @@ export class EnergyBrushTool implements CanvasTool {
       PATH_SPACING / zoom,
     ).map((q): [number, number] => [Math.round(q[0] * 100) / 100, Math.round(q[1] * 100) / 100]);
     if (path.length < 2 || polylineLength(path) * zoom < CLICK_LENGTH) {
-      store.getState().set({ selectedBrushId: null });
+      store.getState().set({ selectedBrushId: null, selectedForceId: null });
       return;
     }
     const { doc, brushParticle } = store.getState();
     const brush = newBrush(freshId(doc, 'b'), brushParticle, path, newBrushSettings());
     editInLayer(store, 'Add energy brush', (layerId) => addBrush(layerId, brush));
     store.getState().set({ selectedBrushId: brush.id });
+  }
+
+  /** A static force from the gesture: a wind's path, gravity's drag direction, a point. */
+  private placeForce(kind: ForceKind, points: [number, number][]): void {
+    const { store } = this.ctx;
+    const zoom = this.ctx.zoom();
+    const [x0, y0] = points[0];
+    const [x1, y1] = points[points.length - 1];
+    const id = freshId(store.getState().doc, 'f');
+    const force = defaultForce(id, kind);
+    if (kind === 'wind') {
+      const path = simplifyPoints<[number, number]>(points, PATH_SPACING / zoom).map(
+        (q): [number, number] => [round2(q[0]), round2(q[1])],
+      );
+      if (path.length < 2 || polylineLength(path) * zoom < CLICK_LENGTH) return;
+      force.path = path;
+      force.size = brushDefaults.getState().size;
+      force.strength = 20;
+    } else if (kind === 'gravity') {
+      // A click pulls down; a drag, the way it went.
+      if (Math.hypot(x1 - x0, y1 - y0) * zoom >= CLICK_LENGTH)
+        force.direction = [round3(x1 - x0), round3(y1 - y0)];
+    } else {
+      force.path = [[round2(x0), round2(y0)]];
+      force.size = 100;
+      force.strength = 20;
+    }
+    const label = `Add ${FORCE_NAMES[kind].toLowerCase()}`;
+    editInLayer(store, label, (layerId) => addForce(layerId, force));
+    store.getState().set({ selectedForceId: id, selectedBrushId: null });
   }
 
   cancel(): void {
@@ -167,7 +256,34 @@ export class EnergyBrushTool implements CanvasTool {
   drawOverlay(ctx: CanvasRenderingContext2D, scale: number): void {
     const s = this.state;
     if (s.kind === 'sketching') this.drawSketch(ctx, s.points, scale);
+    else if (s.kind === 'placing') this.drawPlacing(ctx, s.force, s.points, scale);
     else if (s.kind === 'moving' && s.outside) this.drawDeleteMark(ctx, s.id, scale);
+  }
+
+  /** The force being placed: the wind's path, gravity's arrow, or the point's reach. */
+  private drawPlacing(
+    ctx: CanvasRenderingContext2D,
+    kind: ForceKind,
+    pts: [number, number][],
+    scale: number,
+  ): void {
+    ctx.strokeStyle = FORCE_COLORS[kind];
+    ctx.fillStyle = FORCE_COLORS[kind];
+    ctx.lineWidth = 2 / scale;
+    ctx.lineCap = 'round';
+    ctx.lineJoin = 'round';
+    const [x0, y0] = pts[0];
+    if (kind === 'attractor' || kind === 'repeller') {
+      ctx.beginPath();
+      ctx.arc(x0, y0, 100, 0, 2 * Math.PI);
+      ctx.stroke();
+    } else {
+      tracePath(ctx, kind === 'gravity' ? [pts[0], pts[pts.length - 1]] : pts);
+      ctx.stroke();
+    }
+    ctx.beginPath();
+    ctx.arc(x0, y0, 5 / scale, 0, 2 * Math.PI);
+    ctx.fill();
   }
 
   private drawSketch(ctx: CanvasRenderingContext2D, pts: [number, number][], scale: number): void {
@@ -201,20 +317,23 @@ export class EnergyBrushTool implements CanvasTool {
    * that says so, since a brush dragged off the canvas cannot be seen.
    */
   private drawDeleteMark(ctx: CanvasRenderingContext2D, id: string, scale: number): void {
-    const found = findBrush(this.ctx.store.getState().doc, id);
-    const start = found?.brush.path[0];
-    if (!start) return;
-    const [x, y] = start;
-    const r = 12 / scale;
-    ctx.strokeStyle = DELETE_COLOR;
-    ctx.lineWidth = 2.5 / scale;
-    ctx.beginPath();
-    ctx.arc(x, y, r, 0, 2 * Math.PI);
-    ctx.moveTo(x - r * 0.6, y - r * 0.6);
-    ctx.lineTo(x + r * 0.6, y + r * 0.6);
-    ctx.moveTo(x + r * 0.6, y - r * 0.6);
-    ctx.lineTo(x - r * 0.6, y + r * 0.6);
-    ctx.stroke();
+    const { doc } = this.ctx.store.getState();
+    const brush = findBrush(doc, id);
+    const force = brush ? undefined : findForce(doc, id);
+    const start = brush?.brush.path[0] ?? force?.force.path[0];
+    if (start) {
+      const [x, y] = start;
+      const r = 12 / scale;
+      ctx.strokeStyle = DELETE_COLOR;
+      ctx.lineWidth = 2.5 / scale;
+      ctx.beginPath();
+      ctx.arc(x, y, r, 0, 2 * Math.PI);
+      ctx.moveTo(x - r * 0.6, y - r * 0.6);
+      ctx.lineTo(x + r * 0.6, y + r * 0.6);
+      ctx.moveTo(x + r * 0.6, y - r * 0.6);
+      ctx.lineTo(x - r * 0.6, y + r * 0.6);
+      ctx.stroke();
+    }
 
     const dpr = scale / this.ctx.zoom();
     const w = ctx.canvas.width;
@@ -222,7 +341,7 @@ export class EnergyBrushTool implements CanvasTool {
     ctx.save();
     ctx.setTransform(1, 0, 0, 1, 0, 0);
     ctx.font = `600 ${13 * dpr}px system-ui, sans-serif`;
-    const text = 'Release to delete the brush';
+    const text = brush ? 'Release to delete the brush' : 'Release to delete the force';
     const tw = ctx.measureText(text).width;
     const pw = tw + 28 * dpr;
     const ph = 30 * dpr;

@@ -1,0 +1,167 @@
+import { expect, test, type Locator, type Page } from '@playwright/test';
+
+/*
+ * Static forces in the Energy brush tool, as a person places them with the mouse:
+ * gravity makes an anchored strand hang; an attractor is placed, tuned, moved by its
+ * handle and deleted by dragging it off the canvas. Checked on the document and on
+ * the positions the simulation reports, never only that a click worked.
+ */
+
+type XY = [number, number];
+interface DocForce {
+  id: string;
+  kind: string;
+  strength: number;
+  direction: XY;
+  path: XY[];
+  size: number;
+}
+interface DocLayer {
+  strokes: { id: string }[];
+  forces: DocForce[];
+}
+
+const canvas = (page: Page): Locator => page.getByRole('application', { name: 'Drawing canvas' });
+const button = (page: Page, name: string): Locator =>
+  page.getByRole('button', { name, exact: true });
+
+async function layers(page: Page): Promise<DocLayer[]> {
+  return page.evaluate(() => {
+    const store = (window as unknown as { __ebStore: { getState(): { doc: { layers: unknown } } } })
+      .__ebStore;
+    return JSON.parse(JSON.stringify(store.getState().doc.layers)) as DocLayer[];
+  });
+}
+
+async function toPage(page: Page, [x, y]: XY): Promise<XY> {
+  const { box, v } = await canvas(page).evaluate((el: HTMLCanvasElement) => {
+    const r = el.getBoundingClientRect();
+    const d = el.dataset;
+    return {
+      box: { x: r.x, y: r.y },
+      v: { z: Number(d.zoom), x: Number(d.viewX), y: Number(d.viewY) },
+    };
+  });
+  return [box.x + v.x + x * v.z, box.y + v.y + y * v.z];
+}
+
+async function drag(page: Page, points: XY[]): Promise<void> {
+  const [sx, sy] = await toPage(page, points[0]);
+  await page.mouse.move(sx, sy);
+  await page.mouse.down();
+  for (const p of points.slice(1)) await page.mouse.move(...(await toPage(page, p)));
+  await page.mouse.up();
+}
+
+function line(a: XY, b: XY, n = 16): XY[] {
+  return Array.from({ length: n + 1 }, (_, i) => [
+    a[0] + ((b[0] - a[0]) * i) / n,
+    a[1] + ((b[1] - a[1]) * i) / n,
+  ]);
+}
+
+/** The first stroke's samples as the simulation has them now. */
+async function samples(page: Page): Promise<XY[]> {
+  return page.evaluate(async () => {
+    const sim = (
+      window as unknown as {
+        __ebSim: {
+          snapshot(): Promise<{ layers: { strokes: { xy: Float64Array; count: number }[] }[] }>;
+        };
+      }
+    ).__ebSim;
+    const s = (await sim.snapshot()).layers[0].strokes[0];
+    return Array.from({ length: s.count }, (_, i): [number, number] => [
+      s.xy[2 * i],
+      s.xy[2 * i + 1],
+    ]);
+  });
+}
+
+// Long gestures on a shared, busy machine.
+test.setTimeout(90_000);
+
+let problems: string[] = [];
+test.beforeEach(async ({ page }) => {
+  problems = [];
+  page.on('pageerror', (e) => problems.push(e.message));
+  page.on('console', (m) => {
+    if (m.type() === 'error') problems.push(m.text());
+  });
+  await page.goto('/');
+  await expect(canvas(page)).toHaveAttribute('data-zoom', /\d/);
+  await button(page, 'Clear layer').click();
+  await expect.poll(async () => (await layers(page))[0].strokes.length).toBe(0);
+});
+test.afterEach(() => expect(problems).toEqual([]));
+
+test('Gravity: a click adds it to the layer, and a strand anchored at its left end hangs down', async ({
+  page,
+}) => {
+  await button(page, 'Draw').click();
+  await drag(page, line([200, 200], [400, 200], 20));
+  await button(page, 'Anchor').click();
+  await drag(page, [
+    [192, 194],
+    [208, 197],
+    [192, 203],
+    [208, 206],
+  ]);
+  await button(page, 'Energy brush').click();
+  await button(page, 'Gravity').click();
+  await drag(page, [[600, 100]]);
+  const [layer] = await layers(page);
+  expect(layer.forces).toEqual([
+    expect.objectContaining({ kind: 'gravity', direction: [0, 1], strength: 10 }),
+  ]);
+  // The free end falls below the anchored one and swings in to hang under it, which
+  // takes a few hundred frames (its sideways pull fades as it comes under the anchor).
+  await expect
+    .poll(
+      async () => {
+        const s = await samples(page);
+        const [x0, y0] = s[0];
+        const [x1, y1] = s[s.length - 1];
+        return y1 - y0 > 150 && Math.abs(x1 - x0) < 40 && Math.abs(x0 - 200) < 2;
+      },
+      { timeout: 60_000 },
+    )
+    .toBe(true);
+  // Undo takes the force away.
+  await button(page, 'Undo').click();
+  expect((await layers(page))[0].forces).toEqual([]);
+});
+
+test('Attractor: placed by a click, its reach set by a slider, moved by its handle, dragged off to delete', async ({
+  page,
+}) => {
+  await button(page, 'Energy brush').click();
+  await button(page, 'Attractor').click();
+  await drag(page, [[400, 300]]);
+  let [f] = (await layers(page))[0].forces;
+  expect(f).toMatchObject({ kind: 'attractor', path: [[400, 300]], size: 100 });
+  await expect(page.getByText('Selected force · Attractor')).toBeVisible();
+  const reach = page.getByRole('slider', { name: 'Reach' });
+  await reach.focus();
+  for (let i = 0; i < 5; i++) await reach.press('ArrowRight');
+  [f] = (await layers(page))[0].forces;
+  expect(f.size).toBe(105);
+  // Back to brushes: the force's handle still takes it.
+  await button(page, 'Smoke').click();
+  await drag(page, line([400, 300], [450, 320], 5));
+  [f] = (await layers(page))[0].forces;
+  expect(f.path[0][0]).toBeCloseTo(450, 0);
+  expect(f.path[0][1]).toBeCloseTo(320, 0);
+  expect((await layers(page))[0]).toMatchObject({ forces: [f] });
+  // Dragged off the canvas: deleted, one undo brings it back where it was.
+  const box = (await canvas(page).boundingBox())!;
+  const [hx, hy] = await toPage(page, [450, 320]);
+  await page.mouse.move(hx, hy);
+  await page.mouse.down();
+  await page.mouse.move(box.x + box.width / 2, box.y + 10, { steps: 4 });
+  await page.mouse.move(box.x + box.width / 2, box.y - 40, { steps: 4 });
+  await page.mouse.up();
+  expect((await layers(page))[0].forces).toEqual([]);
+  await button(page, 'Undo').click();
+  expect((await layers(page))[0].forces[0].path[0][0]).toBeCloseTo(450, 0);
+});
