@@ -13,7 +13,7 @@ const SCALE = 0.45;
 /** Frames at the scene's 60 fps (the GIF keeps every 2nd, playing at 30 fps). */
 const DEFAULT_FRAMES = 180;
 /** Examples whose motion takes longer to develop. */
-const FRAMES: Record<string, number> = { smoke: 240, hair: 240 };
+const FRAMES: Record<string, number> = { smoke: 240, hair: 240, banner: 300 };
 
 const wanted = process.argv.slice(2);
 const names = readdirSync('examples')

@@ -612,7 +612,94 @@ const torch = scene('Figure 18: a torch moved by a motion script; its flame trai
   ],
 });
 
-const examples = { smoke, flag, water, fire, hair, torch };
+// Beyond the paper (static forces): a banner hung from a rod hangs under gravity and
+// billows in gusts of wind; cords hung from the rod's ends sway and curl.
+const bannerTop = 130;
+const bannerL = 260;
+const bannerR = 540;
+const bannerB = 380;
+const banner = scene(
+  'Static forces: a banner hangs from its rod under gravity and billows in gusts; cords hang and swirl.',
+  {
+    width: 800,
+    height: 600,
+    seed: 21,
+    layers: [
+      layer('rod', 'Rod', {
+        strokes: [
+          stroke(
+            'rod',
+            [
+              [bannerL - 30, bannerTop - 6],
+              [bannerR + 30, bannerTop - 6],
+            ],
+            { dynamic: false, color: '#44403c', width: 7 },
+          ),
+        ],
+      }),
+      layer('banner', 'Banner', {
+        stretch: 30,
+        rigidity: 0,
+        strokes: [
+          // From the rod's left end along the top, down the right side, back along the bottom, up.
+          stroke(
+            'cloth',
+            [
+              [bannerL, bannerTop],
+              [bannerR, bannerTop],
+              [bannerR, bannerB],
+              [bannerL, bannerB],
+            ],
+            { closed: true, fill: '#2563eb', color: '#1e3a8a', width: 2, anchors: [[0, 0.26]] },
+          ),
+          // Cords hung from the rod's ends.
+          ...[bannerL - 22, bannerR + 22].map((x, i) =>
+            stroke(
+              `cord${i + 1}`,
+              polyline(12, (t) => [x, bannerTop - 2 + 240 * t]),
+              {
+                color: '#b45309',
+                width: 3,
+                anchors: [[0, 0.04]],
+              },
+            ),
+          ),
+        ],
+        brushes: [
+          brush(
+            'gust',
+            'wind',
+            [
+              [120, 300],
+              [760, 290],
+            ],
+            {
+              interval: 50,
+              speed: 5,
+              strength: 0.07,
+              size: 150,
+              randomness: { interval: 0.3, speed: 0.2, strength: 0.3, size: 0.1 },
+            },
+          ),
+          brush(
+            'curl',
+            'swirl',
+            [
+              [120, 330],
+              [720, 330],
+            ],
+            { interval: 40, speed: 4, strength: 0.5, size: 60, clockwise: false },
+          ),
+        ],
+        forces: [
+          { id: 'gravity', kind: 'gravity', strength: 15, direction: [0, 1], path: [], size: 80 },
+        ],
+      }),
+    ],
+  },
+);
+
+const examples = { smoke, flag, water, fire, hair, torch, banner };
 for (const [name, doc] of Object.entries(examples)) {
   const check = loadScene(doc);
   if (!check.ok) {
