@@ -27,3 +27,16 @@ export { projectDivergenceFree, gridDivergence, divergenceNorm } from './project
 export { PARTICLE_COLORS } from './energyBrush.ts';
 export { SAMPLE_SPACING } from './sampleStroke.ts';
 export { TIME_STEP } from './influence.ts';
+export {
+  loadParticleFile,
+  parseParticleFileText,
+  saveParticleFile,
+  PARTICLE_FILE_FORMAT,
+  PARTICLE_FILE_VERSION,
+} from './particleFile.ts';
+export type { ParticleLoadResult } from './particleFile.ts';
+export { PARTICLE_PRESETS, presetSketch, presetParticle, roundField } from './particlePresets.ts';
+export type { ParticlePreset } from './particlePresets.ts';
+export { depositSegment, eraseSegment, depositStroke } from './sketchField.ts';
+export { gridField } from './fields.ts';
+export { motionOffset } from './motion.ts';
