@@ -8,6 +8,7 @@ import {
   defaultBrush,
   defaultLayer,
   defaultStroke,
+  type CustomParticle,
   type EnergyBrush,
   type FadedParameter,
   type Layer,
@@ -253,4 +254,20 @@ export const setMotionSpeed =
   (d: D): void => {
     const l = findLayer(d, layerId);
     if (l?.motion) l.motion.speed = speed;
+  };
+
+/** Adds a custom particle, or replaces the one with its id (the designer's Save and live edits). */
+export const saveParticle =
+  (particle: CustomParticle) =>
+  (d: D): void => {
+    const i = d.particles.findIndex((p) => p.id === particle.id);
+    if (i < 0) d.particles.push(particle);
+    else d.particles[i] = particle;
+  };
+
+/** Adds particles read from a particle file, as one command; their ids must be free. */
+export const addParticles =
+  (particles: CustomParticle[]) =>
+  (d: D): void => {
+    for (const p of particles) if (!d.particles.some((q) => q.id === p.id)) d.particles.push(p);
   };

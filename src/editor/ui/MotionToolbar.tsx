@@ -18,7 +18,7 @@ export function MotionToolbar({ store }: { store: EditorStore }) {
       <Section title={layer ? `Layer · ${layer.name}` : 'Layer'}>
         <p className="hint">
           {motion
-            ? `A path of ${motion.points.length} points over ${Math.round(frames)} frames; it loops. Drag again to record anew.`
+            ? `A path of ${motion.points.length} points recorded over ${Math.round(frames)} frames, played in ${Math.round(frames / motion.speed)} at this speed; it loops. Drag again to record anew.`
             : 'Drag on the canvas to record a path for the whole layer, with the timing of your drag.'}
         </p>
       </Section>

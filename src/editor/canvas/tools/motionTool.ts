@@ -1,3 +1,4 @@
+import { motionOffset, type Layer } from '../../../core/index.ts';
 import { findLayer, setMotion } from '../../state/commands.ts';
 import type { Vec } from '../view.ts';
 import type { CanvasTool, ToolContext, ToolPointer } from './CanvasTool.ts';
@@ -14,6 +15,8 @@ type State =
  * the scene's fps; released, it replaces the layer's motion (one edit). The layer's
  * strokes and brushes then follow it, looping, while the particles already
  * emitted keep their own way (the torch's trailing fire of the paper's Figure 18).
+ * While the tool is active the active layer's recorded path is drawn, from the
+ * centre of the layer's drawn strokes, with a marker where the layer is now.
  */
 export class MotionTool implements CanvasTool {
   private state: State = { kind: 'idle' };
@@ -74,19 +77,83 @@ export class MotionTool implements CanvasTool {
   }
 
   drawOverlay(ctx: CanvasRenderingContext2D, scale: number): void {
-    if (this.state.kind !== 'recording') return;
-    const t = this.state.trail;
+    if (this.state.kind === 'recording') {
+      const t = this.state.trail;
+      drawPath(ctx, scale, t, true);
+      return;
+    }
+    const { doc, activeLayerId } = this.ctx.store.getState();
+    const layer = activeLayerId === null ? undefined : findLayer(doc, activeLayerId);
+    const motion = layer?.motion;
+    if (!layer || !motion || motion.points.length < 2) return;
+    const origin = layerCentre(layer as Layer);
+    const path = motion.points.map(([, dx, dy]) => ({ x: origin.x + dx, y: origin.y + dy }));
+    drawPath(ctx, scale, path, false);
+    // Where the layer is in the animation now (the path loops, scaled by its speed).
+    const now = { x: 0, y: 0 };
+    motionOffset(motion, this.ctx.sim.frame().frame, now);
+    ctx.fillStyle = '#fff';
     ctx.strokeStyle = PATH_COLOR;
     ctx.lineWidth = 2 / scale;
-    ctx.setLineDash([6 / scale, 4 / scale]);
     ctx.beginPath();
-    ctx.moveTo(t[0].x, t[0].y);
-    for (const q of t) ctx.lineTo(q.x, q.y);
+    ctx.arc(origin.x + now.x, origin.y + now.y, 6 / scale, 0, 2 * Math.PI);
+    ctx.fill();
     ctx.stroke();
-    ctx.setLineDash([]);
-    ctx.fillStyle = PATH_COLOR;
+  }
+}
+
+/** The recorded (or recording) path: dashed while it is being drawn, solid once it is the layer's. */
+function drawPath(
+  ctx: CanvasRenderingContext2D,
+  scale: number,
+  t: Vec[],
+  recording: boolean,
+): void {
+  if (t.length === 0) return;
+  ctx.strokeStyle = PATH_COLOR;
+  ctx.lineWidth = 2 / scale;
+  ctx.lineJoin = 'round';
+  ctx.globalAlpha = recording ? 1 : 0.8;
+  ctx.setLineDash(recording ? [6 / scale, 4 / scale] : []);
+  ctx.beginPath();
+  ctx.moveTo(t[0].x, t[0].y);
+  for (const q of t) ctx.lineTo(q.x, q.y);
+  ctx.stroke();
+  ctx.setLineDash([]);
+  ctx.globalAlpha = 1;
+  ctx.fillStyle = PATH_COLOR;
+  ctx.beginPath();
+  ctx.arc(t[0].x, t[0].y, 4 / scale, 0, 2 * Math.PI);
+  ctx.fill();
+  const end = t[t.length - 1];
+  const prev = t.findLast((q) => Math.hypot(q.x - end.x, q.y - end.y) > 8 / scale);
+  if (!recording && prev) {
+    // An arrowhead at the end: which way the layer goes.
+    const a = Math.atan2(end.y - prev.y, end.x - prev.x);
+    const h = 10 / scale;
     ctx.beginPath();
-    ctx.arc(t[0].x, t[0].y, 4 / scale, 0, 2 * Math.PI);
+    ctx.moveTo(end.x, end.y);
+    ctx.lineTo(end.x - h * Math.cos(a - 0.45), end.y - h * Math.sin(a - 0.45));
+    ctx.lineTo(end.x - h * Math.cos(a + 0.45), end.y - h * Math.sin(a + 0.45));
+    ctx.closePath();
     ctx.fill();
   }
+}
+
+/** The centre of a layer's drawn strokes and brush paths (where its path is drawn from). */
+function layerCentre(layer: Layer): Vec {
+  let minX = Infinity;
+  let minY = Infinity;
+  let maxX = -Infinity;
+  let maxY = -Infinity;
+  const add = (p: readonly number[]) => {
+    minX = Math.min(minX, p[0]);
+    minY = Math.min(minY, p[1]);
+    maxX = Math.max(maxX, p[0]);
+    maxY = Math.max(maxY, p[1]);
+  };
+  for (const s of layer.strokes) for (const p of s.points) add(p);
+  for (const b of layer.brushes) for (const p of b.path) add(p);
+  if (minX > maxX) return { x: 0, y: 0 };
+  return { x: (minX + maxX) / 2, y: (minY + maxY) / 2 };
 }

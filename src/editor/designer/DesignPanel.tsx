@@ -1,0 +1,291 @@
+import { useRef } from 'react';
+import { useStore } from 'zustand';
+import { PARTICLE_PRESETS } from '../../core/index.ts';
+import type { EditorStore } from '../state/editorStore.ts';
+import { ClearIcon } from '../ui/Icons.tsx';
+import { Slider } from '../ui/Slider.tsx';
+import { ToggleButton } from '../ui/ToggleButton.tsx';
+import { commitRaw, draftFromPreset, newDraft } from './designDraft.ts';
+import { designerFor, type Designer } from './designer.ts';
+import { FieldCanvas } from './FieldCanvas.tsx';
+import { KeyframeList } from './KeyframeList.tsx';
+import { ParticlePreview } from './ParticlePreview.tsx';
+import { exportDesign, importParticleFile, PARTICLE_FILE_SUFFIX } from './particleFileIo.ts';
+import { formatDivergence } from './formatDivergence.ts';
+
+/**
+ * The Flow particle design tool (paper: "Designing New Flow Particles", Figures
+ * 16–17): a library of the scene's particles and presets across the top; the
+ * velocity-field canvas with its sketch tools; beside it the design's name and
+ * colour, its key-frames, a live preview, and saving, export and import.
+ */
+export function DesignPanel({ store }: { store: EditorStore }) {
+  const designer = designerFor(store);
+  return (
+    <section className="context designer" aria-label="Flow particle design">
+      <Library store={store} designer={designer} />
+      <div className="designer-body">
+        <div className="designer-field">
+          <SketchTools designer={designer} />
+          <div className="field-frame">
+            <FieldCanvas designer={designer} />
+            <p id="field-canvas-help" className="field-help">
+              Sketch strokes to set the field’s direction; the particle travels up. The field is
+              made divergence-free when you let go.
+            </p>
+          </div>
+          <Divergence designer={designer} />
+        </div>
+        <div className="designer-side">
+          <Properties designer={designer} />
+          <div className="designer-group" role="group" aria-label="Key-frames">
+            <h3 className="designer-heading" aria-hidden="true">
+              Key-frames
+            </h3>
+            <KeyframeList designer={designer} />
+          </div>
+          <div className="designer-group" role="group" aria-label="Preview">
+            <h3 className="designer-heading" aria-hidden="true">
+              Preview
+            </h3>
+            <ParticlePreview designer={designer} />
+          </div>
+          <SaveActions store={store} designer={designer} />
+        </div>
+      </div>
+    </section>
+  );
+}
+
+/** The scene's particles (to edit), a new one, and the presets. */
+function Library({ store, designer }: { store: EditorStore; designer: Designer }) {
+  const particles = useStore(store, (s) => s.doc.particles);
+  const sourceId = useStore(designer.state, (s) => s.draft.sourceId);
+  return (
+    <div className="designer-library">
+      <h2 className="designer-title">Flow particle design</h2>
+      <div className="library-group" role="group" aria-label="Particles of this scene">
+        <span className="library-label" aria-hidden="true">
+          Scene
+        </span>
+        {particles.length === 0 && <span className="library-empty">none yet</span>}
+        {particles.map((p) => (
+          <ToggleButton
+            key={p.id}
+            pressed={sourceId === p.id}
+            label={`Edit particle ${p.name}`}
+            title={`Edit ${p.name}; its brushes follow live`}
+            onClick={() => designer.openParticle(p.id)}
+          >
+            <span className="dot" style={{ background: p.color }} aria-hidden="true" />
+            {p.name}
+          </ToggleButton>
+        ))}
+        <button
+          type="button"
+          onClick={() => designer.open(newDraft())}
+          title="Start an empty design"
+        >
+          New particle
+        </button>
+      </div>
+      <div className="library-group" role="group" aria-label="Presets">
+        <span className="library-label" aria-hidden="true">
+          Presets
+        </span>
+        <div className="segmented">
+          {PARTICLE_PRESETS.map((p) => (
+            <button
+              key={p.id}
+              type="button"
+              aria-label={`Preset ${p.name}`}
+              title={`Start from the ${p.name.toLowerCase()} preset (${p.keyframes.length} key-frame${p.keyframes.length === 1 ? '' : 's'})`}
+              onClick={() => designer.open(draftFromPreset(p))}
+            >
+              <span className="dot" style={{ background: p.color }} aria-hidden="true" />
+              {p.name}
+            </button>
+          ))}
+        </div>
+      </div>
+    </div>
+  );
+}
+
+function SketchTools({ designer }: { designer: Designer }) {
+  const mode = useStore(designer.state, (s) => s.mode);
+  const radius = useStore(designer.state, (s) => s.radius);
+  const showRaw = useStore(designer.state, (s) => s.showRaw);
+  const clear = () => {
+    const d = designer.draft;
+    designer.update(
+      commitRaw(d, new Float64Array(2 * d.resolution * d.resolution)),
+      'Clear key-frame of',
+    );
+  };
+  return (
+    <div className="sketch-tools" role="toolbar" aria-label="Sketch tools">
+      <div className="segmented">
+        <ToggleButton
+          pressed={mode === 'sketch'}
+          title="Strokes set the field's direction"
+          onClick={() => designer.set({ mode: 'sketch' })}
+        >
+          Sketch
+        </ToggleButton>
+        <ToggleButton
+          pressed={mode === 'erase'}
+          title="Strokes fade the field to zero"
+          onClick={() => designer.set({ mode: 'erase' })}
+        >
+          Eraser
+        </ToggleButton>
+      </div>
+      <Slider
+        label="Brush radius"
+        title="How far a stroke reaches, as a fraction of the particle's radius"
+        min={0.05}
+        max={0.6}
+        step={0.01}
+        value={radius}
+        format={(v) => v.toFixed(2)}
+        onChange={(v) => designer.set({ radius: v })}
+      />
+      <button type="button" title="Empty this key-frame's field" onClick={clear}>
+        <ClearIcon />
+        Clear
+      </button>
+      <div className="segmented" role="group" aria-label="Field shown">
+        <ToggleButton
+          pressed={!showRaw}
+          title="The divergence-free field the particle carries"
+          onClick={() => designer.set({ showRaw: false })}
+        >
+          Projected
+        </ToggleButton>
+        <ToggleButton
+          pressed={showRaw}
+          title="The field as sketched, before projection"
+          onClick={() => designer.set({ showRaw: true })}
+        >
+          Raw
+        </ToggleButton>
+      </div>
+    </div>
+  );
+}
+
+/** Divergence of the active key-frame, before and after projection. */
+function Divergence({ designer }: { designer: Designer }) {
+  const k = useStore(designer.state, (s) => s.draft.keyframes[s.draft.active]);
+  const ratio = k.divergenceRaw > 0 ? k.divergenceProjected / k.divergenceRaw : 0;
+  return (
+    <dl className="divergence" aria-label="Divergence of the key-frame">
+      <div>
+        <dt>Divergence, sketch</dt>
+        <dd data-divergence="raw" data-value={k.divergenceRaw}>
+          {formatDivergence(k.divergenceRaw)}
+        </dd>
+      </div>
+      <div>
+        <dt>Divergence, projected</dt>
+        <dd data-divergence="projected" data-value={k.divergenceProjected}>
+          {formatDivergence(k.divergenceProjected)}
+        </dd>
+      </div>
+      <div>
+        <dt>Left after projection</dt>
+        <dd>{k.divergenceRaw > 0 ? `${formatDivergence(ratio * 100)} %` : '—'}</dd>
+      </div>
+    </dl>
+  );
+}
+
+function Properties({ designer }: { designer: Designer }) {
+  const name = useStore(designer.state, (s) => s.draft.name);
+  const color = useStore(designer.state, (s) => s.draft.color);
+  const linked = useStore(designer.state, (s) => s.draft.sourceId !== null);
+  return (
+    <div className="designer-group properties" role="group" aria-label="Particle">
+      <h3 className="designer-heading" aria-hidden="true">
+        Particle {linked && <span className="badge">In scene · brushes update live</span>}
+      </h3>
+      <div className="properties-row">
+        <label className="text-field">
+          <span>Name</span>
+          <input
+            type="text"
+            value={name}
+            maxLength={80}
+            aria-label="Particle name"
+            onChange={(e) =>
+              designer.update(
+                { ...designer.draft, name: e.currentTarget.value },
+                'Rename particle',
+                'particle-name',
+              )
+            }
+          />
+        </label>
+        <label className="swatch" title="The colour of its brushes and particle icons">
+          <input
+            type="color"
+            value={color}
+            aria-label="Particle colour"
+            onChange={(e) =>
+              designer.update(
+                { ...designer.draft, color: e.currentTarget.value },
+                'Recolour particle',
+                'particle-colour',
+              )
+            }
+          />
+        </label>
+      </div>
+    </div>
+  );
+}
+
+function SaveActions({ store, designer }: { store: EditorStore; designer: Designer }) {
+  const linked = useStore(designer.state, (s) => s.draft.sourceId !== null);
+  const input = useRef<HTMLInputElement>(null);
+  return (
+    <div className="designer-actions" role="group" aria-label="Save and share">
+      <button
+        type="button"
+        className="primary"
+        onClick={() => designer.saveAsNew()}
+        title="Add it to the scene's particles and to the Energy brush tool"
+      >
+        {linked ? 'Save as new particle' : 'Save particle'}
+      </button>
+      <button
+        type="button"
+        onClick={() => exportDesign(designer)}
+        title="Download this design as a particle file"
+      >
+        Export particle
+      </button>
+      <button
+        type="button"
+        onClick={() => input.current?.click()}
+        title="Add the particles of a particle file to the scene"
+      >
+        Import particles
+      </button>
+      <input
+        ref={input}
+        type="file"
+        accept={`${PARTICLE_FILE_SUFFIX},.json,application/json`}
+        className="visually-hidden"
+        tabIndex={-1}
+        aria-label="Particle file to import"
+        onChange={(e) => {
+          const file = e.currentTarget.files?.[0];
+          e.currentTarget.value = '';
+          if (file) void importParticleFile(file, store, designer);
+        }}
+      />
+    </div>
+  );
+}
