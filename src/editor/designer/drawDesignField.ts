@@ -128,11 +128,16 @@ export function drawDesignField(
   }
 }
 
-/** An arrow per node inside the disk, its length ∝ |v| (|v| = 1 spans 0.9 of a cell). */
+/** An arrow per node inside the disk, its length ∝ |v| (the strongest spans 0.9 of a cell). */
 function drawArrows(ctx: CanvasRenderingContext2D, v: FieldView, d: FieldDrawing): void {
   const { field, n } = d;
   const r = diskRadius(v);
   const cell = (2 * r) / (n - 1);
+  // Lengths relative to the strongest arrow, so a gentle design reads as clearly as a strong one.
+  let strongest = 0;
+  for (let k = 0; k < field.length; k += 2)
+    strongest = Math.max(strongest, Math.hypot(field[k], field[k + 1]));
+  const unit = strongest > 0.02 ? 1 / strongest : 1;
   ctx.strokeStyle = ARROW;
   ctx.fillStyle = ARROW;
   ctx.lineWidth = v.compact ? 1 : 1.2;
@@ -147,19 +152,20 @@ function drawArrows(ctx: CanvasRenderingContext2D, v: FieldView, d: FieldDrawing
       const vy = field[k + 1];
       const m = Math.hypot(vx, vy);
       const [px, py] = toCanvas(v, x, y);
-      if (m < 1e-3) {
+      if (m * unit < 0.02) {
         if (v.compact) continue;
         ctx.globalAlpha = 0.25;
         ctx.fillRect(px - 0.75, py - 0.75, 1.5, 1.5);
         continue;
       }
-      const len = Math.min(1.2, m) * 0.9 * cell;
+      const rel = m * unit;
+      const len = rel * 0.9 * cell;
       // Screen y is down; local y is up.
       const ux = vx / m;
       const uy = -vy / m;
       const tx = px + ux * len;
       const ty = py + uy * len;
-      ctx.globalAlpha = 0.35 + 0.65 * Math.min(1, m);
+      ctx.globalAlpha = 0.3 + 0.7 * rel;
       ctx.beginPath();
       ctx.moveTo(px, py);
       ctx.lineTo(tx, ty);

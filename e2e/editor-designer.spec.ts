@@ -1,0 +1,386 @@
+import { mkdirSync } from 'node:fs';
+import { expect, test, type Locator, type Page } from '@playwright/test';
+
+/*
+ * The Flow particle design tool and the Motion tool as a person uses them, with the
+ * mouse, finding controls by their accessible names: sketch a field, save it, paint
+ * a brush with it, see the stroke move; an explosion's key-frames switching at their
+ * lifetimes; a recorded motion dragging a fire stroke whose tip trails behind. What
+ * moves is measured in the document's live world (`window.__ebSim.frame()`, the
+ * frame the renderer draws), not only on pixels.
+ */
+
+const SHOTS = '.tmp/designer';
+
+type XY = [number, number];
+
+let problems: string[] = [];
+
+// Each test is a whole session of a person's work; on a shared, busy machine a click can take a second.
+test.describe.configure({ timeout: 120_000 });
+
+test.beforeEach(async ({ page }) => {
+  problems = [];
+  page.on('pageerror', (e) => problems.push(e.message));
+  page.on('console', (m) => {
+    if (m.type() === 'error') problems.push(m.text());
+  });
+  await page.goto('/');
+  await expect(canvas(page)).toHaveAttribute('data-zoom', /\d/);
+});
+
+test.afterEach(() => {
+  expect(problems).toEqual([]);
+});
+
+// ——— Reading the page ———
+
+function canvas(page: Page): Locator {
+  return page.getByRole('application', { name: 'Drawing canvas' });
+}
+
+function fieldCanvas(page: Page): Locator {
+  return page.getByRole('application', { name: 'Velocity field canvas' });
+}
+
+function button(page: Page, name: string): Locator {
+  return page.getByRole('button', { name, exact: true });
+}
+
+interface DocParticle {
+  id: string;
+  name: string;
+  color: string;
+  resolution: number;
+  keyframes: { lifetime: number; field: number[] }[];
+}
+
+async function docParticles(page: Page): Promise<DocParticle[]> {
+  return page.evaluate(() => {
+    const store = (
+      window as unknown as { __ebStore: { getState(): { doc: { particles: unknown } } } }
+    ).__ebStore;
+    return JSON.parse(JSON.stringify(store.getState().doc.particles)) as DocParticle[];
+  });
+}
+
+async function docLayers(page: Page) {
+  return page.evaluate(() => {
+    const store = (window as unknown as { __ebStore: { getState(): { doc: { layers: unknown } } } })
+      .__ebStore;
+    return JSON.parse(JSON.stringify(store.getState().doc.layers)) as {
+      id: string;
+      strokes: { id: string; points: number[][]; anchors: number[][] }[];
+      brushes: { id: string; particle: string; path: XY[] }[];
+      motion: { points: [number, number, number][]; speed: number } | null;
+    }[];
+  });
+}
+
+/**
+ * The scene → page transform of the main canvas, once it holds still: leaving the
+ * designer gives the canvas its room back, and the view refits as it resizes.
+ */
+async function pageTransform(page: Page): Promise<(p: XY) => XY> {
+  const read = () =>
+    canvas(page).evaluate((el: HTMLCanvasElement) => {
+      const r = el.getBoundingClientRect();
+      return {
+        box: { x: r.x, y: r.y, w: r.width },
+        v: {
+          zoom: Number(el.dataset.zoom),
+          x: Number(el.dataset.viewX),
+          y: Number(el.dataset.viewY),
+        },
+      };
+    });
+  let now = await read();
+  for (let tries = 0; tries < 20; tries++) {
+    await page.waitForTimeout(150);
+    const next = await read();
+    if (JSON.stringify(next) === JSON.stringify(now)) break;
+    now = next;
+  }
+  const { box, v } = now;
+  return ([x, y]) => [box.x + v.x + x * v.zoom, box.y + v.y + y * v.zoom];
+}
+
+/** Local particle coordinates ([−1, 1], +y = travel = up on screen) → page px on the field canvas. */
+async function fieldTransform(page: Page): Promise<(p: XY) => XY> {
+  const box = (await fieldCanvas(page).boundingBox())!;
+  const r = (box.width / 2) * 0.88;
+  return ([x, y]) => [box.x + box.width / 2 + x * r, box.y + box.height / 2 - y * r];
+}
+
+// ——— Acting as a person ———
+
+async function drag(page: Page, at: (p: XY) => XY, points: XY[], pause = 0): Promise<void> {
+  const [sx, sy] = at(points[0]);
+  await page.mouse.move(sx, sy);
+  await page.mouse.down();
+  for (const p of points.slice(1)) {
+    const [x, y] = at(p);
+    await page.mouse.move(x, y);
+    if (pause > 0) await page.waitForTimeout(pause);
+  }
+  await page.mouse.up();
+}
+
+function line(a: XY, b: XY, n = 16): XY[] {
+  return Array.from({ length: n + 1 }, (_, i) => [
+    a[0] + ((b[0] - a[0]) * i) / n,
+    a[1] + ((b[1] - a[1]) * i) / n,
+  ]);
+}
+
+test('screenshots of the designer, for a person to look at', async ({ page }) => {
+  mkdirSync(SHOTS, { recursive: true });
+  await button(page, 'Flow particle design').click();
+  await expect(fieldCanvas(page)).toBeVisible();
+  await page.screenshot({ path: `${SHOTS}/designer-empty.png` });
+  await button(page, 'Preset Explosion').click();
+  await page.waitForTimeout(600);
+  await page.screenshot({ path: `${SHOTS}/designer-explosion.png` });
+  await button(page, 'Raw').click();
+  await page.screenshot({ path: `${SHOTS}/designer-explosion-raw.png` });
+});
+
+// ——— The live world, as the renderer sees it ———
+
+interface Probe {
+  frame: number;
+  strokes: { x: number[]; y: number[] }[];
+  /** The live particles of the first layer: brush id, position and the velocity there. */
+  particles: { brush: string; x: number; y: number; vx: number; vy: number }[];
+}
+
+/**
+ * Steps the paused editor's live world `n` frames (as Play would) and returns what
+ * each frame holds. Only the frame view is read (`__ebSim.frame()`), as the renderer does.
+ */
+async function stepAndProbe(page: Page, n: number): Promise<Probe[]> {
+  return page.evaluate((count) => {
+    interface FrameView {
+      frame: number;
+      layers: {
+        strokes: { xy: Float64Array; count: number }[];
+        particles: { brush: string; x: number; y: number }[];
+      }[];
+      velocityAt(layer: number, x: number, y: number, out: { x: number; y: number }): void;
+    }
+    const sim = (window as unknown as { __ebSim: { stepOnce(): void; frame(): FrameView } })
+      .__ebSim;
+    const out: Probe[] = [];
+    for (let k = 0; k < count; k++) {
+      sim.stepOnce();
+      const f = sim.frame();
+      const layer = f.layers[0];
+      out.push({
+        frame: f.frame,
+        strokes: layer.strokes.map((s) => {
+          const x: number[] = [];
+          const y: number[] = [];
+          for (let i = 0; i < s.count; i++) {
+            x.push(s.xy[2 * i]);
+            y.push(s.xy[2 * i + 1]);
+          }
+          return { x, y };
+        }),
+        particles: layer.particles.map((q) => {
+          const v = { x: 0, y: 0 };
+          f.velocityAt(0, q.x, q.y, v);
+          return { brush: q.brush, x: q.x, y: q.y, vx: v.x, vy: v.y };
+        }),
+      });
+    }
+    return out;
+  }, n);
+}
+
+/** What the live world shows now, without stepping. */
+async function strokeNow(page: Page): Promise<{ x: number[]; y: number[] }> {
+  return page.evaluate(() => {
+    const sim = (
+      window as unknown as {
+        __ebSim: { frame(): { layers: { strokes: { xy: Float64Array; count: number }[] }[] } };
+      }
+    ).__ebSim;
+    const s = sim.frame().layers[0].strokes[0];
+    const x: number[] = [];
+    const y: number[] = [];
+    for (let i = 0; i < s.count; i++) {
+      x.push(s.xy[2 * i]);
+      y.push(s.xy[2 * i + 1]);
+    }
+    return { x, y };
+  });
+}
+
+const mean = (a: number[]) => a.reduce((s, v) => s + v, 0) / a.length;
+
+async function startEmpty(page: Page): Promise<void> {
+  await button(page, 'Clear layer').click();
+  await expect.poll(async () => (await docLayers(page))[0].strokes.length).toBe(0);
+}
+
+async function drawStroke(page: Page, points: XY[]): Promise<void> {
+  await button(page, 'Draw').click();
+  await drag(page, await pageTransform(page), points);
+}
+
+/** The field's mean over the nodes within half the radius: which way the middle flows. */
+function middleFlow(p: DocParticle, keyframe = 0): { x: number; y: number } {
+  const n = p.resolution;
+  const f = p.keyframes[keyframe].field;
+  let x = 0;
+  let y = 0;
+  let count = 0;
+  for (let j = 0; j < n; j++)
+    for (let i = 0; i < n; i++) {
+      const lx = -1 + (2 * i) / (n - 1);
+      const ly = -1 + (2 * j) / (n - 1);
+      if (lx * lx + ly * ly > 0.25) continue;
+      x += f[2 * (j * n + i)];
+      y += f[2 * (j * n + i) + 1];
+      count++;
+    }
+  return { x: x / count, y: y / count };
+}
+
+test('design an upward field, save it, paint a brush with it: the stroke moves along the brush', async ({
+  page,
+}) => {
+  mkdirSync(SHOTS, { recursive: true });
+  await startEmpty(page);
+  // A vertical stroke the brush will cross from left to right.
+  await drawStroke(page, line([400, 220], [400, 380], 16));
+  expect((await docLayers(page))[0].strokes).toHaveLength(1);
+
+  await button(page, 'Flow particle design').click();
+  await button(page, 'New particle').click();
+  // Sketch upward strokes over the disk: up is the particle's direction of travel.
+  const at = await fieldTransform(page);
+  for (const x of [-0.45, -0.25, 0, 0.25, 0.45])
+    await drag(page, at, line([x, -0.75], [x, 0.75], 6));
+  const raw = Number(await page.locator('[data-divergence="raw"]').getAttribute('data-value'));
+  const projected = Number(
+    await page.locator('[data-divergence="projected"]').getAttribute('data-value'),
+  );
+  expect(raw).toBeGreaterThan(1);
+  expect(projected).toBeLessThan(1e-3 * raw);
+  await page.getByRole('textbox', { name: 'Particle name' }).fill('Updraft');
+  await page.screenshot({ path: `${SHOTS}/designer-updraft.png` });
+  await button(page, 'Save particle').click();
+
+  const [saved] = await docParticles(page);
+  expect(saved.id).toBe('updraft');
+  expect(saved.name).toBe('Updraft');
+  const flow = middleFlow(saved);
+  expect(flow.y).toBeGreaterThan(0.3);
+  expect(Math.abs(flow.x)).toBeLessThan(0.1 * flow.y);
+  // Saving is one undoable command, and the design now edits the scene's particle.
+  await expect(button(page, 'Undo')).toBeEnabled();
+  await expect(button(page, 'Edit particle Updraft')).toHaveAttribute('aria-pressed', 'true');
+
+  // The Energy brush tool offers it, already chosen.
+  await button(page, 'Energy brush').click();
+  await expect(button(page, 'Updraft')).toHaveAttribute('aria-pressed', 'true');
+  const before = await strokeNow(page);
+  await drag(page, await pageTransform(page), line([220, 300], [620, 300], 20));
+  const brushes = (await docLayers(page))[0].brushes;
+  expect(brushes.map((b) => b.particle)).toEqual(['updraft']);
+
+  // Along the brush (+x), not across it.
+  await expect
+    .poll(async () => mean((await strokeNow(page)).x) - mean(before.x), { timeout: 15_000 })
+    .toBeGreaterThan(12);
+  const after = await strokeNow(page);
+  const along = mean(after.x) - mean(before.x);
+  expect(Math.abs(mean(after.y) - mean(before.y))).toBeLessThan(along / 2);
+  await page.screenshot({ path: `${SHOTS}/designer-updraft-brush.png` });
+});
+
+test('editing a saved particle changes the brushes that use it, live; undo brings it back', async ({
+  page,
+}) => {
+  await startEmpty(page);
+  await drawStroke(page, line([400, 220], [400, 380], 16));
+  await button(page, 'Flow particle design').click();
+  await button(page, 'New particle').click();
+  let at = await fieldTransform(page);
+  for (const x of [-0.3, 0, 0.3]) await drag(page, at, line([x, -0.7], [x, 0.7], 6));
+  await button(page, 'Save particle').click();
+  await button(page, 'Energy brush').click();
+  await drag(page, await pageTransform(page), line([220, 300], [620, 300], 20));
+  await button(page, 'Pause').click();
+  const brushId = (await docLayers(page))[0].brushes[0].id;
+  // Wait for a particle of the brush to be on its way.
+  let probe = await stepAndProbe(page, 40);
+  const forward = probe.at(-1)!.particles.filter((q) => q.brush === brushId);
+  expect(forward.length).toBeGreaterThan(0);
+  expect(forward[0].vx).toBeGreaterThan(0);
+  const live = forward.length;
+
+  // Sketch it the other way: the brush's particles push backward at once, and stay.
+  await button(page, 'Flow particle design').click();
+  await button(page, 'Clear').click();
+  at = await fieldTransform(page);
+  for (const x of [-0.3, 0, 0.3]) await drag(page, at, line([x, 0.7], [x, -0.7], 6));
+  probe = await stepAndProbe(page, 1);
+  const backward = probe[0].particles.filter((q) => q.brush === brushId);
+  expect(backward.length).toBeGreaterThanOrEqual(live);
+  expect(backward[0].vx).toBeLessThan(0);
+  expect(middleFlow((await docParticles(page))[0]).y).toBeLessThan(0);
+
+  // Undo (each of the three strokes, then the clear) restores the particle, and the designer follows.
+  for (let k = 0; k < 4; k++) await button(page, 'Undo').click();
+  expect(middleFlow((await docParticles(page))[0]).y).toBeGreaterThan(0);
+  probe = await stepAndProbe(page, 1);
+  expect(probe[0].particles.filter((q) => q.brush === brushId)[0].vx).toBeGreaterThan(0);
+});
+
+test('a three-key-frame explosion changes direction at its lifetimes', async ({ page }) => {
+  await startEmpty(page);
+  await button(page, 'Flow particle design').click();
+  await button(page, 'Preset Explosion').click();
+  const list = page.getByRole('list', { name: 'Key-frames' });
+  await expect(list.getByRole('listitem')).toHaveCount(3);
+  // The middle key-frame lasts longer: 5, 8, 5 frames.
+  await page.getByRole('spinbutton', { name: 'Lifetime of key-frame 2, frames' }).fill('8');
+  await expect(page.getByText('Cycle of 18 frames')).toBeVisible();
+  await button(page, 'Save particle').click();
+  const [explosion] = await docParticles(page);
+  expect(explosion.keyframes.map((k) => k.lifetime)).toEqual([5, 8, 5]);
+
+  await button(page, 'Energy brush').click();
+  await expect(button(page, 'Explosion')).toHaveAttribute('aria-pressed', 'true');
+  // One particle at a time: the longest interval, so its field is the only one.
+  const interval = page.getByRole('slider', { name: 'Interval', exact: true });
+  await interval.focus();
+  await page.keyboard.press('End');
+  await expect(interval).toHaveValue('120');
+  await button(page, 'Pause').click();
+  await drag(page, await pageTransform(page), line([150, 300], [650, 300], 20));
+  const brushId = (await docLayers(page))[0].brushes[0].id;
+
+  const probe = await stepAndProbe(page, 24);
+  // The particle's age is the number of steps it has lived (1 on the first).
+  const angles = probe.map((p) => {
+    const q = p.particles.filter((x) => x.brush === brushId);
+    expect(q).toHaveLength(1);
+    return Math.atan2(q[0].vy, q[0].vx);
+  });
+  const turn = (a: number, b: number) => {
+    const d = Math.abs(a - b) % (2 * Math.PI);
+    return Math.min(d, 2 * Math.PI - d);
+  };
+  const switches: number[] = [];
+  for (let k = 1; k < angles.length; k++) {
+    const age = k + 1;
+    const t = turn(angles[k - 1], angles[k]);
+    if (t > Math.PI / 4) switches.push(age);
+    else expect(t, `age ${age}`).toBeLessThan(0.2);
+  }
+  // Ages 5, 13 (= 5 + 8), 18 (the cycle starts again) and 23 (= 18 + 5).
+  expect(switches).toEqual([5, 13, 18, 23]);
+});
