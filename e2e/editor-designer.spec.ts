@@ -384,3 +384,151 @@ test('a three-key-frame explosion changes direction at its lifetimes', async ({ 
   // Ages 5, 13 (= 5 + 8), 18 (the cycle starts again) and 23 (= 18 + 5).
   expect(switches).toEqual([5, 13, 18, 23]);
 });
+
+/** The layer offset the recorded path gives at a frame, as DESIGN §3 specifies (linear, looping, time × speed). */
+function offsetAt(motion: { points: [number, number, number][]; speed: number }, frame: number) {
+  const pts = motion.points;
+  const duration = pts[pts.length - 1][0];
+  let t = frame * motion.speed;
+  if (duration > 0 && t > duration) t %= duration;
+  if (t <= pts[0][0]) return { x: pts[0][1], y: pts[0][2] };
+  let k = 0;
+  while (k < pts.length - 2 && pts[k + 1][0] <= t) k++;
+  const [f0, x0, y0] = pts[k];
+  const [f1, x1, y1] = pts[k + 1];
+  const u = f1 > f0 ? Math.min(1, (t - f0) / (f1 - f0)) : 1;
+  return { x: x0 + (x1 - x0) * u, y: y0 + (y1 - y0) * u };
+}
+
+/**
+ * How far behind the anchored base the free tip follows, over one pass of the path
+ * from a Reset: `lag`, the frames between the base and the tip first getting half way
+ * along the path (Infinity if the tip never gets there in the probe), and `behind`,
+ * the largest distance by which the tip trails the base.
+ */
+function trailing(probe: Probe[], home: { base: number; tip: number }, half: number) {
+  const base = probe.map((p) => p.strokes[0].x[0] - home.base);
+  const tip = probe.map((p) => p.strokes[0].x.at(-1)! - home.tip);
+  const baseHalf = base.findIndex((x) => x >= half);
+  const tipHalf = tip.findIndex((x) => x >= half);
+  const lag = tipHalf < 0 ? Infinity : tipHalf - baseHalf;
+  const behind = Math.max(...base.map((b, t) => b - tip[t]));
+  return { lag, behind };
+}
+
+test('record a motion on a fire stroke by dragging: the base follows the path, the tip trails behind', async ({
+  page,
+}) => {
+  mkdirSync(SHOTS, { recursive: true });
+  await startEmpty(page);
+  // A flame: a stroke from its base up, anchored at the base, blown up by wind.
+  await drawStroke(page, line([300, 440], [300, 260], 18));
+  await button(page, 'Anchor').click();
+  await drag(page, await pageTransform(page), [
+    [292, 434],
+    [308, 437],
+    [292, 440],
+    [308, 443],
+  ]);
+  await button(page, 'Energy brush').click();
+  await button(page, 'Wind').click();
+  await drag(page, await pageTransform(page), line([300, 470], [300, 200], 12));
+  let layer = (await docLayers(page))[0];
+  expect(layer.strokes[0].anchors[0][0]).toBe(0);
+  expect(layer.brushes.map((b) => b.particle)).toEqual(['wind']);
+
+  // Motion: drag the layer 200 px to the right over about a second, in real time.
+  await button(page, 'Motion').click();
+  await drag(page, await pageTransform(page), line([250, 520], [450, 520], 20), 50);
+  layer = (await docLayers(page))[0];
+  const motion = layer.motion!;
+  expect(motion.speed).toBe(1);
+  expect(motion.points.length).toBeGreaterThan(8);
+  const [duration, dx, dy] = motion.points.at(-1)!;
+  expect(duration).toBeGreaterThan(30);
+  expect(dx).toBeCloseTo(200, 0);
+  expect(dy).toBeCloseTo(0, 0);
+  const options = page.getByRole('toolbar', { name: 'Motion options' });
+  await expect(options).toContainText(`over ${duration} frames`);
+
+  // The path is drawn while the Motion tool is active, and only then.
+  const purple = async () => {
+    const shot = await canvas(page).screenshot();
+    const { createCanvas, loadImage } = await import('@napi-rs/canvas');
+    const img = await loadImage(shot);
+    const c = createCanvas(img.width, img.height);
+    const ctx = c.getContext('2d');
+    ctx.drawImage(img, 0, 0);
+    const d = ctx.getImageData(0, 0, img.width, img.height).data;
+    let n = 0;
+    for (let i = 0; i < d.length; i += 4)
+      if (
+        Math.abs(d[i] - 0x7c) < 40 &&
+        Math.abs(d[i + 1] - 0x3a) < 40 &&
+        Math.abs(d[i + 2] - 0xed) < 40
+      )
+        n++;
+    return n;
+  };
+  expect(await purple()).toBeGreaterThan(150);
+  await page.screenshot({ path: `${SHOTS}/motion-path.png` });
+  await button(page, 'Draw').click();
+  expect(await purple()).toBeLessThan(20);
+
+  // Play from the start (Reset), frame by frame.
+  await button(page, 'Pause').click();
+  await button(page, 'Energy brush').click();
+  await button(page, 'Reset').click();
+  const home = await strokeNow(page);
+  const homeOf = { base: home.x[0], tip: home.x.at(-1)! };
+  const slow = await stepAndProbe(page, duration + 30);
+  // Anchored samples follow the path exactly (the base is home + the offset of its frame).
+  for (const p of slow) {
+    const o = offsetAt(motion, p.frame);
+    expect(p.strokes[0].x[0]).toBeCloseTo(homeOf.base + o.x, 6);
+    expect(p.strokes[0].y[0]).toBeCloseTo(home.y[0] + o.y, 6);
+  }
+  const atSpeed1 = trailing(slow.slice(0, duration), homeOf, dx / 2);
+  // The free tip trails: it gets half way frames after the base, and lags behind it on the way.
+  expect(atSpeed1.lag).toBeGreaterThanOrEqual(3);
+  expect(atSpeed1.behind).toBeGreaterThan(5);
+
+  // The motion loops: a period later the base is where it was.
+  const period = duration / motion.speed;
+  const first = slow.find((p) => p.frame === 10)!;
+  const again = slow.find((p) => p.frame === 10 + period)!;
+  expect(again.strokes[0].x[0]).toBeCloseTo(first.strokes[0].x[0], 6);
+  expect(slow.find((p) => p.frame === period + 1)!.strokes[0].x[0]).toBeLessThan(
+    slow.find((p) => p.frame === period - 1)!.strokes[0].x[0] - dx / 2,
+  );
+
+  // Speed 2 plays the path in half the time: the flame trails further behind.
+  await button(page, 'Motion').click();
+  const speed = page.getByRole('slider', { name: 'Speed', exact: true });
+  await speed.focus();
+  for (let k = 0; k < 10; k++) await page.keyboard.press('ArrowRight');
+  await expect.poll(async () => (await docLayers(page))[0].motion!.speed).toBeCloseTo(2, 6);
+  await button(page, 'Energy brush').click();
+  await button(page, 'Reset').click();
+  const fast = await stepAndProbe(page, Math.ceil(duration / 2));
+  for (const p of fast) {
+    const o = offsetAt({ ...motion, speed: 2 }, p.frame);
+    expect(p.strokes[0].x[0]).toBeCloseTo(homeOf.base + o.x, 6);
+  }
+  const atSpeed2 = trailing(fast, homeOf, dx / 2);
+  expect(atSpeed2.behind).toBeGreaterThan(atSpeed1.behind);
+  console.log(
+    `motion recorded over ${duration} frames, ${dx} px; tip reaches half way after the base by: ` +
+      `speed 1 — ${atSpeed1.lag} frames, trailing up to ${atSpeed1.behind.toFixed(1)} px; ` +
+      `speed 2 — ${atSpeed2.lag} frames, up to ${atSpeed2.behind.toFixed(1)} px`,
+  );
+
+  // Clear motion: the layer stays home.
+  await button(page, 'Motion').click();
+  await button(page, 'Clear motion').click();
+  expect((await docLayers(page))[0].motion).toBeNull();
+  await button(page, 'Energy brush').click();
+  await button(page, 'Reset').click();
+  const still = await stepAndProbe(page, 20);
+  for (const p of still) expect(p.strokes[0].x[0]).toBeCloseTo(homeOf.base, 6);
+});

@@ -208,11 +208,11 @@ test('the global tools switch the contextual toolbar', async ({ page }) => {
   await expect(motion.getByRole('slider', { name: 'Speed' })).toBeDisabled();
   await expect(motion.getByRole('button', { name: 'Clear motion' })).toBeDisabled();
   await expect(interval).toHaveCount(0);
-  // A tool of a later version says so and offers no controls.
+  // Flow particle design opens its workspace: the velocity-field canvas and its tools.
   await button(page, 'Flow particle design').click();
-  await expect(page.getByRole('toolbar', { name: 'Flow particle design options' })).toContainText(
-    'later version',
-  );
+  const design = page.getByRole('region', { name: 'Flow particle design' });
+  await expect(design.getByRole('application', { name: 'Velocity field canvas' })).toBeVisible();
+  await expect(design.getByRole('button', { name: 'Save particle' })).toBeVisible();
 });
 
 test('Pause stops the frame counter and Play starts it again', async ({ page }) => {

@@ -14,7 +14,7 @@ export function MotionToolbar({ store }: { store: EditorStore }) {
   const motion = layer?.motion ?? null;
   const frames = motion ? motion.points[motion.points.length - 1][0] : 0;
   return (
-    <>
+    <div className="context-body">
       <Section title={layer ? `Layer · ${layer.name}` : 'Layer'}>
         <p className="hint">
           {motion
@@ -51,6 +51,6 @@ export function MotionToolbar({ store }: { store: EditorStore }) {
           Clear motion
         </button>
       </Section>
-    </>
+    </div>
   );
 }
