@@ -1,4 +1,4 @@
-import { mkdirSync } from 'node:fs';
+import { mkdirSync, readFileSync } from 'node:fs';
 import { expect, test, type Locator, type Page } from '@playwright/test';
 
 /*
@@ -143,6 +143,12 @@ test('screenshots of the designer, for a person to look at', async ({ page }) =>
   await page.screenshot({ path: `${SHOTS}/designer-explosion.png` });
   await button(page, 'Raw').click();
   await page.screenshot({ path: `${SHOTS}/designer-explosion-raw.png` });
+  await button(page, 'Projected').click();
+  for (const name of ['Flicker', 'Ripple']) {
+    await button(page, `Preset ${name}`).click();
+    await page.waitForTimeout(400);
+    await page.screenshot({ path: `${SHOTS}/designer-${name.toLowerCase()}.png` });
+  }
 });
 
 // ——— The live world, as the renderer sees it ———
@@ -531,4 +537,62 @@ test('record a motion on a fire stroke by dragging: the base follows the path, t
   await button(page, 'Reset').click();
   const still = await stepAndProbe(page, 20);
   for (const p of still) expect(p.strokes[0].x[0]).toBeCloseTo(homeOf.base, 6);
+});
+
+test('export a design to a particle file and import it into a scene; a broken file changes nothing', async ({
+  page,
+}) => {
+  await button(page, 'Flow particle design').click();
+  await button(page, 'Preset Ripple').click();
+  await page.getByRole('textbox', { name: 'Particle name' }).fill('Wave');
+  const [download] = await Promise.all([
+    page.waitForEvent('download'),
+    button(page, 'Export particle').click(),
+  ]);
+  expect(download.suggestedFilename()).toBe('wave.particle.json');
+  const text = readFileSync((await download.path())!, 'utf8');
+  const file = JSON.parse(text) as { format: string; version: number; particles: DocParticle[] };
+  expect(file.format).toBe('energy-brushes-particle');
+  expect(file.version).toBe(1);
+  expect(file.particles.map((p) => [p.id, p.name, p.keyframes.length])).toEqual([
+    ['wave', 'Wave', 3],
+  ]);
+  // Exporting saves nothing in the scene.
+  expect(await docParticles(page)).toEqual([]);
+
+  const input = page.getByLabel('Particle file to import');
+  // Twice: the second gets a fresh id, as the first took "wave".
+  for (let k = 0; k < 2; k++)
+    await input.setInputFiles({
+      name: 'wave.particle.json',
+      mimeType: 'application/json',
+      buffer: Buffer.from(text),
+    });
+  await expect
+    .poll(async () => (await docParticles(page)).map((p) => p.id))
+    .toEqual(['wave', 'wave-2']);
+  await expect(
+    page.getByRole('status').filter({ hasText: 'Imported particle: Wave' }).first(),
+  ).toBeVisible();
+  await expect(button(page, 'Edit particle Wave').first()).toBeVisible();
+  const imported = await docParticles(page);
+  expect(imported[0].keyframes).toEqual(file.particles[0].keyframes);
+
+  // A file with a bad lifetime is refused with the JSON path of the value; the scene keeps its particles.
+  const broken = JSON.parse(text) as typeof file;
+  (broken.particles[0].keyframes[1] as { lifetime: unknown }).lifetime = -3;
+  await input.setInputFiles({
+    name: 'broken.particle.json',
+    mimeType: 'application/json',
+    buffer: Buffer.from(JSON.stringify(broken)),
+  });
+  const alert = page
+    .getByRole('alert')
+    .filter({ hasText: 'Could not import broken.particle.json' });
+  await expect(alert).toBeVisible();
+  await expect(alert).toContainText('particles[0].keyframes[1].lifetime');
+  expect((await docParticles(page)).map((p) => p.id)).toEqual(['wave', 'wave-2']);
+  // Importing is one undoable step per file.
+  await button(page, 'Undo').click();
+  expect((await docParticles(page)).map((p) => p.id)).toEqual(['wave']);
 });

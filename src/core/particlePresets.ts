@@ -51,16 +51,20 @@ function lean(side: number): Pt[][] {
   );
 }
 
-/** Sideways bands of alternating direction, shifted by `phase` (0..1) of a band pair. */
+/**
+ * Bands across the particle's side, flowing forward and back in turn, shifted by
+ * `phase` (0..1) of a band pair: played in turn, a stroke crossing the path ripples.
+ * (A field of v(x) only is divergence-free already; the projection only trims the rim.)
+ */
 function bands(phase: number): Pt[][] {
   const out: Pt[][] = [];
   for (let m = -1; m <= 3; m++) {
-    const y = -1 + (m + phase) * (2 / 3);
-    if (Math.abs(y) > 0.9) continue;
+    const x = -1 + (m + phase) * (2 / 3);
+    if (Math.abs(x) > 0.9) continue;
     const s = m % 2 === 0 ? 1 : -1;
     out.push([
-      [-0.9 * s, y],
-      [0.9 * s, y],
+      [x, -0.9 * s],
+      [x, 0.9 * s],
     ]);
   }
   return out;
