@@ -596,3 +596,58 @@ test('export a design to a particle file and import it into a scene; a broken fi
   await button(page, 'Undo').click();
   expect((await docParticles(page)).map((p) => p.id)).toEqual(['wave']);
 });
+
+test('the key-frame list and the eraser, on a saved particle', async ({ page }) => {
+  await button(page, 'Flow particle design').click();
+  await button(page, 'Preset Explosion').click();
+  await button(page, 'Save particle').click();
+  const items = page.getByRole('list', { name: 'Key-frames' }).getByRole('listitem');
+  await expect(items).toHaveCount(3);
+
+  // Key-frame 3 (forward) duplicated, then moved to the front: its copy plays first.
+  await button(page, 'Key-frame 3').click();
+  await button(page, 'Duplicate key-frame').click();
+  await expect(items).toHaveCount(4);
+  await expect(button(page, 'Key-frame 4')).toHaveAttribute('aria-pressed', 'true');
+  for (let k = 0; k < 3; k++) await button(page, 'Move key-frame up').click();
+  await expect(button(page, 'Key-frame 1')).toHaveAttribute('aria-pressed', 'true');
+  await expect(button(page, 'Move key-frame up')).toBeDisabled();
+  let [p] = await docParticles(page);
+  expect(p.keyframes).toHaveLength(4);
+  expect(p.keyframes[0].field).toEqual(p.keyframes[3].field);
+  expect(middleFlow(p, 0).y).toBeGreaterThan(Math.abs(middleFlow(p, 0).x));
+
+  await page.getByRole('spinbutton', { name: 'Lifetime of key-frame 1, frames' }).fill('2');
+  await expect(page.getByText('Cycle of 17 frames')).toBeVisible();
+  await button(page, 'Add key-frame').click();
+  await expect(items).toHaveCount(5);
+  [p] = await docParticles(page);
+  expect(p.keyframes.map((k) => k.lifetime)).toEqual([2, 2, 5, 5, 5]);
+  expect(p.keyframes[1].field.every((v) => v === 0)).toBe(true);
+  await button(page, 'Remove key-frame').click();
+  await button(page, 'Remove key-frame').click();
+  [p] = await docParticles(page);
+  expect(p.keyframes.map((k) => k.lifetime)).toEqual([2, 5, 5]);
+
+  // The eraser, wide, over the active key-frame: the flow goes out of it.
+  await button(page, 'Key-frame 1').click();
+  const flowBefore = middleFlow((await docParticles(page))[0], 0);
+  await button(page, 'Eraser').click();
+  const radius = page.getByRole('slider', { name: 'Brush radius' });
+  await radius.focus();
+  await page.keyboard.press('End');
+  await expect(radius).toHaveValue('0.6');
+  const at = await fieldTransform(page);
+  for (const y of [-0.5, 0, 0.5]) await drag(page, at, line([-0.8, y], [0.8, y], 4));
+  [p] = await docParticles(page);
+  const flow = middleFlow(p, 0);
+  expect(Math.hypot(flow.x, flow.y)).toBeLessThan(0.2 * Math.hypot(flowBefore.x, flowBefore.y));
+  // Clear empties it; the other key-frames stay as they were.
+  await button(page, 'Clear').click();
+  [p] = await docParticles(page);
+  expect(p.keyframes[0].field.every((v) => v === 0)).toBe(true);
+  expect(p.keyframes[1].field.some((v) => v !== 0)).toBe(true);
+  mkdirSync(SHOTS, { recursive: true });
+  await button(page, 'Key-frame 2').click();
+  await page.screenshot({ path: `${SHOTS}/designer-saved.png` });
+});
