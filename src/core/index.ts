@@ -38,5 +38,4 @@ export type { ParticleLoadResult } from './particleFile.ts';
 export { PARTICLE_PRESETS, presetSketch, presetParticle, roundField } from './particlePresets.ts';
 export type { ParticlePreset } from './particlePresets.ts';
 export { depositSegment, eraseSegment, depositStroke } from './sketchField.ts';
-export { gridField } from './fields.ts';
 export { motionOffset } from './motion.ts';
