@@ -14,6 +14,7 @@ const OPTIONS = {
   out: { type: 'string', short: 'o' },
   fps: { type: 'string' },
   scale: { type: 'string' },
+  loop: { type: 'boolean' },
 } as const;
 
 type OptionName = keyof typeof OPTIONS;
@@ -22,7 +23,7 @@ type OptionName = keyof typeof OPTIONS;
 const COMMAND_OPTIONS: Record<CommandName, readonly OptionName[]> = {
   validate: [],
   simulate: ['frames', 'every', 'out'],
-  render: ['out', 'frames', 'fps', 'scale'],
+  render: ['out', 'frames', 'fps', 'scale', 'loop'],
   examples: [],
 };
 
@@ -153,6 +154,7 @@ async function dispatch(argv: readonly string[], io: Io): Promise<void> {
         frames: values.frames === undefined ? null : parseIntegerFlag('frames', values.frames, 1),
         fps: values.fps === undefined ? null : parsePositiveFlag('fps', values.fps, 240),
         scale: values.scale === undefined ? 1 : parsePositiveFlag('scale', values.scale, 16),
+        loop: values.loop === true,
       });
     }
     case 'examples': {

@@ -2,7 +2,7 @@
 export const COMMAND_USAGE = {
   validate: 'validate FILE',
   simulate: 'simulate FILE --frames N [--every K] [--out trace.json]',
-  render: 'render FILE --out OUT [--frames N] [--fps F] [--scale S]',
+  render: 'render FILE --out OUT [--frames N] [--fps F] [--scale S] [--loop]',
   examples: 'examples [NAME]',
 } as const;
 
@@ -18,6 +18,9 @@ const DETAILS: Record<CommandName, string[]> = {
     'Renders N frames (default: 2 s at the scene fps) to OUT: a .gif, .webm or',
     '.mp4 file, a .png of the last frame, or a folder/ for frame-0000.png, ….',
     '--fps sets the playback rate (default the scene fps), --scale the size.',
+    '--loop makes a seamless loop: after a warm-up, whole periods of the brushes',
+    '(N rounded up to them), the last frames blended into the first; prints the',
+    'jump at the seam beside the typical frame-to-frame step.',
   ],
   examples: ['Lists the bundled example scenes, or prints the one called NAME.'],
 };

@@ -1,8 +1,10 @@
 import { mkdir, stat, writeFile } from 'node:fs/promises';
 import { dirname, resolve } from 'node:path';
 import { createCanvas, type Canvas } from '@napi-rs/canvas';
-import { compile, frameOf, step } from '../../core/index.ts';
+import { animationFrames } from '../../export/animationFrames.ts';
 import { createGifEncoder } from '../../export/createGifEncoder.ts';
+import { createLoopMeter, describeLoopJump } from '../../export/loopMeter.ts';
+import { describeLoop, planLoop } from '../../export/planLoop.ts';
 import { writePngSequence } from '../../export/node/writePngSequence.ts';
 import { draw } from '../../render/draw.ts';
 import type { Io } from '../Io.ts';
@@ -19,6 +21,8 @@ export interface RenderOptions {
   /** Playback rate of the output; default the scene's fps. */
   fps: number | null;
   scale: number;
+  /** A seamless loop: after a warm-up, whole periods of the brushes, the end blended into the start. */
+  loop: boolean;
 }
 
 /** Larger pictures are refused: encoders and memory give out long before. */
@@ -37,16 +41,25 @@ interface Sink {
 }
 
 /**
- * `render FILE --out OUT [--frames N] [--fps F] [--scale S]`: runs the scene for
+ * `render FILE --out OUT [--frames N] [--fps F] [--scale S] [--loop]`: runs the scene for
  * N frames (frame 0 is the document's shapes, then one step per frame) and
  * writes them as GIF, WebM, MP4, a PNG sequence, or a PNG of the last frame.
+ * With --loop the frames are a seamless loop (see planLoop; N, if given, is rounded
+ * up to whole periods), and the seam is measured and printed.
  */
 export async function render(io: Io, file: string, options: RenderOptions): Promise<void> {
   const { scene, warnings } = await readScene(file);
   for (const w of warnings) io.stderr.write(`warning: ${w}\n`);
   const kind = await outputKind(options.out);
-  const frames = options.frames ?? Math.max(1, Math.round(2 * scene.fps));
   const fps = options.fps ?? scene.fps;
+  // A GIF above 50 fps keeps every k-th frame; a loop must be a whole number of those.
+  const loop = options.loop
+    ? planLoop(scene, {
+        minFrames: options.frames ?? undefined,
+        frameStep: kind === 'gif' ? gifFrameStep(fps) : 1,
+      })
+    : null;
+  const frames = loop ? loop.length : (options.frames ?? Math.max(1, Math.round(2 * scene.fps)));
   const width = Math.round(scene.width * options.scale);
   const height = Math.round(scene.height * options.scale);
   if (width < 1 || height < 1 || width > MAX_SIDE || height > MAX_SIDE) {
@@ -61,16 +74,18 @@ export async function render(io: Io, file: string, options: RenderOptions): Prom
   const ctx = canvas.getContext('2d');
   const sink = await createSink(kind, options.out, width, height, fps, frames);
   const progress = progressBar(io.stderr, 'render', frames);
-  const world = compile(scene);
+  const meter = createLoopMeter();
   let written = 0;
   try {
-    for (let i = 0; i < frames; i++) {
-      if (i > 0) step(world);
+    let i = 0;
+    for (const frame of animationFrames(scene, loop, frames)) {
       if (sink.wants(i)) {
-        draw(ctx, frameOf(world), { scale: options.scale, images });
+        draw(ctx, frame, { scale: options.scale, images });
         await sink.add(canvas, i);
+        if (loop) meter.add(frame);
         written++;
       }
+      i++;
       progress.update(i + 1);
       // Native buffers (pixels read back, encoded frames) are freed by finalizers
       // that only run when the event loop turns; a loop of promise continuations
@@ -87,6 +102,14 @@ export async function render(io: Io, file: string, options: RenderOptions): Prom
       : `${written} frames at ${round2(sink.fps)} fps (${round2(written / sink.fps)} s` +
         (written < frames ? `; every ${ordinal(Math.round(frames / written))} of ${frames})` : ')');
   io.stderr.write(`wrote ${options.out}: ${what}, ${width}×${height}\n`);
+  if (loop) {
+    io.stderr.write(`${describeLoop(loop, scene.fps)}\n${describeLoopJump(meter.result())}\n`);
+  }
+}
+
+/** Above 50 fps a GIF keeps every k-th frame, so it still plays in real time. */
+function gifFrameStep(fps: number): number {
+  return Math.ceil(fps / GIF_MAX_FPS);
 }
 
 async function createSink(
@@ -120,7 +143,7 @@ async function createSink(
       };
     case 'gif': {
       // Above 50 fps keep every k-th frame, so the GIF still plays in real time.
-      const keep = Math.ceil(fps / GIF_MAX_FPS);
+      const keep = gifFrameStep(fps);
       const gif = createGifEncoder(width, height, fps / keep);
       return {
         fps: fps / keep,

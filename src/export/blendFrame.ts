@@ -1,0 +1,52 @@
+import type { Frame, StrokeView } from '../core/index.ts';
+import type { FrameShape } from './frameShape.ts';
+import { matchByArcLength } from './matchByArcLength.ts';
+
+/**
+ * A frame whose strokes are moved a fraction `weight` (0..1) of the way from their
+ * own positions to `target`'s, matched by relative arc length: the blend of a
+ * loop's final frames into the frames before its first. Blending positions, not
+ * pixels, keeps one crisp stroke instead of two faded ones. Everything else (widths,
+ * colours, texture coordinates, triangles, particles) is the frame's own.
+ */
+export function blendFrame(frame: Frame, target: FrameShape, weight: number): Frame {
+  if (weight <= 0) return frame;
+  const w = Math.min(1, weight);
+  const layers = frame.layers.map((layer, l) => ({
+    ...layer,
+    strokes: layer.strokes.map((stroke, s): StrokeView => {
+      const goal = target.layers[l]?.strokes[s];
+      if (!goal) return stroke;
+      const n = stroke.count;
+      const xy = matchByArcLength(
+        stroke.xy,
+        n,
+        goal.xy,
+        goal.xy.length / 2,
+        stroke.closed,
+        new Float64Array(n * 2),
+      );
+      for (let i = 0; i < n * 2; i++) xy[i] = stroke.xy[i] + (xy[i] - stroke.xy[i]) * w;
+      return {
+        id: stroke.id,
+        layer: stroke.layer,
+        dynamic: stroke.dynamic,
+        closed: stroke.closed,
+        count: n,
+        xy,
+        width: stroke.width,
+        anchored: stroke.anchored,
+        rigid: stroke.rigid,
+        color: stroke.color,
+        opacity: stroke.opacity,
+        fill: stroke.fill,
+        texture: stroke.texture,
+        // Read through: a fill-only stroke's triangles are made only when asked for.
+        get triangles() {
+          return stroke.triangles;
+        },
+      };
+    }),
+  }));
+  return { ...frame, layers };
+}
