@@ -1,4 +1,5 @@
 import type { GifPalette } from 'gifenc';
+import { ditherToPalette } from './ditherToPalette.ts';
 import { gifenc } from './gifenc.ts';
 
 /** Pixels as canvases give them: RGBA, 4 bytes per pixel, row-major. */
@@ -14,6 +15,10 @@ export interface GifOptions {
   maxColors?: number;
   /** -1 plays once, 0 loops forever, n > 0 loops n extra times. */
   repeat?: number;
+  /** Ordered dithering (see ditherToPalette); off by default, as the command line does. */
+  dither?: boolean;
+  /** Pixels with alpha under 128 become transparent (GIF has 1-bit alpha). */
+  transparent?: boolean;
 }
 
 export interface GifEncoder {
@@ -40,7 +45,15 @@ export function createGifEncoder(
   fps: number,
   options: GifOptions & { globalPalette?: GifPalette } = {},
 ): GifEncoder {
-  const { palette: mode = 'global', repeat = 0, globalPalette } = options;
+  const {
+    palette: mode = 'global',
+    repeat = 0,
+    globalPalette,
+    dither = false,
+    transparent = false,
+  } = options;
+  // With transparency the palette keeps alpha (0 or 255), and one entry is the clear colour.
+  const format = transparent ? 'rgba4444' : 'rgb565';
   const maxColors = Math.max(2, Math.min(256, Math.round(options.maxColors ?? 256)));
   if (!(Number.isInteger(width) && width > 0 && Number.isInteger(height) && height > 0)) {
     throw new RangeError(`GIF size must be positive integers, got ${width}×${height}`);
@@ -61,7 +74,10 @@ export function createGifEncoder(
         );
       }
       const framePalette =
-        mode === 'per-frame' || !palette ? gifenc.quantize(rgba, maxColors) : palette;
+        mode === 'per-frame' || !palette
+          ? gifenc.quantize(rgba, maxColors, transparent ? { format, oneBitAlpha: true } : {})
+          : palette;
+      const clear = transparent ? framePalette.findIndex((c) => c[3] === 0) : -1;
       if (mode === 'global') palette = framePalette;
       // Delays accumulate in exact time and round there, so 30 fps alternates
       // 3, 3, 4 hundredths instead of drifting at 3.
@@ -69,12 +85,17 @@ export function createGifEncoder(
         MIN_DELAY_CS,
         Math.round(((index + 1) * 100) / fps) - Math.round((index * 100) / fps),
       );
-      gif.writeFrame(gifenc.applyPalette(rgba, framePalette), width, height, {
+      const indexed = dither
+        ? ditherToPalette(rgba, width, framePalette, clear)
+        : gifenc.applyPalette(rgba, framePalette, format);
+      gif.writeFrame(indexed, width, height, {
         // The first frame's palette becomes the global table; later frames carry
         // their own only in per-frame mode.
         palette: index === 0 || mode === 'per-frame' ? framePalette : undefined,
         delay: delay * 10,
         repeat,
+        // Disposal 2 clears each frame before the next, or clear pixels would show the last one.
+        ...(clear >= 0 ? { transparent: true, transparentIndex: clear, dispose: 2 } : {}),
       });
       index++;
     },

@@ -31,6 +31,11 @@ export interface LoopOptions {
   frameStep?: number;
   /** Overrides the blend length (0 for none: measurements of the raw jump). */
   blend?: number;
+  /**
+   * Search for the calmest first frame (simulates up to a loop's length more);
+   * false gives the period and length at once, for a preview (default true).
+   */
+  findSeam?: boolean;
 }
 
 /** Longest period taken whole: 12 s. Longer patterns are approximated and blended. */
@@ -112,14 +117,20 @@ export function planLoop(scene: Scene, options: LoopOptions = {}): LoopPlan {
       Math.min(MAX_WARMUP_SECONDS * fps, Math.max(MIN_WARMUP_SECONDS * fps, Math.ceil(lifetime))),
     ),
   );
-  const warmup = calmestStart(
-    scene,
-    minWarmup,
-    Math.round(
-      Math.min(Math.max(length, SEAM_SEARCH_SECONDS.min * fps), SEAM_SEARCH_SECONDS.max * fps),
-    ),
-    frameStep,
-  );
+  const warmup =
+    options.findSeam === false
+      ? minWarmup
+      : calmestStart(
+          scene,
+          minWarmup,
+          Math.round(
+            Math.min(
+              Math.max(length, SEAM_SEARCH_SECONDS.min * fps),
+              SEAM_SEARCH_SECONDS.max * fps,
+            ),
+          ),
+          frameStep,
+        );
   return { warmup, period, length, blend: Math.max(0, blend), frameStep, whole, partial };
 }
 

@@ -3,6 +3,8 @@ import { useStore } from 'zustand';
 import { openSceneFile, saveSceneFile } from '../persistence/index.ts';
 import type { LiveSimulation } from '../live/LiveSimulation.ts';
 import type { EditorStore } from '../state/editorStore.ts';
+import { ExportDialog } from '../export/ExportDialog.tsx';
+import { ExportProgress } from '../export/ExportProgress.tsx';
 import { exportFramePng } from './exportFramePng.ts';
 import {
   ChevronIcon,
@@ -29,6 +31,7 @@ export function TopBar({ store, sim }: Props) {
   const undoLabel = useStore(store, (s) => s.history.past.at(-1)?.label ?? null);
   const redoLabel = useStore(store, (s) => s.history.future.at(-1)?.label ?? null);
   const size = useStore(store, (s) => `${s.doc.width} × ${s.doc.height} px · ${s.doc.fps} fps`);
+  const [exporting, setExporting] = useState(false);
 
   // Failures of the file commands are shown, not lost in the console.
   const run = (what: string, task: () => Promise<void>) => {
@@ -95,10 +98,13 @@ export function TopBar({ store, sim }: Props) {
           Save
         </button>
         <ExportMenu
+          onDialog={() => setExporting(true)}
           onPng={() => run('Export', () => exportFramePng(store, sim))}
           onScene={() => run('Save', () => saveSceneFile(store))}
         />
       </div>
+      {exporting && <ExportDialog store={store} sim={sim} onClose={() => setExporting(false)} />}
+      <ExportProgress />
 
       <div className="doc-size" title="Scene size and frame rate">
         {size}
@@ -128,8 +134,16 @@ function FrameCounter({ sim }: { sim: LiveSimulation }) {
   );
 }
 
-/** `Export`: a small menu until the full export dialog arrives. */
-function ExportMenu({ onPng, onScene }: { onPng(): void; onScene(): void }) {
+/** `Export`: the export dialog, and the two one-click exports. */
+function ExportMenu({
+  onDialog,
+  onPng,
+  onScene,
+}: {
+  onDialog(): void;
+  onPng(): void;
+  onScene(): void;
+}) {
   const [open, setOpen] = useState(false);
   const root = useRef<HTMLDivElement>(null);
   const first = useRef<HTMLButtonElement>(null);
@@ -185,7 +199,13 @@ function ExportMenu({ onPng, onScene }: { onPng(): void; onScene(): void }) {
       </button>
       {open && (
         <div className="menu" role="menu" aria-label="Export" onKeyDown={onMenuKey}>
-          <button type="button" role="menuitem" ref={first} onClick={() => choose(onPng)}>
+          <button type="button" role="menuitem" ref={first} onClick={() => choose(onDialog)}>
+            Export…
+            <span className="menu-hint" aria-hidden="true">
+              GIF, video, PNG sequence
+            </span>
+          </button>
+          <button type="button" role="menuitem" onClick={() => choose(onPng)}>
             PNG of this frame
             <span className="menu-hint" aria-hidden="true">
               image at scene size

@@ -1,0 +1,162 @@
+/**
+ * The export itself, as the worker runs it: simulate the document from its drawn
+ * shapes (the same frames as the command line's `render`), draw each kept frame
+ * with the renderer's `draw` on an OffscreenCanvas, and encode. Needs only what
+ * workers have (OffscreenCanvas, createImageBitmap, fetch, WebCodecs).
+ */
+import { zipSync } from 'fflate';
+import type { Frame, Scene } from '../../core/index.ts';
+import { animationFrames } from '../../export/animationFrames.ts';
+import { createGifEncoder } from '../../export/createGifEncoder.ts';
+import { createVideoEncoder } from '../../export/createVideoEncoder.ts';
+import { createLoopMeter, describeLoopJump } from '../../export/loopMeter.ts';
+import { describeLoop, planLoop } from '../../export/planLoop.ts';
+import { draw } from '../../render/index.ts';
+import { textureUrls } from '../../player/textures.ts';
+import { FORMATS, QUALITIES, outputSize, type ExportSettings } from './exportSettings.ts';
+
+export interface ExportResult {
+  bytes: Uint8Array;
+  mime: string;
+  extension: string;
+  frames: number;
+  width: number;
+  height: number;
+  fps: number;
+  /** e.g. 'avc' for an MP4 of H.264. */
+  codec: string | null;
+  /** The loop's make-up and its seam, for people. */
+  loop: string | null;
+}
+
+export type ProgressReport = (done: number, total: number) => void;
+
+const MIME = {
+  gif: 'image/gif',
+  mp4: 'video/mp4',
+  webm: 'video/webm',
+  'png-zip': 'application/zip',
+};
+
+/** Renders and encodes an animated export (GIF, MP4, WebM, PNG sequence). */
+export async function renderAnimation(
+  scene: Scene,
+  settings: ExportSettings,
+  onProgress: ProgressReport,
+): Promise<ExportResult> {
+  const format = settings.format;
+  if (format !== 'gif' && format !== 'mp4' && format !== 'webm' && format !== 'png-zip') {
+    throw new Error(`${FORMATS[format].label} is not an animation`);
+  }
+  const { width, height } = outputSize(scene, settings.scale);
+  const k = Math.max(1, Math.round(settings.frameStep));
+  const fps = scene.fps / k;
+  const sceneFrames = Math.max(1, Math.round(settings.seconds * scene.fps));
+  const loop = settings.loop ? planLoop(scene, { minFrames: sceneFrames, frameStep: k }) : null;
+  const total = loop ? loop.length : sceneFrames;
+  const count = Math.ceil(total / k);
+  const transparent = settings.transparent && FORMATS[format].transparency;
+  const images = await decodeTextures(scene);
+
+  const canvas = new OffscreenCanvas(width, height);
+  const ctx = canvas.getContext('2d', { willReadFrequently: format !== 'png-zip' });
+  if (!ctx) throw new Error('this browser gives workers no 2D canvas');
+  const pixels = () => ctx.getImageData(0, 0, width, height).data;
+  const quality = QUALITIES.find((q) => q.value === settings.quality) ?? QUALITIES[3];
+
+  let add: (i: number) => Promise<void>;
+  let finish: () => Promise<Uint8Array>;
+  let codec: string | null = null;
+  if (format === 'gif') {
+    const gif = createGifEncoder(width, height, fps, {
+      palette: settings.gifPalette,
+      maxColors: quality.gifColors,
+      dither: settings.dither,
+      transparent,
+    });
+    add = async () => gif.addFrame(pixels());
+    finish = async () => gif.finish();
+  } else if (format === 'png-zip') {
+    const files: Record<string, Uint8Array> = {};
+    add = async (i) => {
+      const blob = await canvas.convertToBlob({ type: 'image/png' });
+      files[`frame-${String(i).padStart(4, '0')}.png`] = new Uint8Array(await blob.arrayBuffer());
+    };
+    // PNGs are compressed already: store them (level 0) instead of deflating again.
+    finish = async () => zipSync(files, { level: 0 });
+  } else {
+    const { QUALITY_LOW, QUALITY_MEDIUM, QUALITY_HIGH, QUALITY_VERY_HIGH } =
+      await import('mediabunny');
+    const bitrate = {
+      draft: QUALITY_LOW,
+      good: QUALITY_MEDIUM,
+      high: QUALITY_HIGH,
+      best: QUALITY_VERY_HIGH,
+    }[settings.quality];
+    const video = await createVideoEncoder(format, width, height, fps, { bitrate });
+    codec = video.codec;
+    add = () => video.addFrame(pixels());
+    finish = () => video.finish();
+  }
+
+  const meter = createLoopMeter();
+  let i = 0;
+  let written = 0;
+  for (const frame of animationFrames(scene, loop, total)) {
+    if (i % k === 0) {
+      paint(ctx, frame, settings, transparent, images);
+      await add(written);
+      if (loop) meter.add(frame);
+      written++;
+      onProgress(written, count);
+    }
+    i++;
+  }
+  const bytes = await finish();
+  return {
+    bytes,
+    mime: MIME[format],
+    extension: FORMATS[format].extension,
+    frames: written,
+    width,
+    height,
+    fps,
+    codec,
+    loop: loop ? `${describeLoop(loop, scene.fps)}; ${describeLoopJump(meter.result())}` : null,
+  };
+}
+
+/** One frame, drawn as the command line draws it, on the chosen background. */
+export function paint(
+  ctx: OffscreenCanvasRenderingContext2D | CanvasRenderingContext2D,
+  frame: Frame,
+  settings: Pick<ExportSettings, 'scale' | 'background'>,
+  transparent: boolean,
+  images: Map<string, ImageBitmap>,
+): void {
+  draw(
+    ctx,
+    { ...frame, background: settings.background },
+    {
+      scale: settings.scale,
+      background: !transparent,
+      images,
+    },
+  );
+}
+
+/** Every texture as an ImageBitmap; one that fails to decode costs its texture only. */
+export async function decodeTextures(scene: Scene): Promise<Map<string, ImageBitmap>> {
+  const images = new Map<string, ImageBitmap>();
+  await Promise.all(
+    textureUrls(scene).map(async (url) => {
+      try {
+        const blob = await (await fetch(url)).blob();
+        images.set(url, await createImageBitmap(blob));
+      } catch {
+        // Drawn without its texture, as on the canvas.
+      }
+    }),
+  );
+  return images;
+}
