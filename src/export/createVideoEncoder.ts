@@ -28,6 +28,11 @@ export interface VideoEncoder {
   readonly width: number;
   readonly height: number;
   addFrame(rgba: RGBAPixels): Promise<void>;
+  /**
+   * Adds a canvas's picture without reading its pixels back (browsers: WebCodecs
+   * takes the canvas as it is). Only for frames of an even size, which need no padding.
+   */
+  addCanvas?(canvas: OffscreenCanvas | HTMLCanvasElement): Promise<void>;
   /** Flushes the encoder, closes the container and returns the file. */
   finish(): Promise<Uint8Array>;
   /** Abandons the file (after an error, say). */
@@ -89,10 +94,22 @@ export async function createVideoEncoder(
 
   const padded = w !== width || h !== height ? new Uint8Array(w * h * 4) : null;
   let index = 0;
+  const addSample = async (sample: VideoSample) => {
+    try {
+      await source.add(sample);
+    } finally {
+      sample.close();
+    }
+    index++;
+  };
   return {
     codec,
     width: w,
     height: h,
+    addCanvas: padded
+      ? undefined
+      : (canvas) =>
+          addSample(new VideoSample(canvas, { timestamp: index / fps, duration: 1 / fps })),
     async addFrame(rgba) {
       if (rgba.length !== width * height * 4) {
         throw new RangeError(
@@ -102,19 +119,15 @@ export async function createVideoEncoder(
       const data = padded ? padTo(rgba, width, height, padded, w, h) : rgba;
       // Every sample carries its duration: without one the container cannot
       // know how long the last frame lasts, and players drop it.
-      const sample = new VideoSample(data, {
-        format: 'RGBA',
-        codedWidth: w,
-        codedHeight: h,
-        timestamp: index / fps,
-        duration: 1 / fps,
-      });
-      try {
-        await source.add(sample);
-      } finally {
-        sample.close();
-      }
-      index++;
+      await addSample(
+        new VideoSample(data, {
+          format: 'RGBA',
+          codedWidth: w,
+          codedHeight: h,
+          timestamp: index / fps,
+          duration: 1 / fps,
+        }),
+      );
     },
     async finish() {
       await output.finalize();

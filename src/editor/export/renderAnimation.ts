@@ -59,7 +59,7 @@ export async function renderAnimation(
   const images = await decodeTextures(scene);
 
   const canvas = new OffscreenCanvas(width, height);
-  const ctx = canvas.getContext('2d', { willReadFrequently: format !== 'png-zip' });
+  const ctx = canvas.getContext('2d', { willReadFrequently: format === 'gif' });
   if (!ctx) throw new Error('this browser gives workers no 2D canvas');
   const pixels = () => ctx.getImageData(0, 0, width, height).data;
   const quality = QUALITIES.find((q) => q.value === settings.quality) ?? QUALITIES[3];
@@ -95,7 +95,9 @@ export async function renderAnimation(
     }[settings.quality];
     const video = await createVideoEncoder(format, width, height, fps, { bitrate });
     codec = video.codec;
-    add = () => video.addFrame(pixels());
+    // Even sizes hand the canvas to WebCodecs as it is; odd ones are padded from pixels.
+    const addCanvas = video.addCanvas;
+    add = addCanvas ? () => addCanvas(canvas) : () => video.addFrame(pixels());
     finish = () => video.finish();
   }
 
