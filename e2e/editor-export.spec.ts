@@ -30,6 +30,13 @@ const BIN = fileURLToPath(new URL('../bin/energy-brushes.mjs', import.meta.url))
 const MAX_MEAN_DIFF = 0.1;
 const MAX_OFF_FRACTION = 0.001;
 const OFF_LEVELS = 2;
+/**
+ * Textured meshes: the same, except along the triangles' edges, where the two
+ * rasterizers anti-alias the clip paths differently (measured: mean 0.11, 2% of
+ * pixels). Bound: mean under 0.5 level, under 5% of pixels off by more than 2.
+ */
+const MAX_MEAN_DIFF_TEXTURED = 0.5;
+const MAX_OFF_FRACTION_TEXTURED = 0.05;
 
 interface Pixels {
   width: number;
@@ -296,6 +303,123 @@ test('PNG sequence: a zip of PNGs whose frame N equals the command line render o
       await decodePng(zip['frame-0029.png']),
     );
     expect(far.offFraction).toBeGreaterThan(MAX_OFF_FRACTION);
+  } finally {
+    rmSync(dir, { recursive: true, force: true });
+  }
+});
+
+/** A scene with one textured, closed stroke (a checkerboard image) and a wind brush across it. */
+function texturedScene(): object {
+  const image = createCanvas(32, 32);
+  const ctx = image.getContext('2d');
+  for (let y = 0; y < 4; y++) {
+    for (let x = 0; x < 4; x++) {
+      ctx.fillStyle = (x + y) % 2 ? '#d02020' : '#2040d0';
+      ctx.fillRect(x * 8, y * 8, 8, 8);
+    }
+  }
+  const url = `data:image/png;base64,${image.toBuffer('image/png').toString('base64')}`;
+  const square: [number, number][] = [];
+  for (let t = 0; t < 40; t++) {
+    const a = (t / 40) * 2 * Math.PI;
+    square.push([160 + 70 * Math.cos(a), 120 + 70 * Math.sin(a)]);
+  }
+  return {
+    format: 'energy-brushes-scene',
+    version: 1,
+    width: 320,
+    height: 240,
+    background: '#fafaf5',
+    fps: 30,
+    seed: 3,
+    layers: [
+      {
+        id: 'l1',
+        name: 'Patch',
+        strokes: [
+          {
+            id: 's1',
+            points: square,
+            closed: true,
+            color: '#202020',
+            width: 2,
+            texture: { image: url, x: 90, y: 50, width: 140, height: 140 },
+            anchors: [[0, 0.1]],
+          },
+        ],
+        brushes: [
+          {
+            id: 'b1',
+            particle: 'wind',
+            path: [
+              [20, 120],
+              [300, 120],
+            ],
+            interval: 6,
+            speed: 4,
+            strength: 1,
+            size: 60,
+          },
+        ],
+      },
+    ],
+  };
+}
+
+test('a textured stroke is exported as the command line renders it', async ({ page }) => {
+  const scene = texturedScene();
+  // Opened as a person would: Open, then the file in the upload dialog.
+  const chooser = page.waitForEvent('filechooser');
+  await page.getByRole('button', { name: 'Open' }).click();
+  await (
+    await chooser
+  ).setFiles({
+    name: 'patch.json',
+    mimeType: 'application/json',
+    buffer: Buffer.from(JSON.stringify(scene)),
+  });
+  await expect(page.getByText('320 × 240 px')).toBeVisible();
+  const doc = await documentJson(page);
+  const download = page.waitForEvent('download');
+  await exportWith(page, {
+    format: 'PNG sequence',
+    scale: '100%',
+    fps: '30 fps',
+    seconds: '1',
+    loop: false,
+  });
+  const zip = unzipSync((await downloaded(download)).bytes);
+  expect(Object.keys(zip)).toHaveLength(30);
+  const dir = mkdtempSync(join(tmpdir(), 'eb-export-'));
+  try {
+    writeFileSync(join(dir, 'scene.json'), doc);
+    const r = await cli([
+      'render',
+      join(dir, 'scene.json'),
+      '--out',
+      join(dir, 'cli') + '/',
+      '--frames',
+      '30',
+    ]);
+    expect(r.code, r.stderr).toBe(0);
+    const ours = await decodePng(zip['frame-0029.png']);
+    const theirs = await decodePng(readFileSync(join(dir, 'cli', 'frame-0029.png')));
+    // The texture is there: the checkerboard's red at the patch's middle area.
+    let red = 0;
+    for (let i = 0; i < ours.data.length; i += 4)
+      if (ours.data[i] > 180 && ours.data[i + 2] < 80) red++;
+    expect(red).toBeGreaterThan(2000);
+    const d = compare(ours, theirs);
+    console.log(
+      `textured frame 29: mean difference ${d.mean.toFixed(3)}, ${(d.offFraction * 100).toFixed(3)}% pixels off by > ${OFF_LEVELS}`,
+    );
+    // The same geometry; only the anti-aliasing along the mesh's clipped triangle
+    // edges differs (@napi-rs/canvas leaves faint seams there, Chromium does not).
+    expect(d.mean).toBeLessThan(MAX_MEAN_DIFF_TEXTURED);
+    expect(d.offFraction).toBeLessThan(MAX_OFF_FRACTION_TEXTURED);
+    // The bound can fail: the patch as drawn (frame 0) is far from frame 29.
+    const first = await decodePng(readFileSync(join(dir, 'cli', 'frame-0000.png')));
+    expect(compare(ours, first).offFraction).toBeGreaterThan(MAX_OFF_FRACTION_TEXTURED);
   } finally {
     rmSync(dir, { recursive: true, force: true });
   }
