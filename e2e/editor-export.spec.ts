@@ -140,6 +140,9 @@ async function downloaded(
   return { name: d.suggestedFilename(), bytes: new Uint8Array(readFileSync(path)) };
 }
 
+// Exports render hundreds of frames on a shared machine: more time than a click test.
+test.describe.configure({ timeout: 120_000 });
+
 test.beforeEach(async ({ page }) => {
   await openEditor(page);
 });
@@ -505,4 +508,93 @@ test('Scene file from the dialog is the document', async ({ page }) => {
   const file = await downloaded(download);
   expect(file.name).toMatch(/\.json$/);
   expect(JSON.parse(new TextDecoder().decode(file.bytes))).toEqual(doc);
+});
+
+test('a loop exported from the editor is `render --loop`, frame for frame', async ({ page }) => {
+  const doc = await documentJson(page);
+  const download = page.waitForEvent('download');
+  await exportWith(page, {
+    format: 'PNG sequence',
+    scale: '25%',
+    fps: '60 fps',
+    seconds: '0.5',
+    loop: true,
+  });
+  const zip = unzipSync((await downloaded(download)).bytes);
+  // smoke's period is 240 frames: half a second rounds up to one period.
+  expect(Object.keys(zip)).toHaveLength(240);
+  const dir = mkdtempSync(join(tmpdir(), 'eb-export-'));
+  try {
+    writeFileSync(join(dir, 'scene.json'), doc);
+    const r = await cli([
+      'render',
+      join(dir, 'scene.json'),
+      '--out',
+      join(dir, 'cli') + '/',
+      '--frames',
+      '30',
+      '--scale',
+      '0.25',
+      '--loop',
+    ]);
+    expect(r.code, r.stderr).toBe(0);
+    expect(r.stderr).toMatch(/loop: 240 frames/);
+    for (const n of [0, 200, 239]) {
+      const name = `frame-${String(n).padStart(4, '0')}.png`;
+      const d = compare(
+        await decodePng(zip[name]),
+        await decodePng(readFileSync(join(dir, 'cli', name))),
+      );
+      expect(d.mean).toBeLessThan(MAX_MEAN_DIFF);
+      expect(d.offFraction).toBeLessThan(MAX_OFF_FRACTION);
+    }
+  } finally {
+    rmSync(dir, { recursive: true, force: true });
+  }
+});
+
+test.describe('a browser without some video encoders', () => {
+  test('without H.264, MP4 says so and is encoded as VP9', async ({ page }) => {
+    await page.addInitScript(() => {
+      const real = VideoEncoder.isConfigSupported.bind(VideoEncoder);
+      VideoEncoder.isConfigSupported = (config) =>
+        config.codec.startsWith('avc1')
+          ? Promise.resolve({ supported: false, config })
+          : real(config);
+    });
+    await openEditor(page);
+    const dialog = await openDialog(page);
+    const mp4 = dialog.getByRole('radio', { name: 'MP4', exact: true });
+    await expect(mp4).toBeEnabled();
+    await expect(dialog.getByText('This browser has no H.264 encoder')).toBeVisible();
+    await page.screenshot({ path: `${SHOTS}/export-dialog-no-h264.png` });
+    await page.keyboard.press('Escape');
+    const download = page.waitForEvent('download');
+    await exportWith(page, {
+      format: 'MP4',
+      scale: '25%',
+      fps: '30 fps',
+      seconds: '0.5',
+      loop: false,
+    });
+    const probe = await probeVideo((await downloaded(download)).bytes);
+    expect(probe.mime).toContain('video/mp4');
+    expect(probe.codec).toBe('vp9');
+    expect(probe.reds).toHaveLength(15);
+  });
+
+  test('without any, MP4 and WebM are off and say why; GIF stays on', async ({ page }) => {
+    await page.addInitScript(() => {
+      VideoEncoder.isConfigSupported = (config) => Promise.resolve({ supported: false, config });
+    });
+    await openEditor(page);
+    const dialog = await openDialog(page);
+    for (const name of ['MP4', 'WebM']) {
+      await expect(dialog.getByRole('radio', { name, exact: true })).toBeDisabled();
+      await expect(dialog.getByRole('radio', { name, exact: true })).toHaveAccessibleDescription(
+        new RegExp(`This browser cannot encode ${name} video`),
+      );
+    }
+    await expect(dialog.getByRole('radio', { name: 'GIF', exact: true })).toBeEnabled();
+  });
 });

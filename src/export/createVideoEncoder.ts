@@ -19,6 +19,8 @@ export interface VideoOptions {
   bitrate?: number | Quality;
   /** Seconds between key frames. */
   keyFrameInterval?: number;
+  /** Use this codec (one the caller found encodable) instead of the first that is. */
+  codec?: VideoCodec;
 }
 
 export interface VideoEncoder {
@@ -68,12 +70,19 @@ export async function createVideoEncoder(
   const w = width + (width % 2);
   const h = height + (height % 2);
   const bitrate = options.bitrate ?? QUALITY_HIGH;
-  const codec = await getFirstEncodableVideoCodec(CODECS[container], {
-    width: w,
-    height: h,
-    bitrate,
-  });
-  if (!codec) throw new Error(`no ${container.toUpperCase()} video encoder is available here`);
+  const codec = await getFirstEncodableVideoCodec(
+    options.codec ? [options.codec] : CODECS[container],
+    {
+      width: w,
+      height: h,
+      bitrate,
+    },
+  );
+  if (!codec) {
+    throw new Error(
+      `no ${container.toUpperCase()} video encoder${options.codec ? ` for ${options.codec}` : ''} is available here`,
+    );
+  }
 
   const target = new BufferTarget();
   const output = new Output({

@@ -1,5 +1,5 @@
 import { compile, frameOf, step, type Scene } from '../core/index.ts';
-import { captureShape, meanDisplacement } from './frameShape.ts';
+import { captureShape, meanDisplacement, type FrameShape } from './frameShape.ts';
 
 /** How a seamless loop is cut from a scene's animation (all counts in scene frames). */
 export interface LoopPlan {
@@ -143,20 +143,23 @@ export function planLoop(scene: Scene, options: LoopOptions = {}): LoopPlan {
 function calmestStart(scene: Scene, from: number, window: number, frameStep: number): number {
   if (window <= 1) return from;
   const world = compile(scene);
-  const shapes = [];
-  for (let t = 0; t < from + window; t++) {
-    if (t > 0) step(world);
-    if (t >= from - frameStep) shapes.push(captureShape(frameOf(world)));
-  }
+  // The last frameStep shapes only: a long search on a large scene must not hold them all.
+  const recent: FrameShape[] = [];
   let best = from;
   let bestStep = Infinity;
-  for (let t = from; t < from + window; t++) {
-    const i = t - (from - frameStep);
-    const d = meanDisplacement(shapes[i - frameStep], shapes[i]);
-    if (d < bestStep) {
-      bestStep = d;
-      best = t;
+  for (let t = 0; t < from + window; t++) {
+    if (t > 0) step(world);
+    if (t < from - frameStep) continue;
+    const shape = captureShape(frameOf(world));
+    if (t >= from && recent.length === frameStep) {
+      const d = meanDisplacement(recent[0], shape);
+      if (d < bestStep) {
+        bestStep = d;
+        best = t;
+      }
     }
+    recent.push(shape);
+    if (recent.length > frameStep) recent.shift();
   }
   return best;
 }

@@ -21,7 +21,7 @@ import {
   type ExportFormat,
   type ExportSettings,
 } from './exportSettings.ts';
-import { probeVideoSupport, type VideoSupport } from './probeVideoSupport.ts';
+import { codecName, probeVideoSupport, type VideoSupport } from './probeVideoSupport.ts';
 import { renderCurrentFrame } from './renderCurrentFrame.ts';
 
 interface Props {
@@ -89,7 +89,7 @@ export function ExportDialog({ store, sim, onClose }: Props) {
   const unavailable = (f: ExportFormat): string | null => {
     if (f !== 'mp4' && f !== 'webm') return null;
     if (!video) return 'Checking this browser’s video encoders…';
-    return video[f].codec ? null : video[f].note;
+    return video[f].reason;
   };
   const blocked = unavailable(settings.format);
 
@@ -121,9 +121,13 @@ export function ExportDialog({ store, sim, onClose }: Props) {
         const { blob, frame } = await renderCurrentFrame(doc, sim, settings);
         downloadBlob(blob, `${fileBase}-frame-${String(frame).padStart(4, '0')}.png`);
       } else {
+        const videoCodec =
+          settings.format === 'mp4' || settings.format === 'webm'
+            ? (video?.[settings.format].codec ?? null)
+            : null;
         startExport(
           doc,
-          settings,
+          { ...settings, videoCodec },
           settings.loop ? `${fileBase}-loop` : fileBase,
           `${format.label} · ${width} × ${height} · ${outFrames} frames`,
         );
@@ -178,8 +182,8 @@ export function ExportDialog({ store, sim, onClose }: Props) {
             <legend>Format</legend>
             {FORMAT_ORDER.map((f) => {
               const off = unavailable(f);
-              const codec =
-                (f === 'mp4' || f === 'webm') && video?.[f].codec ? video[f].note : null;
+              const support = f === 'mp4' || f === 'webm' ? video?.[f] : undefined;
+              const codec = support?.codec ? codecName(support.codec) : null;
               return (
                 <label
                   key={f}
@@ -198,10 +202,10 @@ export function ExportDialog({ store, sim, onClose }: Props) {
                   <span className="format-text">
                     <span className="format-name">
                       {FORMATS[f].label}
-                      {codec && <span className="format-codec">{codec.split(':')[0]}</span>}
+                      {codec && <span className="format-codec">{codec}</span>}
                     </span>
                     <span className="format-hint" id={`${id}-hint-${f}`}>
-                      {off ?? (codec?.includes(':') ? codec.split(': ')[1] : FORMATS[f].hint)}
+                      {off ?? support?.warning ?? FORMATS[f].hint}
                     </span>
                   </span>
                 </label>

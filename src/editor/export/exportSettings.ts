@@ -22,6 +22,8 @@ export interface ExportSettings {
   loop: boolean;
   gifPalette: 'global' | 'per-frame';
   dither: boolean;
+  /** The video codec the dialog found this browser encodes (mediabunny's name), or null to let the encoder pick. */
+  videoCodec: string | null;
 }
 
 export interface FormatInfo {
@@ -124,6 +126,7 @@ export function defaultSettings(scene: { background: string; fps: number }): Exp
     loop: true,
     gifPalette: 'global',
     dither: false,
+    videoCodec: null,
   };
 }
 

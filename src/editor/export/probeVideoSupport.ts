@@ -7,8 +7,10 @@ import type { VideoCodec } from 'mediabunny';
 
 export interface VideoSupport {
   codec: VideoCodec | null;
-  /** For people: the codec, or the reason the format is off. */
-  note: string;
+  /** Why the format is off (no codec), for people; null when it is on. */
+  reason: string | null;
+  /** A caveat about the codec it gets, or null. */
+  warning: string | null;
 }
 
 const CODEC_NAMES: Record<string, string> = {
@@ -34,7 +36,11 @@ export async function probeVideoSupport(
   height: number,
 ): Promise<Record<'mp4' | 'webm', VideoSupport>> {
   if (typeof VideoEncoder !== 'function') {
-    const none = { codec: null, note: 'This browser has no WebCodecs video encoder' };
+    const none = {
+      codec: null,
+      reason: 'This browser has no WebCodecs video encoder',
+      warning: null,
+    };
     return { mp4: none, webm: none };
   }
   const { getFirstEncodableVideoCodec, QUALITY_HIGH } = await import('mediabunny');
@@ -43,20 +49,17 @@ export async function probeVideoSupport(
     getFirstEncodableVideoCodec(CANDIDATES.mp4, size).catch(() => null),
     getFirstEncodableVideoCodec(CANDIDATES.webm, size).catch(() => null),
   ]);
+  const cannot = (what: string) =>
+    `This browser cannot encode ${what} video at ${size.width} × ${size.height}`;
   return {
     mp4: {
       codec: mp4,
-      note: !mp4
-        ? `This browser cannot encode MP4 video at ${size.width} × ${size.height}`
-        : mp4 === 'avc'
-          ? 'H.264'
-          : `${codecName(mp4)}: this browser has no H.264 encoder, and some players cannot open ${codecName(mp4)} in MP4`,
+      reason: mp4 ? null : cannot('MP4'),
+      warning:
+        mp4 && mp4 !== 'avc'
+          ? `This browser has no H.264 encoder; some players cannot open ${codecName(mp4)} in MP4`
+          : null,
     },
-    webm: {
-      codec: webm,
-      note: webm
-        ? codecName(webm)
-        : `This browser cannot encode WebM video at ${size.width} × ${size.height}`,
-    },
+    webm: { codec: webm, reason: webm ? null : cannot('WebM'), warning: null },
   };
 }

@@ -5,6 +5,7 @@
  * workers have (OffscreenCanvas, createImageBitmap, fetch, WebCodecs).
  */
 import { zipSync } from 'fflate';
+import type { VideoCodec } from 'mediabunny';
 import type { Frame, Scene } from '../../core/index.ts';
 import { animationFrames } from '../../export/animationFrames.ts';
 import { createGifEncoder } from '../../export/createGifEncoder.ts';
@@ -93,7 +94,10 @@ export async function renderAnimation(
       high: QUALITY_HIGH,
       best: QUALITY_VERY_HIGH,
     }[settings.quality];
-    const video = await createVideoEncoder(format, width, height, fps, { bitrate });
+    const video = await createVideoEncoder(format, width, height, fps, {
+      bitrate,
+      codec: (settings.videoCodec as VideoCodec | null) ?? undefined,
+    });
     codec = video.codec;
     // Even sizes hand the canvas to WebCodecs as it is; odd ones are padded from pixels.
     const addCanvas = video.addCanvas;
