@@ -19,6 +19,8 @@ export interface VideoOptions {
   bitrate?: number | Quality;
   /** Seconds between key frames. */
   keyFrameInterval?: number;
+  /** Use this codec (one the caller found encodable) instead of the first that is. */
+  codec?: VideoCodec;
 }
 
 export interface VideoEncoder {
@@ -28,6 +30,11 @@ export interface VideoEncoder {
   readonly width: number;
   readonly height: number;
   addFrame(rgba: RGBAPixels): Promise<void>;
+  /**
+   * Adds a canvas's picture without reading its pixels back (browsers: WebCodecs
+   * takes the canvas as it is). Only for frames of an even size, which need no padding.
+   */
+  addCanvas?(canvas: OffscreenCanvas | HTMLCanvasElement): Promise<void>;
   /** Flushes the encoder, closes the container and returns the file. */
   finish(): Promise<Uint8Array>;
   /** Abandons the file (after an error, say). */
@@ -63,12 +70,19 @@ export async function createVideoEncoder(
   const w = width + (width % 2);
   const h = height + (height % 2);
   const bitrate = options.bitrate ?? QUALITY_HIGH;
-  const codec = await getFirstEncodableVideoCodec(CODECS[container], {
-    width: w,
-    height: h,
-    bitrate,
-  });
-  if (!codec) throw new Error(`no ${container.toUpperCase()} video encoder is available here`);
+  const codec = await getFirstEncodableVideoCodec(
+    options.codec ? [options.codec] : CODECS[container],
+    {
+      width: w,
+      height: h,
+      bitrate,
+    },
+  );
+  if (!codec) {
+    throw new Error(
+      `no ${container.toUpperCase()} video encoder${options.codec ? ` for ${options.codec}` : ''} is available here`,
+    );
+  }
 
   const target = new BufferTarget();
   const output = new Output({
@@ -89,10 +103,22 @@ export async function createVideoEncoder(
 
   const padded = w !== width || h !== height ? new Uint8Array(w * h * 4) : null;
   let index = 0;
+  const addSample = async (sample: VideoSample) => {
+    try {
+      await source.add(sample);
+    } finally {
+      sample.close();
+    }
+    index++;
+  };
   return {
     codec,
     width: w,
     height: h,
+    addCanvas: padded
+      ? undefined
+      : (canvas) =>
+          addSample(new VideoSample(canvas, { timestamp: index / fps, duration: 1 / fps })),
     async addFrame(rgba) {
       if (rgba.length !== width * height * 4) {
         throw new RangeError(
@@ -102,19 +128,15 @@ export async function createVideoEncoder(
       const data = padded ? padTo(rgba, width, height, padded, w, h) : rgba;
       // Every sample carries its duration: without one the container cannot
       // know how long the last frame lasts, and players drop it.
-      const sample = new VideoSample(data, {
-        format: 'RGBA',
-        codedWidth: w,
-        codedHeight: h,
-        timestamp: index / fps,
-        duration: 1 / fps,
-      });
-      try {
-        await source.add(sample);
-      } finally {
-        sample.close();
-      }
-      index++;
+      await addSample(
+        new VideoSample(data, {
+          format: 'RGBA',
+          codedWidth: w,
+          codedHeight: h,
+          timestamp: index / fps,
+          duration: 1 / fps,
+        }),
+      );
     },
     async finish() {
       await output.finalize();

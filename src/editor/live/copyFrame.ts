@@ -8,6 +8,20 @@ import type { Frame } from '../../core/index.ts';
  */
 export type FrameSnapshot = Omit<Frame, 'velocityAt'>;
 
+/**
+ * A copy as a frame the renderer can draw, for exports that show no velocity field:
+ * the field stays with the live world, so it reads as zero here.
+ */
+export function drawableFrame(copy: FrameSnapshot): Frame {
+  return {
+    ...copy,
+    velocityAt(_layer, _x, _y, out) {
+      out.x = 0;
+      out.y = 0;
+    },
+  };
+}
+
 /** The typed arrays of a copy, to transfer rather than clone between threads. */
 export function frameBuffers(frame: FrameSnapshot): ArrayBufferLike[] {
   const out: ArrayBufferLike[] = [];

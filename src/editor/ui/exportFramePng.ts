@@ -4,6 +4,7 @@
  */
 import { draw } from '../../render/index.ts';
 import { decodeTexture, textureUrls } from '../../player/textures.ts';
+import { drawableFrame } from '../live/copyFrame.ts';
 import type { Simulation } from '../live/Simulation.ts';
 import type { EditorStore } from '../state/editorStore.ts';
 
@@ -21,8 +22,7 @@ export async function exportFramePng(store: EditorStore, sim: Simulation): Promi
   );
   // A copy of the frame on screen; the export shows no velocity field, so the copy's
   // lack of one (it stays with the live world) costs nothing.
-  const snapshot = await sim.snapshot();
-  const frame = { ...snapshot, velocityAt: noField };
+  const frame = drawableFrame(await sim.snapshot());
   const canvas = document.createElement('canvas');
   canvas.width = doc.width;
   canvas.height = doc.height;
@@ -32,11 +32,6 @@ export async function exportFramePng(store: EditorStore, sim: Simulation): Promi
   const blob = await new Promise<Blob | null>((resolve) => canvas.toBlob(resolve, 'image/png'));
   if (!blob) throw new Error('the browser could not encode the PNG');
   download(blob, `energy-brushes-frame-${String(frame.frame).padStart(4, '0')}.png`);
-}
-
-function noField(_layer: number, _x: number, _y: number, out: { x: number; y: number }): void {
-  out.x = 0;
-  out.y = 0;
 }
 
 function download(blob: Blob, name: string): void {
