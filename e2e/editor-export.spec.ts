@@ -10,7 +10,7 @@ import { probeVideo } from '../test/probeVideo.ts';
 import { readGif } from '../test/readGif.ts';
 
 /*
- * Export as a person uses it: Export → Export… opens the dialog, its controls are
+ * Export as a person uses it: Export opens the dialog, its controls are
  * found by their accessible names, and each format's download is checked as a file
  * (frame count, size, that it decodes). An export's frame N is compared with the
  * command line's `render` of the same document at frame N.
@@ -94,7 +94,6 @@ async function documentJson(page: Page): Promise<string> {
 
 async function openDialog(page: Page): Promise<Locator> {
   await page.getByRole('button', { name: 'Export', exact: true }).click();
-  await page.getByRole('menuitem', { name: /^Export…/ }).click();
   const dialog = page.getByRole('dialog', { name: 'Export' });
   await expect(dialog).toBeVisible();
   return dialog;

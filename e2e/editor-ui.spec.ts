@@ -365,14 +365,17 @@ test('settings for new brushes change without touching the document', async ({ p
 test('Export → PNG of this frame downloads the frame at scene size', async ({ page }) => {
   await pause(page);
   await button(page, 'Export').click();
+  const dialog = page.getByRole('dialog', { name: 'Export' });
+  await dialog.getByRole('radio', { name: 'PNG of this frame', exact: true }).check();
+  await dialog.getByLabel('Scale').selectOption({ label: '100%' });
   const download = page.waitForEvent('download');
-  await page.getByRole('menuitem', { name: 'PNG of this frame' }).click();
+  await dialog.getByRole('button', { name: /^Export / }).click();
   const file = await (await download).path();
   const png = await decode(readFileSync(file));
   // examples/smoke.json is 800 × 600.
   expect([png.width, png.height]).toEqual([800, 600]);
   expect(countNear(png, FILAMENT)).toBeGreaterThan(200);
-  await expect(page.getByRole('menu')).toHaveCount(0);
+  await expect(dialog).toHaveCount(0);
 });
 
 test('screenshots of each tool, for a person to look at', async ({ page }) => {
@@ -389,9 +392,9 @@ test('screenshots of each tool, for a person to look at', async ({ page }) => {
     await page.screenshot({ path: `${SHOTS}/editor-${file}.png` });
   }
   await button(page, 'Export').click();
-  await page.screenshot({ path: `${SHOTS}/editor-export-menu.png` });
+  await page.screenshot({ path: `${SHOTS}/editor-export-dialog.png` });
   await page.keyboard.press('Escape');
-  await expect(page.getByRole('menu')).toHaveCount(0);
+  await expect(page.getByRole('dialog', { name: 'Export' })).toHaveCount(0);
 });
 
 /** The editor's document store, which the canvas exposes for browser tests. */

@@ -104,12 +104,6 @@ export const ExportIcon = () => (
   </Icon>
 );
 
-export const ChevronIcon = () => (
-  <Icon>
-    <path d="m7 10 5 5 5-5" />
-  </Icon>
-);
-
 export const ResetIcon = () => (
   <Icon>
     <path d="M4 12a8 8 0 1 0 2.3-5.6L4 8.5" />

@@ -1,13 +1,11 @@
-import { useEffect, useRef, useState, type KeyboardEvent as ReactKeyboardEvent } from 'react';
+import { useEffect, useRef, useState } from 'react';
 import { useStore } from 'zustand';
 import { openSceneFile, saveSceneFile } from '../persistence/index.ts';
 import type { Simulation } from '../live/Simulation.ts';
 import type { EditorStore } from '../state/editorStore.ts';
 import { ExportDialog } from '../export/ExportDialog.tsx';
 import { ExportProgress } from '../export/ExportProgress.tsx';
-import { exportFramePng } from './exportFramePng.ts';
 import {
-  ChevronIcon,
   ExportIcon,
   OpenIcon,
   PauseIcon,
@@ -97,11 +95,7 @@ export function TopBar({ store, sim }: Props) {
           <SaveIcon />
           Save
         </button>
-        <ExportMenu
-          onDialog={() => setExporting(true)}
-          onPng={() => run('Export', () => exportFramePng(store, sim))}
-          onScene={() => run('Save', () => saveSceneFile(store))}
-        />
+        <ExportButton onClick={() => setExporting(true)} />
       </div>
       {exporting && <ExportDialog store={store} sim={sim} onClose={() => setExporting(false)} />}
       <ExportProgress />
@@ -134,91 +128,17 @@ function FrameCounter({ sim }: { sim: Simulation }) {
   );
 }
 
-/** `Export`: the export dialog, and the two one-click exports. */
-function ExportMenu({
-  onDialog,
-  onPng,
-  onScene,
-}: {
-  onDialog(): void;
-  onPng(): void;
-  onScene(): void;
-}) {
-  const [open, setOpen] = useState(false);
-  const root = useRef<HTMLDivElement>(null);
-  const first = useRef<HTMLButtonElement>(null);
-
-  // A click elsewhere or Esc closes the menu, as menus do.
-  useEffect(() => {
-    if (!open) return;
-    first.current?.focus();
-    const onPointer = (e: PointerEvent) => {
-      if (!root.current?.contains(e.target as Node)) setOpen(false);
-    };
-    const onKey = (e: KeyboardEvent) => {
-      if (e.key === 'Escape') {
-        e.stopPropagation();
-        setOpen(false);
-      }
-    };
-    document.addEventListener('pointerdown', onPointer);
-    document.addEventListener('keydown', onKey, true);
-    return () => {
-      document.removeEventListener('pointerdown', onPointer);
-      document.removeEventListener('keydown', onKey, true);
-    };
-  }, [open]);
-
-  const choose = (action: () => void) => {
-    setOpen(false);
-    action();
-  };
-
-  // Arrow keys move between the items, as in any menu.
-  const onMenuKey = (e: ReactKeyboardEvent<HTMLDivElement>) => {
-    if (e.key !== 'ArrowDown' && e.key !== 'ArrowUp') return;
-    e.preventDefault();
-    const items = [...e.currentTarget.querySelectorAll<HTMLButtonElement>('[role="menuitem"]')];
-    const at = items.indexOf(document.activeElement as HTMLButtonElement);
-    const next = (at + (e.key === 'ArrowDown' ? 1 : items.length - 1)) % items.length;
-    items[next]?.focus();
-  };
-
+/** `Export` opens the Export dialog: every format, the current frame and the scene file among them. */
+function ExportButton({ onClick }: { onClick(): void }) {
   return (
-    <div className="menu-anchor" ref={root}>
-      <button
-        type="button"
-        aria-haspopup="menu"
-        aria-expanded={open}
-        title="Export the animation"
-        onClick={() => setOpen(!open)}
-      >
-        <ExportIcon />
-        Export
-        <ChevronIcon />
-      </button>
-      {open && (
-        <div className="menu" role="menu" aria-label="Export" onKeyDown={onMenuKey}>
-          <button type="button" role="menuitem" ref={first} onClick={() => choose(onDialog)}>
-            Export…
-            <span className="menu-hint" aria-hidden="true">
-              GIF, video, PNG sequence
-            </span>
-          </button>
-          <button type="button" role="menuitem" onClick={() => choose(onPng)}>
-            PNG of this frame
-            <span className="menu-hint" aria-hidden="true">
-              image at scene size
-            </span>
-          </button>
-          <button type="button" role="menuitem" onClick={() => choose(onScene)}>
-            Scene file
-            <span className="menu-hint" aria-hidden="true">
-              same as Save
-            </span>
-          </button>
-        </div>
-      )}
-    </div>
+    <button
+      type="button"
+      aria-haspopup="dialog"
+      title="Export the animation: GIF, MP4, WebM, PNG sequence, this frame, the scene file"
+      onClick={onClick}
+    >
+      <ExportIcon />
+      Export
+    </button>
   );
 }
