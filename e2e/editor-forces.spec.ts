@@ -165,3 +165,17 @@ test('Attractor: placed by a click, its reach set by a slider, moved by its hand
   await button(page, 'Undo').click();
   expect((await layers(page))[0].forces[0].path[0][0]).toBeCloseTo(450, 0);
 });
+
+test('selecting a brush or a force leaves the canvas where it is (no toolbar reflow mid-drag)', async ({
+  page,
+}) => {
+  await button(page, 'Energy brush').click();
+  const before = await canvas(page).boundingBox();
+  await button(page, 'Smoke').click();
+  await drag(page, line([300, 520], [300, 200], 10));
+  expect(await canvas(page).boundingBox()).toEqual(before);
+  await button(page, 'Attractor').click();
+  await drag(page, [[500, 300]]);
+  await expect(page.getByText('Selected force · Attractor')).toBeVisible();
+  expect(await canvas(page).boundingBox()).toEqual(before);
+});

@@ -240,16 +240,22 @@ function BrushParameters({ store, target, selectedName, selectedId }: Parameters
     <Section title={title} className="brush">
       <div className="params">
         <span className="params-corner">
-          {selectedId !== null && (
-            <button
-              type="button"
-              className="link"
-              title="Delete the selected brush (Delete)"
-              onClick={() => store.getState().edit('Delete brush', removeBrush(selectedId))}
-            >
-              Delete brush
-            </button>
-          )}
+          {/* Always there, hidden without a selection: selecting a brush must not widen
+              the panel, which could wrap the toolbar and move the canvas mid-drag. */}
+          <button
+            type="button"
+            className="link"
+            title="Delete the selected brush (Delete)"
+            aria-hidden={selectedId === null}
+            tabIndex={selectedId === null ? -1 : 0}
+            style={{ visibility: selectedId === null ? 'hidden' : 'visible' }}
+            onClick={() => {
+              if (selectedId !== null)
+                store.getState().edit('Delete brush', removeBrush(selectedId));
+            }}
+          >
+            Delete brush
+          </button>
         </span>
         <span className="params-head">Value</span>
         <span className="params-head">Randomness</span>
