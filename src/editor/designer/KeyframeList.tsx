@@ -1,7 +1,7 @@
 import { useEffect, useRef } from 'react';
 import { useStore } from 'zustand';
 import { SCENE_LIMITS } from '../../core/index.ts';
-import { ArrowDownIcon, ArrowUpIcon, PlusIcon, TrashIcon } from '../ui/Icons.tsx';
+import { ArrowDownIcon, ArrowUpIcon, DuplicateIcon, PlusIcon, TrashIcon } from '../ui/Icons.tsx';
 import {
   addKeyframe,
   duplicateKeyframe,
@@ -152,22 +152,3 @@ function Thumbnail({ keyframe, n }: { keyframe: DraftKeyframe; n: number }) {
   }, [keyframe, n]);
   return <canvas ref={ref} className="keyframe-thumb" aria-hidden="true" />;
 }
-
-const DuplicateIcon = () => (
-  <svg
-    className="icon"
-    viewBox="0 0 24 24"
-    width="18"
-    height="18"
-    fill="none"
-    stroke="currentColor"
-    strokeWidth="1.7"
-    strokeLinecap="round"
-    strokeLinejoin="round"
-    aria-hidden="true"
-    focusable="false"
-  >
-    <rect x="8" y="8" width="12" height="12" rx="2" />
-    <path d="M16 8V6a2 2 0 0 0-2-2H6a2 2 0 0 0-2 2v8a2 2 0 0 0 2 2h2" />
-  </svg>
-);

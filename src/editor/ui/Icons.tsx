@@ -148,3 +148,10 @@ export const ArrowDownIcon = () => (
     <path d="M12 5v14m-6-6 6 6 6-6" />
   </Icon>
 );
+
+export const DuplicateIcon = () => (
+  <Icon>
+    <rect x="8" y="8" width="12" height="12" rx="2" />
+    <path d="M16 8V6a2 2 0 0 0-2-2H6a2 2 0 0 0-2 2v8a2 2 0 0 0 2 2h2" />
+  </Icon>
+);
