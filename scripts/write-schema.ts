@@ -5,7 +5,7 @@
  */
 import { writeFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
-import { sceneJsonSchema } from '../src/core/sceneSchema.ts';
+import { sceneJsonSchema } from '../src/core/sceneJsonSchema.ts';
 
 const out = fileURLToPath(new URL('../schema/scene.schema.json', import.meta.url));
 writeFileSync(out, JSON.stringify(sceneJsonSchema(), null, 2) + '\n');

@@ -204,6 +204,21 @@ describe('energy-brushes render', () => {
     expect(info).toMatchObject({ width: 160, height: 120, frames: 12 });
   });
 
+  it('renders a Lottie animation to a .json file, and says its size per second', async () => {
+    const r = await run(['render', 'scene.json', '--out', 'anim.json', '--frames', '30']);
+    expect(r.code, r.stderr).toBe(0);
+    expect(r.stderr).toMatch(
+      /^wrote anim\.json: Lottie, 30 frames at \d+ fps .* KiB per second\)$/m,
+    );
+    const lottie = JSON.parse(await readFile(join(dir, 'anim.json'), 'utf8')) as {
+      op: number;
+      w: number;
+      layers: { ty: number }[];
+    };
+    expect(lottie).toMatchObject({ op: 30, w: 160 });
+    expect(lottie.layers.filter((l) => l.ty === 4).length).toBeGreaterThan(0);
+  });
+
   it('defaults to 2 s at the scene fps, and --scale sizes the picture', async () => {
     const r = await run(['render', 'scene.json', '--out', 'big.gif', '--scale', '0.5']);
     expect(r.code, r.stderr).toBe(0);

@@ -1,7 +1,8 @@
 import { readdirSync, readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
-import { sceneJsonSchema, NUMBER_LISTS } from '../src/core/sceneSchema.ts';
+import { NUMBER_LISTS } from '../src/core/sceneSchema.ts';
+import { sceneJsonSchema } from '../src/core/sceneJsonSchema.ts';
 import {
   numberProblem,
   numberSchema,

@@ -2,7 +2,7 @@ import { stat } from 'node:fs/promises';
 import { extname } from 'node:path';
 import { UserError } from './UserError.ts';
 
-export type OutputKind = 'gif' | 'webm' | 'mp4' | 'png' | 'png-sequence';
+export type OutputKind = 'gif' | 'webm' | 'mp4' | 'png' | 'png-sequence' | 'lottie';
 
 /** What `render --out OUT` writes: by extension, or a PNG sequence for a folder. */
 export async function outputKind(out: string): Promise<OutputKind> {
@@ -16,9 +16,11 @@ export async function outputKind(out: string): Promise<OutputKind> {
     case '.mp4':
     case '.png':
       return ext.slice(1) as OutputKind;
+    case '.json':
+      return 'lottie';
     default:
       throw new UserError(
-        `--out ${out}: unknown kind of output; use a .gif, .webm, .mp4 or .png file, or a folder/ for a PNG sequence`,
+        `--out ${out}: unknown kind of output; use a .gif, .webm, .mp4, .png or .json (Lottie) file, or a folder/ for a PNG sequence`,
       );
   }
 }

@@ -19,7 +19,7 @@ export {
 } from './sceneDefaults.ts';
 export { MIGRATIONS, migrateScene } from './migrations.ts';
 export type { Migration } from './migrations.ts';
-export { sceneJsonSchema } from './sceneSchema.ts';
+export { sceneJsonSchema } from './sceneJsonSchema.ts';
 export { isCssColor } from './isCssColor.ts';
 export { compile, step, reset, frameOf, sampleCount, particleCount, STAGES } from './world.ts';
 export { patchWorld } from './patchWorld.ts';

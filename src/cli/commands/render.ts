@@ -3,6 +3,7 @@ import { dirname, resolve } from 'node:path';
 import { createCanvas, type Canvas } from '@napi-rs/canvas';
 import { animationFrames } from '../../export/animationFrames.ts';
 import { createGifEncoder } from '../../export/createGifEncoder.ts';
+import { createLottieBuilder } from '../../export/lottie.ts';
 import { createLoopMeter, describeLoopJump } from '../../export/loopMeter.ts';
 import { describeLoop, planLoop } from '../../export/planLoop.ts';
 import { writePngSequence } from '../../export/node/writePngSequence.ts';
@@ -70,6 +71,10 @@ export async function render(io: Io, file: string, options: RenderOptions): Prom
   await checkWritable(options.out, kind);
   const images = await loadTextures(scene, file);
 
+  if (kind === 'lottie') {
+    await renderLottie(io, scene, loop, frames, fps, options);
+    return;
+  }
   const canvas = createCanvas(width, height);
   const ctx = canvas.getContext('2d');
   const sink = await createSink(kind, options.out, width, height, fps, frames);
@@ -102,6 +107,43 @@ export async function render(io: Io, file: string, options: RenderOptions): Prom
       : `${written} frames at ${round2(sink.fps)} fps (${round2(written / sink.fps)} s` +
         (written < frames ? `; every ${ordinal(Math.round(frames / written))} of ${frames})` : ')');
   io.stderr.write(`wrote ${options.out}: ${what}, ${width}×${height}\n`);
+  if (loop) {
+    io.stderr.write(`${describeLoop(loop, scene.fps)}\n${describeLoopJump(meter.result())}\n`);
+  }
+}
+
+/** `--out x.json`: the frames baked into a Lottie animation (see export/lottie.ts). */
+async function renderLottie(
+  io: Io,
+  scene: Awaited<ReturnType<typeof readScene>>['scene'],
+  loop: ReturnType<typeof planLoop> | null,
+  frames: number,
+  fps: number,
+  options: RenderOptions,
+): Promise<void> {
+  const lottie = createLottieBuilder({ fps, scale: options.scale });
+  const progress = progressBar(io.stderr, 'render', frames);
+  const meter = createLoopMeter();
+  try {
+    let i = 0;
+    for (const frame of animationFrames(scene, loop, frames)) {
+      lottie.add(frame);
+      if (loop) meter.add(frame);
+      progress.update(++i);
+    }
+  } finally {
+    progress.end();
+  }
+  const { json, warnings } = lottie.finish();
+  for (const w of warnings) io.stderr.write(`warning: ${w}\n`);
+  const bytes = new TextEncoder().encode(JSON.stringify(json));
+  await writeOut(options.out, bytes);
+  const seconds = frames / fps;
+  io.stderr.write(
+    `wrote ${options.out}: Lottie, ${frames} frames at ${round2(fps)} fps (${round2(seconds)} s), ` +
+      `${json.w}×${json.h}, ${json.layers.length} layers, ${Math.round(bytes.length / 1024)} KiB ` +
+      `(${Math.round(bytes.length / 1024 / seconds)} KiB per second)\n`,
+  );
   if (loop) {
     io.stderr.write(`${describeLoop(loop, scene.fps)}\n${describeLoopJump(meter.result())}\n`);
   }
@@ -166,6 +208,8 @@ async function createSink(
         finish: async () => writeOut(out, await video.finish()),
       };
     }
+    case 'lottie':
+      throw new Error('a Lottie file is written by renderLottie, not by a frame sink');
   }
 }
 
