@@ -148,7 +148,15 @@ test.beforeEach(async ({ page }) => {
 
 test('the dialog names every control, and a person can look at it', async ({ page }) => {
   const dialog = await openDialog(page);
-  for (const name of ['GIF', 'MP4', 'WebM', 'PNG sequence', 'PNG of this frame', 'Scene file']) {
+  for (const name of [
+    'GIF',
+    'MP4',
+    'WebM',
+    'PNG sequence',
+    'Lottie',
+    'PNG of this frame',
+    'Scene file',
+  ]) {
     await expect(dialog.getByRole('radio', { name, exact: true })).toBeVisible();
   }
   await expect(dialog.getByRole('radio', { name: 'GIF', exact: true })).toBeChecked();
@@ -507,6 +515,35 @@ test('Scene file from the dialog is the document', async ({ page }) => {
   const file = await downloaded(download);
   expect(file.name).toMatch(/\.json$/);
   expect(JSON.parse(new TextDecoder().decode(file.bytes))).toEqual(doc);
+});
+
+test('Lottie from the dialog: a shape layer per stroke, key-framed on every frame', async ({
+  page,
+}) => {
+  const download = page.waitForEvent('download');
+  const status = await exportWith(page, {
+    format: 'Lottie',
+    scale: '50%',
+    fps: '30 fps',
+    seconds: '1',
+    loop: false,
+  });
+  const file = await downloaded(download);
+  expect(file.name).toMatch(/\.json$/);
+  const lottie = JSON.parse(new TextDecoder().decode(file.bytes)) as {
+    fr: number;
+    op: number;
+    w: number;
+    h: number;
+    layers: { ty: number; shapes?: { it: { ty: string; ks?: { k: unknown[] } }[] }[] }[];
+  };
+  // 1 s of a 60 fps scene at 30 fps, at half of 800 × 600; smoke has one stroke.
+  expect(lottie).toMatchObject({ fr: 30, op: 30, w: 400, h: 300 });
+  const shapes = lottie.layers.filter((l) => l.ty === 4);
+  expect(shapes).toHaveLength(1);
+  expect(shapes[0].shapes![0].it[0].ks!.k).toHaveLength(30);
+  expect(lottie.layers.at(-1)!.ty).toBe(1);
+  await expect(status).toContainText('Exported');
 });
 
 test('a loop exported from the editor is `render --loop`, frame for frame', async ({ page }) => {

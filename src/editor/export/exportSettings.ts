@@ -3,7 +3,7 @@
  * posted to the export worker as it is.
  */
 
-export type ExportFormat = 'gif' | 'mp4' | 'webm' | 'png-zip' | 'png' | 'scene';
+export type ExportFormat = 'gif' | 'mp4' | 'webm' | 'png-zip' | 'lottie' | 'png' | 'scene';
 
 export type ExportQuality = 'draft' | 'good' | 'high' | 'best';
 
@@ -79,6 +79,16 @@ export const FORMATS: Record<ExportFormat, FormatInfo> = {
     lossy: false,
     maxFps: 240,
   },
+  lottie: {
+    label: 'Lottie',
+    hint: 'Vector animation (JSON) for web and app players; each stroke a path',
+    extension: 'json',
+    animated: true,
+    // The background is a layer that can be left out.
+    transparency: true,
+    lossy: false,
+    maxFps: 240,
+  },
   png: {
     label: 'PNG of this frame',
     hint: 'The frame on the canvas now',
@@ -99,7 +109,15 @@ export const FORMATS: Record<ExportFormat, FormatInfo> = {
   },
 };
 
-export const FORMAT_ORDER: ExportFormat[] = ['gif', 'mp4', 'webm', 'png-zip', 'png', 'scene'];
+export const FORMAT_ORDER: ExportFormat[] = [
+  'gif',
+  'mp4',
+  'webm',
+  'png-zip',
+  'lottie',
+  'png',
+  'scene',
+];
 
 export const QUALITIES: { value: ExportQuality; label: string; gifColors: number }[] = [
   { value: 'draft', label: 'Draft', gifColors: 32 },

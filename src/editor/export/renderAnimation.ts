@@ -9,6 +9,7 @@ import type { VideoCodec } from 'mediabunny';
 import type { Frame, Scene } from '../../core/index.ts';
 import { animationFrames } from '../../export/animationFrames.ts';
 import { createGifEncoder } from '../../export/createGifEncoder.ts';
+import { createLottieBuilder } from '../../export/lottie.ts';
 import { createVideoEncoder } from '../../export/createVideoEncoder.ts';
 import { createLoopMeter, describeLoopJump } from '../../export/loopMeter.ts';
 import { describeLoop, planLoop } from '../../export/planLoop.ts';
@@ -37,6 +38,7 @@ const MIME = {
   mp4: 'video/mp4',
   webm: 'video/webm',
   'png-zip': 'application/zip',
+  lottie: 'application/json',
 };
 
 /** Renders and encodes an animated export (GIF, MP4, WebM, PNG sequence). */
@@ -46,7 +48,13 @@ export async function renderAnimation(
   onProgress: ProgressReport,
 ): Promise<ExportResult> {
   const format = settings.format;
-  if (format !== 'gif' && format !== 'mp4' && format !== 'webm' && format !== 'png-zip') {
+  if (
+    format !== 'gif' &&
+    format !== 'mp4' &&
+    format !== 'webm' &&
+    format !== 'png-zip' &&
+    format !== 'lottie'
+  ) {
     throw new Error(`${FORMATS[format].label} is not an animation`);
   }
   const { width, height } = outputSize(scene, settings.scale);
@@ -68,7 +76,15 @@ export async function renderAnimation(
   let add: (i: number) => Promise<void>;
   let finish: () => Promise<Uint8Array>;
   let codec: string | null = null;
-  if (format === 'gif') {
+  /** Lottie takes the frames' shapes, not their pixels. */
+  const lottie =
+    format === 'lottie'
+      ? createLottieBuilder({ fps, scale: settings.scale, background: !transparent })
+      : null;
+  if (format === 'lottie') {
+    add = async () => {};
+    finish = async () => new TextEncoder().encode(JSON.stringify(lottie!.finish().json));
+  } else if (format === 'gif') {
     const gif = createGifEncoder(width, height, fps, {
       palette: settings.gifPalette,
       maxColors: quality.gifColors,
@@ -110,7 +126,8 @@ export async function renderAnimation(
   let written = 0;
   for (const frame of animationFrames(scene, loop, total)) {
     if (i % k === 0) {
-      paint(ctx, frame, settings, transparent, images);
+      if (lottie) lottie.add({ ...frame, background: settings.background });
+      else paint(ctx, frame, settings, transparent, images);
       await add(written);
       if (loop) meter.add(frame);
       written++;
