@@ -472,6 +472,8 @@ test('Reset puts the strokes back to their drawn shape', async ({ page }) => {
 });
 
 test('Show velocity field draws the field over the canvas', async ({ page }) => {
+  // Some particles in flight first: at frame 0 none has been emitted, and the field is zero.
+  await expect.poll(() => frameNumber(page), { timeout: 20_000 }).toBeGreaterThan(60);
   await pause(page);
   await button(page, 'Energy brush').click();
   const field = page.getByRole('checkbox', { name: 'Show velocity field', exact: true });
