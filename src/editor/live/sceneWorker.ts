@@ -102,8 +102,21 @@ function receive(m: ToWorker): void {
 }
 
 /** One animation frame: the steps real time asks for, then a paint if anything changed. */
+/** How long the last frame's work took, ms. */
+let lastFrameMs = 0;
+
 function onFrame(now: number): void {
   scheduled = false;
+  const t0 = performance.now();
+  try {
+    frameWork(now);
+  } finally {
+    lastFrameMs = performance.now() - t0;
+  }
+}
+
+/** The steps real time asks for, then a paint if anything changed. */
+function frameWork(now: number): void {
   if (!world) return;
   let steps = 0;
   let simMs = 0;
@@ -147,9 +160,13 @@ function announce(steps: number, simMs: number, paintMs: number): void {
 function schedule(): void {
   if (scheduled) return;
   scheduled = true;
-  // Dedicated workers have animation frames where OffscreenCanvas is supported.
-  if (typeof scope.requestAnimationFrame === 'function') scope.requestAnimationFrame(onFrame);
-  else setTimeout(() => onFrame(performance.now()), 16);
+  // Dedicated workers have animation frames where OffscreenCanvas is supported. A
+  // frame that took longer than a display frame goes on at once instead: waiting for
+  // the next animation frame would round every slow frame up to whole display frames
+  // (a 40 ms paint shown every 50 ms). The canvas commits when the task ends.
+  if (lastFrameMs > 20 || typeof scope.requestAnimationFrame !== 'function') {
+    setTimeout(() => onFrame(performance.now()), 0);
+  } else scope.requestAnimationFrame(onFrame);
 }
 
 function decode(url: string): void {
