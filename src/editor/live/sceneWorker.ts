@@ -101,10 +101,10 @@ function receive(m: ToWorker): void {
   schedule();
 }
 
-/** One animation frame: the steps real time asks for, then a paint if anything changed. */
 /** How long the last frame's work took, ms. */
 let lastFrameMs = 0;
 
+/** One frame of the animation, timed. */
 function onFrame(now: number): void {
   scheduled = false;
   const t0 = performance.now();
