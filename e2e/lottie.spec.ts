@@ -108,7 +108,7 @@ for (const [example, frame] of [
 
     // The same picture but for anti-aliasing and the resampled outline: the mean
     // difference under 1 of 255 per channel, under 0.5% of pixels off by more than 64
-    // (measured here: flag 0.21 and 0.05%, smoke 0.07 and 0.006%).
+    // (measured here: flag 0.34 and 0.13%, smoke 0.10 and 0.015%).
     let sum = 0;
     let off = 0;
     let ink = 0;

@@ -10,7 +10,8 @@ extend([namesPlugin]);
  * line is a Lottie stroke, its fill a Lottie fill; the scene's background is a solid
  * layer at the bottom. Lottie interpolates a path only between key-frames of the
  * same vertex count, and our strokes are resampled as they move, so each stroke's
- * polyline is re-sampled on every frame to one count by arc length.
+ * polyline is re-sampled on every frame to one count by arc length, a vertex every
+ * three samples, with curves through them.
  *
  * What Lottie cannot say is left out, with a warning: a line's varying width (pen
  * pressure) becomes its mean width; textured strokes are not exported.
@@ -47,6 +48,10 @@ type LottieLayer = Record<string, unknown>;
 
 /** Vertices per stroke at most: enough for a smooth outline, a bounded file. */
 const MAX_VERTICES = 240;
+/** Samples (6 px apart) per path vertex. */
+const SAMPLES_PER_VERTEX = 3;
+/** A turn sharper than this (cosine) keeps its corner: no curve through it. */
+const CORNER_COS = 0.5;
 
 interface Track {
   layer: string;
@@ -143,14 +148,15 @@ export function createLottieBuilder(options: LottieOptions) {
 }
 
 function strokeLayer(t: Track, index: number, frames: number): LottieLayer {
-  const n = Math.max(2, Math.min(MAX_VERTICES, t.maxCount));
+  // A vertex every few samples, joined by curves through them (Catmull-Rom), is the
+  // same line at a third of the file.
+  const n = Math.max(2, Math.min(MAX_VERTICES, Math.ceil(t.maxCount / SAMPLES_PER_VERTEX) + 1));
   const keys: Record<string, unknown>[] = [];
   for (let f = 0; f < frames; f++) {
     const poly = t.polylines[f];
     if (!poly) continue;
     const v = resample(poly, n, t.closed);
-    const zero = v.map(() => [0, 0]);
-    const shape = { i: zero, o: zero, v, c: t.closed };
+    const shape = { ...smoothTangents(v, t.closed), v, c: t.closed };
     // Linear in-between, so a player at another rate moves the line evenly.
     keys.push(
       f < frames - 1
@@ -266,9 +272,48 @@ export function resample(poly: Float64Array, n: number, closed: boolean): [numbe
     const u = len > 0 ? (d - cum[seg]) / len : 0;
     const x = poly[2 * seg] + u * (poly[2 * j] - poly[2 * seg]);
     const y = poly[2 * seg + 1] + u * (poly[2 * j + 1] - poly[2 * seg + 1]);
-    out.push([round(x), round(y)]);
+    out.push([round(x, 1), round(y, 1)]);
   }
   return out;
+}
+
+/**
+ * Bézier handles (relative to their vertex, as Lottie has them) for a curve through
+ * the vertices: ±(next − previous)/6, Catmull-Rom's; none at an open line's ends
+ * and at sharp corners.
+ */
+function smoothTangents(
+  v: [number, number][],
+  closed: boolean,
+): { i: [number, number][]; o: [number, number][] } {
+  const n = v.length;
+  const i: [number, number][] = [];
+  const o: [number, number][] = [];
+  for (let k = 0; k < n; k++) {
+    const a = closed ? v[(k - 1 + n) % n] : v[k - 1];
+    const c = closed ? v[(k + 1) % n] : v[k + 1];
+    const b = v[k];
+    if (!a || !c) {
+      i.push([0, 0]);
+      o.push([0, 0]);
+      continue;
+    }
+    const ux = b[0] - a[0];
+    const uy = b[1] - a[1];
+    const wx = c[0] - b[0];
+    const wy = c[1] - b[1];
+    const cos = (ux * wx + uy * wy) / (Math.hypot(ux, uy) * Math.hypot(wx, wy) || 1);
+    if (cos < CORNER_COS) {
+      i.push([0, 0]);
+      o.push([0, 0]);
+      continue;
+    }
+    const tx = (c[0] - a[0]) / 6;
+    const ty = (c[1] - a[1]) / 6;
+    o.push([round(tx, 1), round(ty, 1)]);
+    i.push([round(-tx, 1), round(-ty, 1)]);
+  }
+  return { i, o };
 }
 
 /** A CSS colour as Lottie's [r, g, b, 1], 0..1. */
