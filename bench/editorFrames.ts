@@ -359,10 +359,12 @@ export async function editorFrames(quick: boolean, p: Printer): Promise<string[]
           cell(r.paint),
         ]);
         if (s.name === 'medium') {
+          // Two decimals: a p95 of 16.72 ms (rAF timestamps jitter around 1/60 s) is a miss
+          // by a hair, which a rounded 16.7 would hide.
           const verdict = (v: number) =>
             v <= FRAME_TARGET_MS
-              ? `met (${((100 * v) / FRAME_TARGET_MS).toFixed(0)}%)`
-              : `MISSED ×${(v / FRAME_TARGET_MS).toFixed(2)}`;
+              ? `met (${v.toFixed(2)} ms)`
+              : `MISSED ×${(v / FRAME_TARGET_MS).toFixed(2)} (${v.toFixed(2)} ms)`;
           const line = `UI frame p95 ${p.ms(uiP95)} ${verdict(uiP95)}; animation frame p95 ${p.ms(animP95)} ${verdict(animP95)}`;
           if (worker) mediumVerdict = line;
           summary.push(`editor medium (${mode}) ${line}; target ≤ ${FRAME_TARGET_MS} ms`);
