@@ -29,7 +29,7 @@ import { CHROMIUM, CHROMIUM_ARGS } from '../e2e/chromium.ts';
 
 /** The issue's target: p95 frame time on the medium scene. */
 const FRAME_TARGET_MS = 16.7;
-export const OUT_DIR = '.tmp/dist-bench';
+const OUT_DIR = '.tmp/dist-bench';
 const VITE = 'node_modules/vite/bin/vite.js';
 const LATENCY_SCENES = ['paper-size', 'medium'];
 
@@ -83,7 +83,7 @@ function freePort(): Promise<number> {
   });
 }
 
-export function run(args: string[]): Promise<void> {
+function run(args: string[]): Promise<void> {
   return new Promise((resolve, reject) => {
     const child = spawn(process.execPath, [VITE, ...args], { stdio: ['ignore', 'pipe', 'pipe'] });
     let out = '';
@@ -96,7 +96,7 @@ export function run(args: string[]): Promise<void> {
   });
 }
 
-export async function startPreview(): Promise<{ url: string; child: ChildProcess }> {
+async function startPreview(): Promise<{ url: string; child: ChildProcess }> {
   const port = await freePort();
   // Its own outDir, and no lock: another preview (a CI run, a test) may hold the project's.
   const child = spawn(
@@ -129,6 +129,48 @@ export async function startPreview(): Promise<{ url: string; child: ChildProcess
   }
   child.kill();
   throw new Error(`vite preview did not answer on ${url}:\n${err}`);
+}
+
+let built: Promise<void> | null = null;
+
+/**
+ * The site built (once per run: the editor and player sections share it), served
+ * by `vite preview` on a free port, and Chromium launched; `close` stops both.
+ */
+export async function openSite(): Promise<{
+  url: string;
+  browser: Browser;
+  close(): Promise<void>;
+}> {
+  built ??= (async () => {
+    const tb = performance.now();
+    await run([
+      'build',
+      '--outDir',
+      OUT_DIR,
+      '--emptyOutDir',
+      '--logLevel',
+      'error',
+      '--bypass-lock',
+    ]);
+    console.log(`  built to ${OUT_DIR} in ${((performance.now() - tb) / 1000).toFixed(1)} s`);
+  })();
+  await built;
+  const { url, child } = await startPreview();
+  try {
+    const browser = await chromium.launch({ executablePath: CHROMIUM, args: CHROMIUM_ARGS });
+    return {
+      url,
+      browser,
+      async close() {
+        await browser.close();
+        child.kill();
+      },
+    };
+  } catch (e) {
+    child.kill();
+    throw e;
+  }
 }
 
 function readScene(file: string): Scene {
@@ -309,25 +351,10 @@ export async function editorFrames(quick: boolean, p: Printer): Promise<string[]
   const recordMs = quick ? 1500 : 5000;
   const moves = quick ? 20 : 60;
   p.heading('editor — page / in headless Chromium (vite build + preview), 1280×800 CSS px, dpr 1');
-  const tb = performance.now();
-  await run([
-    'build',
-    '--outDir',
-    OUT_DIR,
-    '--emptyOutDir',
-    '--logLevel',
-    'error',
-    '--bypass-lock',
-  ]);
-  console.log(`  built to ${OUT_DIR} in ${((performance.now() - tb) / 1000).toFixed(1)} s`);
-  const { url, child } = await startPreview();
-  let browser: Browser | null = null;
+  const site = await openSite();
+  const { url, browser } = site;
   const summary: string[] = [];
   try {
-    browser = await chromium.launch({
-      executablePath: CHROMIUM,
-      args: CHROMIUM_ARGS,
-    });
     const page = await browser.newPage({ viewport: { width: 1280, height: 800 } });
     // tsx (esbuild keepNames) wraps named functions in __name(), also those sent to the page.
     await page.addInitScript('window.__name = (f) => f;');
@@ -404,8 +431,7 @@ export async function editorFrames(quick: boolean, p: Printer): Promise<string[]
     p.printTable(['scene', 'mode', 'moves', 'dispatch', 'drawn', 'painted'], latRows);
     if (errors.length > 0) console.log(`  page errors: ${errors.slice(0, 3).join(' | ')}`);
   } finally {
-    await browser?.close();
-    child.kill();
+    await site.close();
   }
   return summary;
 }

@@ -12,9 +12,8 @@
  * rAF timestamps of a separate, unwrapped callback.
  */
 import { readdirSync, readFileSync } from 'node:fs';
-import { chromium, type Browser, type Page } from '@playwright/test';
-import { CHROMIUM, CHROMIUM_ARGS } from '../e2e/chromium.ts';
-import { OUT_DIR, pct, run, startPreview, type Printer } from './editorFrames.ts';
+import type { Page } from '@playwright/test';
+import { openSite, pct, type Printer } from './editorFrames.ts';
 
 /** A frame's budget at 60 Hz: the player's work should leave room for the page. */
 const FRAME_BUDGET_MS = 16.7;
@@ -122,22 +121,10 @@ export async function playerFrames(quick: boolean, p: Printer): Promise<string[]
   p.heading(
     'player — <energy-brushes-player> in headless Chromium (vite build + preview), 800×600 CSS px, dpr 1',
   );
-  const tb = performance.now();
-  await run([
-    'build',
-    '--outDir',
-    OUT_DIR,
-    '--emptyOutDir',
-    '--logLevel',
-    'error',
-    '--bypass-lock',
-  ]);
-  console.log(`  built to ${OUT_DIR} in ${((performance.now() - tb) / 1000).toFixed(1)} s`);
-  const { url, child } = await startPreview();
-  let browser: Browser | null = null;
+  const site = await openSite();
+  const { url, browser } = site;
   const summary: string[] = [];
   try {
-    browser = await chromium.launch({ executablePath: CHROMIUM, args: CHROMIUM_ARGS });
     const page = await browser.newPage({ viewport: { width: 1000, height: 800 } });
     // tsx (esbuild keepNames) wraps named functions in __name(), also those sent to the page.
     await page.addInitScript('window.__name = (f) => f;');
@@ -188,8 +175,7 @@ export async function playerFrames(quick: boolean, p: Printer): Promise<string[]
     );
     if (errors.length > 0) console.log(`  page errors: ${errors.slice(0, 3).join(' | ')}`);
   } finally {
-    await browser?.close();
-    child.kill();
+    await site.close();
   }
   return summary;
 }

@@ -17,6 +17,7 @@ import type { Vec } from './fields.ts';
  * Points and paths move with the layer's motion offset, as brush paths do.
  */
 export interface CompiledForce {
+  id: string;
   kind: StaticForce['kind'];
   strength: number;
   /** Gravity's unit direction. */
@@ -48,6 +49,7 @@ export function compileForces(forces: readonly StaticForce[] | undefined): Compi
       maxY = Math.max(maxY, path[i + 1] + f.size);
     }
     return {
+      id: f.id,
       kind: f.kind,
       strength: f.strength,
       dx: f.direction[0] / len,

@@ -258,14 +258,21 @@ export function frameOf(world: World): Frame {
         size: br.doc.size,
       };
     });
-    const forces = layer.forces.map((f, i) => {
+    const forces = layer.forces.map((f) => {
       const path = new Float64Array(f.path.length);
       for (let k = 0; k < path.length; k += 2) {
         path[k] = f.path[k] + layer.offset.x;
         path[k + 1] = f.path[k + 1] + layer.offset.y;
       }
-      const id = layer.doc.forces?.[i]?.id ?? '';
-      return { id, kind: f.kind, strength: f.strength, dx: f.dx, dy: f.dy, path, size: f.size };
+      return {
+        id: f.id,
+        kind: f.kind,
+        strength: f.strength,
+        dx: f.dx,
+        dy: f.dy,
+        path,
+        size: f.size,
+      };
     });
     return {
       id: layer.doc.id,

@@ -12,6 +12,14 @@ export function textureUrls(scene: Scene): string[] {
 }
 
 /**
+ * Decodes one texture into an ImageBitmap, where there is no DOM (workers): the same
+ * rule as below, a broken image costs its texture.
+ */
+export async function decodeBitmap(url: string): Promise<ImageBitmap> {
+  return createImageBitmap(await (await fetch(url)).blob());
+}
+
+/**
  * Decodes one texture. Strokes whose image is not decoded yet (or never decodes)
  * are drawn without it, so a broken image costs its texture and nothing else.
  */

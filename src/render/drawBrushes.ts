@@ -57,7 +57,8 @@ export function drawBrushes(
   ctx.globalAlpha = 1;
 }
 
-function tracePolyline(ctx: Canvas2D, p: ArrayLike<number>, n: number): void {
+/** A new path through the first n points of [x0, y0, x1, y1, …]. */
+export function tracePolyline(ctx: Canvas2D, p: ArrayLike<number>, n: number): void {
   ctx.beginPath();
   ctx.moveTo(p[0], p[1]);
   for (let i = 1; i < n; i++) ctx.lineTo(p[2 * i], p[2 * i + 1]);

@@ -1,5 +1,6 @@
 import type { ForceView } from '../core/index.ts';
 import type { Canvas2D } from './Canvas2D.ts';
+import { tracePolyline } from './drawBrushes.ts';
 
 /** Each kind of static force has its colour, apart from the particles'. */
 export const FORCE_COLORS: Record<ForceView['kind'], string> = {
@@ -157,10 +158,4 @@ function drawChevron(ctx: Canvas2D, x: number, y: number, ux: number, uy: number
   ctx.lineTo(x, y);
   ctx.lineTo(x - s * ux + s * uy, y - s * uy - s * ux);
   ctx.stroke();
-}
-
-function tracePolyline(ctx: Canvas2D, p: ArrayLike<number>, n: number): void {
-  ctx.beginPath();
-  ctx.moveTo(p[0], p[1]);
-  for (let i = 1; i < n; i++) ctx.lineTo(p[2 * i], p[2 * i + 1]);
 }

@@ -8,7 +8,13 @@ interface Props {
   sim: Simulation;
 }
 
-const FILL = { position: 'absolute', inset: 0, display: 'block', width: '100%', height: '100%' };
+const FILL = {
+  position: 'absolute',
+  inset: 0,
+  display: 'block',
+  width: '100%',
+  height: '100%',
+} as const;
 
 /**
  * The main canvas: fills its parent (which must have a definite size), shows the
@@ -53,7 +59,6 @@ export function EditorCanvas({ store, sim }: Props) {
         aria-roledescription="drawing canvas"
         style={{
           ...FILL,
-          position: 'absolute',
           // Pens and fingers draw; the browser must not scroll or zoom the page with them.
           touchAction: 'none',
           outline: 'none',

@@ -1,5 +1,8 @@
+import { forceHandle } from '../../render/index.ts';
 import type { FrameSnapshot } from '../live/copyFrame.ts';
 import type { Vec } from './view.ts';
+
+type LayerView = FrameSnapshot['layers'][number];
 
 /**
  * The brush whose handle (the first point of its path, as drawn this frame) is
@@ -7,15 +10,36 @@ import type { Vec } from './view.ts';
  * On a tie the later brush wins, as it is drawn on top.
  */
 export function hitBrushHandle(frame: FrameSnapshot, p: Vec, radius: number): string | null {
+  return nearestHandle(frame, p, radius, function* (layer) {
+    for (const b of layer.brushes) if (b.path.length >= 2) yield [b.id, b.path[0], b.path[1]];
+  });
+}
+
+/** The static force whose handle (see forceHandle) is nearest `p` within `radius`, likewise. */
+export function hitForceHandle(frame: FrameSnapshot, p: Vec, radius: number): string | null {
+  return nearestHandle(frame, p, radius, function* (layer) {
+    let gravityIndex = 0;
+    for (const f of layer.forces) {
+      const [x, y] = forceHandle(f, f.kind === 'gravity' ? gravityIndex++ : 0);
+      yield [f.id, x, y];
+    }
+  });
+}
+
+function nearestHandle(
+  frame: FrameSnapshot,
+  p: Vec,
+  radius: number,
+  handles: (layer: LayerView) => Iterable<[string, number, number]>,
+): string | null {
   let best: string | null = null;
   let bestDistance = radius;
   for (const layer of frame.layers) {
     if (!layer.visible) continue;
-    for (const b of layer.brushes) {
-      if (b.path.length < 2) continue;
-      const d = Math.hypot(b.path[0] - p.x, b.path[1] - p.y);
+    for (const [id, x, y] of handles(layer)) {
+      const d = Math.hypot(x - p.x, y - p.y);
       if (d <= bestDistance) {
-        best = b.id;
+        best = id;
         bestDistance = d;
       }
     }

@@ -14,7 +14,7 @@ import { createVideoEncoder } from '../../export/createVideoEncoder.ts';
 import { createLoopMeter, describeLoopJump } from '../../export/loopMeter.ts';
 import { describeLoop, planLoop } from '../../export/planLoop.ts';
 import { draw } from '../../render/index.ts';
-import { textureUrls } from '../../player/textures.ts';
+import { decodeBitmap, textureUrls } from '../../player/textures.ts';
 import { FORMATS, QUALITIES, outputSize, type ExportSettings } from './exportSettings.ts';
 
 export interface ExportResult {
@@ -174,8 +174,7 @@ export async function decodeTextures(scene: Scene): Promise<Map<string, ImageBit
   await Promise.all(
     textureUrls(scene).map(async (url) => {
       try {
-        const blob = await (await fetch(url)).blob();
-        images.set(url, await createImageBitmap(blob));
+        images.set(url, await decodeBitmap(url));
       } catch {
         // Drawn without its texture, as on the canvas.
       }

@@ -8,6 +8,7 @@
  */
 import { compile, frameOf, patchWorld, reset, step, type World } from '../../core/index.ts';
 import { createClock, restartClock, tick } from '../../player/fixedStep.ts';
+import { decodeBitmap } from '../../player/textures.ts';
 import { paintScene, type ScenePaint } from '../canvas/paintScene.ts';
 import { copyFrame, frameBuffers } from './copyFrame.ts';
 import type { FrameNeeds } from './Simulation.ts';
@@ -171,20 +172,17 @@ function schedule(): void {
 
 function decode(url: string): void {
   bitmaps.set(url, 'pending');
-  fetch(url)
-    .then((r) => r.blob())
-    .then((blob) => createImageBitmap(blob))
-    .then(
-      (bitmap) => {
-        bitmaps.set(url, bitmap);
-        dirty = true;
-        schedule();
-      },
-      () => {
-        // Drawn without its texture, as on the main thread; not tried again.
-        bitmaps.set(url, 'failed');
-      },
-    );
+  decodeBitmap(url).then(
+    (bitmap) => {
+      bitmaps.set(url, bitmap);
+      dirty = true;
+      schedule();
+    },
+    () => {
+      // Drawn without its texture, as on the main thread; not tried again.
+      bitmaps.set(url, 'failed');
+    },
+  );
 }
 
 function forgetUnused(used: string[]): void {

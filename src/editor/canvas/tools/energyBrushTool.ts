@@ -14,9 +14,8 @@ import {
   translateBrush,
   translateForce,
 } from '../../state/commands.ts';
-import { hitForceHandle } from '../hitForceHandle.ts';
 import { brushDefaults, newBrushSettings } from '../../ui/brushDefaults.ts';
-import { hitBrushHandle } from '../hitBrushHandle.ts';
+import { hitBrushHandle, hitForceHandle } from '../hitBrushHandle.ts';
 import { polylineLength, simplifyPoints } from '../simplifyPoints.ts';
 import type { Vec } from '../view.ts';
 import type { CanvasTool, ToolContext, ToolPointer } from './CanvasTool.ts';
