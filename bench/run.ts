@@ -269,6 +269,8 @@ function describe(stage: Stage, m: number, w: Workload): string {
       return `${num(w.particles)} particles of ${num(w.brushes)} brushes, ${per(w.particles)} per particle`;
     case 'motion':
       return `${w.layers} layers`;
+    case 'tint':
+      return `${num(w.dynamicSamples)} samples of dynamic strokes, ${per(w.dynamicSamples)} per sample`;
   }
 }
 

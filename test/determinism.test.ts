@@ -26,6 +26,8 @@ function hashWorld(w: World): string {
     for (const s of l.strokes) {
       mix(s.count);
       for (const v of s.xy) mix(v);
+      // Colour state, once particles tint the stroke (absent, it leaves the hash as it was).
+      if (s.tint) for (const v of s.tint) mix(v);
     }
     for (const p of l.particles) {
       mix(p.x);

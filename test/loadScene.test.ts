@@ -21,6 +21,8 @@ import { formatPath } from '../src/core/sceneError.ts';
 import {
   BrushSchema,
   ForceSchema,
+  TintSchema,
+  TintStopSchema,
   FadeSchema,
   FadesSchema,
   KeyframeSchema,
@@ -336,6 +338,8 @@ describe('round trips', () => {
         FadesSchema,
         FadeSchema,
         ForceSchema,
+        TintSchema,
+        TintStopSchema,
       ].flatMap((schema) => Object.keys(schema.shape)),
     );
     const extras = fc

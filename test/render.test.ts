@@ -23,6 +23,8 @@ interface StrokeSpec {
   texture?: { image: string; uv: [number, number][] } | null;
   anchored?: number[];
   rigid?: number[];
+  /** Per sample [q·r, q·g, q·b, mix, opacity factor]. */
+  tint?: number[][];
 }
 
 function makeStroke(spec: StrokeSpec, id = 's'): StrokeView {
@@ -48,6 +50,7 @@ function makeStroke(spec: StrokeSpec, id = 's'): StrokeView {
       ? { image: spec.texture.image, uv: Float64Array.from(spec.texture.uv.flat()) }
       : null,
     triangles: spec.triangles ? Uint32Array.from(spec.triangles) : null,
+    tint: spec.tint ? Float64Array.from(spec.tint.flat()) : null,
   };
 }
 

@@ -1,8 +1,18 @@
-import type { Frame } from '../core/index.ts';
+import { colord, extend } from 'colord';
+import namesPlugin from 'colord/plugins/names';
+import type { Frame, StrokeView } from '../core/index.ts';
+
+extend([namesPlugin]);
 
 export interface TraceFrame {
   frame: number;
-  strokes: { id: string; layer: string; points: [number, number][] }[];
+  strokes: {
+    id: string;
+    layer: string;
+    points: [number, number][];
+    /** Once particles tint the stroke: its line's shown [r, g, b] (0..255) and opacity per sample. */
+    colors?: [number, number, number, number][];
+  }[];
   particles: { brush: string; x: number; y: number; size: number; strength: number }[];
 }
 
@@ -10,7 +20,10 @@ export interface TraceFrame {
 const DECIMALS = 3;
 const FACTOR = 10 ** DECIMALS;
 
-/** One frame of a `simulate` trace (DESIGN §4): every stroke's samples, every live particle. */
+/**
+ * One frame of a `simulate` trace (DESIGN §4): every stroke's samples, every live
+ * particle; a stroke that tinting particles have touched also lists its colours.
+ */
 export function traceFrame(frame: Frame, index: number): TraceFrame {
   const strokes: TraceFrame['strokes'] = [];
   const particles: TraceFrame['particles'] = [];
@@ -18,7 +31,12 @@ export function traceFrame(frame: Frame, index: number): TraceFrame {
     for (const s of layer.strokes) {
       const points: [number, number][] = [];
       for (let i = 0; i < s.count; i++) points.push([round(s.xy[2 * i]), round(s.xy[2 * i + 1])]);
-      strokes.push({ id: s.id, layer: s.layer, points });
+      const colors = sampleColors(s);
+      strokes.push(
+        colors
+          ? { id: s.id, layer: s.layer, points, colors }
+          : { id: s.id, layer: s.layer, points },
+      );
     }
     for (const p of layer.particles) {
       particles.push({
@@ -31,6 +49,27 @@ export function traceFrame(frame: Frame, index: number): TraceFrame {
     }
   }
   return { frame: index, strokes, particles };
+}
+
+/** The line's shown colour per sample under its colour state (frame.ts), or undefined without one. */
+function sampleColors(s: StrokeView): [number, number, number, number][] | undefined {
+  if (!s.tint) return undefined;
+  const c = colord(s.color);
+  if (!c.isValid()) return undefined;
+  const own = { r: c.rgba.r / 255, g: c.rgba.g / 255, b: c.rgba.b / 255, a: c.rgba.a };
+  const t = s.tint;
+  const out: [number, number, number, number][] = [];
+  for (let i = 0; i < s.count; i++) {
+    const k = i * 5;
+    const m = t[k + 3];
+    out.push([
+      round(255 * (own.r * (1 - m) + t[k])),
+      round(255 * (own.g * (1 - m) + t[k + 1])),
+      round(255 * (own.b * (1 - m) + t[k + 2])),
+      round(s.opacity * own.a * t[k + 4]),
+    ]);
+  }
+  return out;
 }
 
 function round(v: number): number {

@@ -12,6 +12,7 @@ import {
   type FlowParticles,
 } from './flowParticles.ts';
 import { length } from './length.ts';
+import { compileTint, tintAt, TINT_STRIDE, type CompiledTint } from './tint.ts';
 
 /** Colours of the built-in particle types (the paper colour-codes them). */
 export const PARTICLE_COLORS: Record<'wind' | 'swirl' | 'smoke', string> = {
@@ -39,6 +40,7 @@ export interface CompiledParticle {
   /** ends[k]: the age at which key-frame k ends. */
   ends: Float64Array;
   period: number;
+  tint: CompiledTint | null;
 }
 
 export interface BrushState {
@@ -57,6 +59,8 @@ export interface BrushState {
   /** Which field its particles carry (FIELD_* of flowParticles.ts). */
   field: number;
   live: number;
+  /** How its particles change colour: its own tint, else its custom particle's, else none. */
+  tint: CompiledTint | null;
 }
 
 export function compileParticle(p: CustomParticle): CompiledParticle {
@@ -73,6 +77,7 @@ export function compileParticle(p: CustomParticle): CompiledParticle {
     grids: p.keyframes.map((k) => Float64Array.from(k.field)),
     ends,
     period: t,
+    tint: compileTint(p.tint),
   };
 }
 
@@ -116,6 +121,7 @@ export function compileBrush(
     rng: createRng(hashString(doc.id, scene.seed)),
     nextEmit: 0,
     live: 0,
+    tint: doc.tint ? compileTint(doc.tint) : (custom?.tint ?? null),
     field: custom
       ? FIELD_CUSTOM
       : doc.particle === 'wind'
@@ -180,6 +186,8 @@ export function fadeFactor(fade: Fade | undefined, t: number): number {
   return Math.max(0, Math.min(1, f));
 }
 
+const tintNow = new Float64Array(TINT_STRIDE);
+
 /**
  * Move stage: each particle travels `speed` px per frame (speed faded over its
  * progress) along its brush's path by arc length, dies at the end, and gets this
@@ -235,6 +243,18 @@ export function moveParticles(
     particles.gain[i] = e * r;
     particles.field[i] = br.field;
     if (br.custom) particles.keyframe[i] = keyframeAt(br.custom, particles.age[i]);
+    if (br.tint) {
+      tintAt(br.tint, t, tintNow, 0);
+      particles.tintR[i] = tintNow[0];
+      particles.tintG[i] = tintNow[1];
+      particles.tintB[i] = tintNow[2];
+      particles.tintMix[i] = tintNow[3];
+      particles.tintOpacity[i] = tintNow[4];
+      particles.tintAmount[i] = br.tint.amount;
+      particles.tintRecovery[i] = br.tint.recovery;
+    } else {
+      particles.tintAmount[i] = 0;
+    }
   }
   if (dead > 0) compactParticles(particles);
 }

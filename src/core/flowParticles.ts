@@ -34,6 +34,17 @@ export interface FlowParticles {
   /** 1 / curSize, and e·r = curStrength·curSize: what the influence loop multiplies by. */
   invSize: Float64Array;
   gain: Float64Array;
+  /**
+   * Its tint this frame (see tint.ts): the target colour premultiplied by its mix,
+   * the mix, the opacity factor; the pull (0: no tint) and the recovery it leaves.
+   */
+  tintR: Float64Array;
+  tintG: Float64Array;
+  tintB: Float64Array;
+  tintMix: Float64Array;
+  tintOpacity: Float64Array;
+  tintAmount: Float64Array;
+  tintRecovery: Float64Array;
   /** The field to evaluate (FIELD_* below) and, for custom particles, the key-frame. */
   field: Uint8Array;
   keyframe: Int32Array;
@@ -61,6 +72,13 @@ const FIELDS = [
   'curStrength',
   'invSize',
   'gain',
+  'tintR',
+  'tintG',
+  'tintB',
+  'tintMix',
+  'tintOpacity',
+  'tintAmount',
+  'tintRecovery',
 ] as const;
 
 export function createFlowParticles(capacity = 64): FlowParticles {

@@ -26,6 +26,13 @@ export interface StrokeView {
   fill: string | null;
   /** Texture image (a data URL) and per-sample coordinates in 0..1, length 2·count. */
   texture: { image: string; uv: Float64Array } | null;
+  /**
+   * Colour state per sample, once a tinting particle's layer has touched the stroke
+   * (null before): 5 numbers per sample, q·r, q·g, q·b, mix m, opacity factor o, with
+   * channels 0..1. Shown colour = own·(1 − m) + q (own: the line's or the fill's
+   * colour); shown opacity = opacity·o.
+   */
+  tint: Float64Array | null;
   /** Triangles of the filled or textured region, indices into the samples; null otherwise. */
   triangles: Uint32Array | null;
 }

@@ -122,6 +122,7 @@ export function presetSketch(preset: ParticlePreset): CustomParticle {
       for (const s of k.strokes) depositStroke(field, n, s, preset.radius);
       return { lifetime: k.lifetime, field };
     }),
+    tint: null,
   };
 }
 

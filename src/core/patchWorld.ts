@@ -49,7 +49,11 @@ function patchLayer(
 ): LayerState {
   if (layer.doc === doc) {
     // Custom particle definitions may still have changed: take their compiled form anew.
-    for (const b of layer.brushes) if (b.custom) b.custom = particles.get(b.custom.id) ?? b.custom;
+    for (const b of layer.brushes) {
+      if (!b.custom) continue;
+      b.custom = particles.get(b.custom.id) ?? b.custom;
+      if (!b.doc.tint) b.tint = b.custom.tint;
+    }
     return layer;
   }
   const oldStrokes = new Map(layer.strokes.map((s) => [s.id, s]));

@@ -1,5 +1,6 @@
 import type { Samples, StrokeState } from './strokeState.ts';
 import { length } from './length.ts';
+import { blendTint, copyTint } from './tint.ts';
 
 /**
  * Resampling (paper, Figure 23). A stroke splits into runs of anchored or rigid
@@ -169,11 +170,12 @@ function copySample(s: Samples, i: number, out: Samples, w: number): void {
     out.uv[w * 2] = s.uv[i * 2];
     out.uv[w * 2 + 1] = s.uv[i * 2 + 1];
   }
+  if (s.tint) copyTint(s, i, out, w);
 }
 
 /**
  * Write the run's new samples at arc positions j·L/k along its curve, interpolating
- * width and texture coordinates; returns the new write position.
+ * width, texture coordinates and colour state; returns the new write position.
  */
 function emitRun(
   st: StrokeState,
@@ -218,6 +220,7 @@ function emitRun(
       out.uv[w * 2] = s.uv[p * 2] + (s.uv[q * 2] - s.uv[p * 2]) * t;
       out.uv[w * 2 + 1] = s.uv[p * 2 + 1] + (s.uv[q * 2 + 1] - s.uv[p * 2 + 1]) * t;
     }
+    if (s.tint) blendTint(s, p, q, t, out, w);
     w++;
   }
   return w;

@@ -62,6 +62,32 @@ export interface Fade extends Extra {
 
 export type FadedParameter = 'interval' | 'speed' | 'strength' | 'size';
 
+/** One colour of a tint's gradient, at a point of the particle's progress along its path. */
+export interface TintStop extends Extra {
+  /** Progress along the brush path, 0 (its start) to 1 (its end). */
+  at: number;
+  /** The colour the particle lends, hex (#rrggbb); null keeps the stroke's own colour (opacity only). */
+  color: string | null;
+  /** Factor on the stroke's opacity, 0..1. */
+  opacity: number;
+}
+
+/**
+ * How a flow particle changes the colour and opacity of the samples it passes (the
+ * paper's "other attributes"): it pulls each sample within its size toward its
+ * current colour, by `amount` per frame at its centre (less toward its edge); a
+ * sample no particle is near returns toward the stroke's own colour and opacity by
+ * `recovery` per frame. A v1 extension: brushes and custom particles may carry one.
+ */
+export interface Tint extends Extra {
+  /** The particle's colour and opacity over its progress, `at` increasing (1 to 8 stops). */
+  stops: TintStop[];
+  /** Fraction of the way to the particle's colour a sample moves per frame, 0..1. */
+  amount: number;
+  /** Fraction of the way back to its own colour a sample moves per frame, 0..1. */
+  recovery: number;
+}
+
 export interface EnergyBrush extends Extra {
   id: string;
   /** 'wind' | 'swirl' | 'smoke' or the id of a custom particle of the scene. */
@@ -75,6 +101,11 @@ export interface EnergyBrush extends Extra {
   clockwise: boolean;
   randomness: Randomness;
   fade: Partial<Record<FadedParameter, Fade>> & Extra;
+  /**
+   * Colour influence of its particles; null takes its custom particle's, if any. The
+   * loader always fills it (default null); documents built in code may omit it.
+   */
+  tint?: Tint | null;
 }
 
 export interface Motion extends Extra {
@@ -130,6 +161,8 @@ export interface CustomParticle extends Extra {
   color: string;
   resolution: number;
   keyframes: Keyframe[];
+  /** Colour influence of brushes using this particle that have none of their own. */
+  tint?: Tint | null;
 }
 
 export interface Scene extends Extra {

@@ -49,6 +49,7 @@ export function defaultBrush(
     clockwise: true,
     randomness: { interval: 0, speed: 0, strength: 0, size: 0 },
     fade: {},
+    tint: null,
   };
 }
 
@@ -85,6 +86,7 @@ export function defaultParticle(id: string, resolution = 32): CustomParticle {
     color: '#000000',
     resolution,
     keyframes: [{ lifetime: 1, field: new Array<number>(2 * resolution * resolution).fill(0) }],
+    tint: null,
   };
 }
 

@@ -26,6 +26,8 @@ export const SCENE_LIMITS = {
   maxForceStrength: 10_000,
   /** Reach of a static force, px. */
   maxForceSize: 8_192,
+  /** Colour stops of a particle's tint. */
+  maxTintStops: 8,
   /** Custom flow particles in the scene. */
   maxParticles: 64,
 

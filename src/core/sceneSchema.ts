@@ -11,6 +11,7 @@ import * as z from 'zod';
 import { SCENE_FORMAT, SCENE_VERSION, type Point } from './scene.ts';
 import { SCENE_LIMITS as L } from './sceneLimits.ts';
 import { isCssColor } from './isCssColor.ts';
+import { HEX_COLOR } from './parseColor.ts';
 import { numberSchema, type NumberRule } from './numberRule.ts';
 import { numberList, type NumberList } from './numberList.ts';
 
@@ -177,6 +178,36 @@ export const FadesSchema = z.looseObject({
   size: FadeSchema.optional(),
 });
 
+const STOPS_MESSAGE = 'stops must be in order of `at`';
+
+const HEX_MESSAGE = 'must be a hex colour such as "#ffd23f", or null for the stroke\'s own';
+
+export const TintStopSchema = z.looseObject({
+  at: num(FRACTION),
+  color: boundedString(9)
+    .regex(HEX_COLOR, HEX_MESSAGE)
+    .nullable()
+    .default(null)
+    .describe("A hex colour; null keeps the stroke's own colour."),
+  opacity: num(FRACTION).default(1).describe("Factor on the stroke's opacity."),
+});
+
+export const TintSchema = z.looseObject({
+  stops: z
+    .array(TintStopSchema)
+    .min(1)
+    .max(L.maxTintStops)
+    .refine((stops) => stops.every((st, i) => i === 0 || stops[i - 1].at <= st.at), {
+      message: STOPS_MESSAGE,
+      when: (p) => p.issues.length === 0,
+    })
+    .describe("Colour and opacity over the particle's progress along its path, 0..1."),
+  amount: num(FRACTION).default(0.2).describe('Pull per frame toward the colour, at the centre.'),
+  recovery: num(FRACTION)
+    .default(0.02)
+    .describe("Return per frame toward the stroke's own colour where no particle is."),
+});
+
 export const BrushSchema = z.looseObject({
   id: idSchema()
     .optional()
@@ -190,6 +221,9 @@ export const BrushSchema = z.looseObject({
   clockwise: z.boolean().default(true),
   randomness: RandomnessSchema.prefault({}).describe('Per-particle jitter, fractions 0..1.'),
   fade: FadesSchema.prefault({}).describe('Fractions of the path over which a parameter ramps.'),
+  tint: TintSchema.nullable()
+    .default(null)
+    .describe("Colour and opacity influence: an extension of v1; null takes the particle's."),
 });
 
 const DIRECTION_MESSAGE = 'must be [dx, dy], not both 0';
@@ -248,6 +282,9 @@ export const ParticleSchema = z.looseObject({
   color: color().default('#000000'),
   resolution: num({ min: L.minResolution, max: L.maxResolution, int: true }),
   keyframes: z.array(KeyframeSchema).min(L.minKeyframes).max(L.maxKeyframes),
+  tint: TintSchema.nullable()
+    .default(null)
+    .describe('Colour and opacity influence of brushes without their own: an extension of v1.'),
 });
 
 export const SceneSchema = z.looseObject({

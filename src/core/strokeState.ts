@@ -28,6 +28,12 @@ export interface Samples {
   group: Int32Array;
   /** Texture coordinates [u, v, …] or null. */
   uv: Float64Array | null;
+  /**
+   * Colour state, TINT_STRIDE numbers per sample (see tint.ts), and the rate at which
+   * each sample recovers its own colour; null until a tinting particle's layer needs them.
+   */
+  tint: Float64Array | null;
+  recovery: Float64Array | null;
 }
 
 /** The runtime state of one stroke: typed arrays allocated once, updated in place. */
@@ -64,6 +70,8 @@ function allocSamples(capacity: number, textured: boolean): Samples {
     rigid: new Uint8Array(capacity),
     group: new Int32Array(capacity),
     uv: textured ? new Float64Array(capacity * 2) : null,
+    tint: null,
+    recovery: null,
   };
 }
 

@@ -19,6 +19,7 @@ import { triangulateOutline } from './triangulate.ts';
 import { motionOffset } from './motion.ts';
 import { addForceVelocity, compileForces, type CompiledForce } from './staticForces.ts';
 import type { Vec } from './fields.ts';
+import { applyTint, enableTint, TINT_STRIDE } from './tint.ts';
 
 /** The stages of one step, in order (DESIGN §3). */
 export const STAGES = [
@@ -26,6 +27,7 @@ export const STAGES = [
   'emit',
   'move',
   'influence',
+  'tint',
   'anchor',
   'stretch',
   'rigidity',
@@ -147,6 +149,19 @@ function stepLayer(layer: LayerState, t: number, probe?: (stage: Stage) => void)
   }
   probe?.('influence');
 
+  // 4b. Tint (an extension): colour and opacity from tinting particles, recovering
+  // elsewhere. Strokes get their colour state when their layer first has such a brush.
+  const tinting = brushes.some((b) => b.tint !== null);
+  for (const st of strokes) {
+    if (!st.dynamic) continue;
+    if (!st.s.tint) {
+      if (!tinting) continue;
+      enableTint(st);
+    }
+    applyTint(st, particles, grid);
+  }
+  probe?.('tint');
+
   // 5. Anchor: p′ = p (plus the layer's motion); static strokes move only with the layer.
   for (const st of strokes) placeAnchored(st, offset);
   probe?.('anchor');
@@ -220,6 +235,7 @@ export function frameOf(world: World): Frame {
         fill: d.fill,
         texture:
           d.texture && st.s.uv ? { image: d.texture.image, uv: st.s.uv.subarray(0, n * 2) } : null,
+        tint: st.s.tint ? st.s.tint.subarray(0, n * TINT_STRIDE) : null,
         get triangles() {
           return trianglesOf(st);
         },

@@ -7,7 +7,7 @@ import { matchByArcLength } from './matchByArcLength.ts';
  * own positions to `target`'s, matched by relative arc length: the blend of a
  * loop's final frames into the frames before its first. Blending positions, not
  * pixels, keeps one crisp stroke instead of two faded ones. Everything else (widths,
- * colours, texture coordinates, triangles, particles) is the frame's own.
+ * colours, colour states, texture coordinates, triangles, particles) is the frame's own.
  */
 export function blendFrame(frame: Frame, target: FrameShape, weight: number): Frame {
   if (weight <= 0) return frame;
@@ -41,6 +41,7 @@ export function blendFrame(frame: Frame, target: FrameShape, weight: number): Fr
         opacity: stroke.opacity,
         fill: stroke.fill,
         texture: stroke.texture,
+        tint: stroke.tint,
         // Read through: a fill-only stroke's triangles are made only when asked for.
         get triangles() {
           return stroke.triangles;

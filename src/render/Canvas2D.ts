@@ -8,7 +8,8 @@
  */
 export interface Canvas2D<Image = unknown> {
   // Styles are `unknown` because implementations type them as unions of their own
-  // gradient/pattern classes; the renderer only ever assigns CSS colour strings.
+  // gradient/pattern classes; the renderer assigns CSS colour strings and gradients
+  // it made with createLinearGradient.
   fillStyle: unknown;
   strokeStyle: unknown;
   lineWidth: number;
@@ -29,6 +30,11 @@ export interface Canvas2D<Image = unknown> {
   fillRect(x: number, y: number, w: number, h: number): void;
   clearRect(x: number, y: number, w: number, h: number): void;
   drawImage(image: Image, dx: number, dy: number): void;
+  createLinearGradient(x0: number, y0: number, x1: number, y1: number): CanvasGradientLike;
+}
+
+export interface CanvasGradientLike {
+  addColorStop(offset: number, color: string): void;
 }
 
 /** A decoded texture as `draw` needs it: something with a pixel size. */

@@ -2,25 +2,28 @@ import type { StrokeView } from '../core/index.ts';
 import type { Canvas2D } from './Canvas2D.ts';
 import { traceInkContour } from './traceInkContour.ts';
 import { traceInkOutline } from './traceInkOutline.ts';
+import { tintPaint } from './tintPaint.ts';
 
 /**
  * Draws a stroke's line in its colour and opacity. A line of one width is one
  * `stroke()` of its polyline with round caps and joins: the same shape as the ink
  * outline, painted once, at about a seventh of the canvas calls. A line whose width
  * varies (pen pressure) is one filled ink outline (traceInkContour; traceInkOutline
- * where a segment has no tangents).
+ * where a segment has no tangents). A stroke whose samples particles have tinted
+ * is painted with tintPaint's gradient instead of its colour.
  */
 export function drawStroke(ctx: Canvas2D, stroke: StrokeView): void {
   const opacity = clamp01(stroke.opacity);
   const { xy, width, count } = stroke;
   if (count === 0 || opacity === 0) return;
   ctx.globalAlpha = opacity;
+  const paint = tintPaint(ctx, stroke, stroke.color) ?? stroke.color;
   const w = width[0];
   let uniform = count > 1 && w > 0;
   for (let i = 1; i < count && uniform; i++) uniform = width[i] === w;
   ctx.beginPath();
   if (uniform) {
-    ctx.strokeStyle = stroke.color;
+    ctx.strokeStyle = paint;
     ctx.lineWidth = w;
     ctx.lineCap = 'round';
     ctx.lineJoin = 'round';
@@ -29,7 +32,7 @@ export function drawStroke(ctx: Canvas2D, stroke: StrokeView): void {
     if (stroke.closed) ctx.closePath();
     ctx.stroke();
   } else {
-    ctx.fillStyle = stroke.color;
+    ctx.fillStyle = paint;
     if (!traceInkContour(ctx, xy, width, count, stroke.closed)) {
       traceInkOutline(ctx, xy, width, count, stroke.closed);
     }

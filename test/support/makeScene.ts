@@ -31,6 +31,7 @@ export function brush(over: Partial<EnergyBrush> & Pick<EnergyBrush, 'path'>): E
     clockwise: true,
     randomness: { interval: 0, speed: 0, strength: 0, size: 0 },
     fade: {},
+    tint: null,
     ...over,
   };
 }

@@ -1,6 +1,6 @@
 /** Random valid scene documents for property tests (built directly, not through the loader). */
 import fc from 'fast-check';
-import type { EnergyBrush, Scene, StaticForce, Stroke } from '../../src/core/scene.ts';
+import type { EnergyBrush, Scene, StaticForce, Stroke, Tint } from '../../src/core/scene.ts';
 import { brush, layer, scene, stroke } from './makeScene.ts';
 
 // Mostly ordinary coordinates, sometimes fast-check's extreme doubles (denormals, exact
@@ -25,6 +25,26 @@ export const strokeArb: fc.Arbitrary<Stroke> = fc
   })
   .map((s) => stroke(s));
 
+const fraction = fc.double({ min: 0, max: 1, noNaN: true });
+
+/** Colour influence: 1–4 stops in order, some keeping the stroke's colour. */
+export const tintArb: fc.Arbitrary<Tint> = fc
+  .record({
+    stops: fc.array(
+      fc.record({
+        at: fraction,
+        color: fc.option(fc.constantFrom('#ffd23f', '#E4572E', '#00f', '#0000'), {
+          nil: null,
+        }),
+        opacity: fraction,
+      }),
+      { minLength: 1, maxLength: 4 },
+    ),
+    amount: fraction,
+    recovery: fraction,
+  })
+  .map((t) => ({ ...t, stops: [...t.stops].sort((a, b) => a.at - b.at) }));
+
 export const brushArb: fc.Arbitrary<EnergyBrush> = fc
   .record({
     particle: fc.constantFrom('wind', 'swirl', 'smoke', 'custom'),
@@ -36,6 +56,7 @@ export const brushArb: fc.Arbitrary<EnergyBrush> = fc
     clockwise: fc.boolean(),
     r: fc.double({ min: 0, max: 1, noNaN: true }),
     fin: fc.double({ min: 0, max: 1, noNaN: true }),
+    tint: fc.option(tintArb, { nil: null, freq: 3 }),
   })
   .map(({ r, fin, ...b }) =>
     brush({

@@ -29,6 +29,7 @@ export function frameBuffers(frame: FrameSnapshot): ArrayBufferLike[] {
     for (const s of l.strokes) {
       out.push(s.xy.buffer, s.width.buffer, s.anchored.buffer, s.rigid.buffer);
       if (s.texture) out.push(s.texture.uv.buffer);
+      if (s.tint) out.push(s.tint.buffer);
       if (s.triangles) out.push(s.triangles.buffer);
     }
     for (const b of l.brushes) out.push(b.path.buffer);
@@ -68,6 +69,7 @@ export function copyFrame(frame: Frame, strokes = true): FrameSnapshot {
         opacity: s.opacity,
         fill: s.fill,
         texture: s.texture && { image: s.texture.image, uv: s.texture.uv.slice(0, 2 * s.count) },
+        tint: s.tint && s.tint.slice(),
         triangles: s.triangles && s.triangles.slice(),
       })),
       brushes: layer.brushes.map((b) => ({ ...b, path: b.path.slice() })),

@@ -126,5 +126,6 @@ export function strokePreview(
     fill: null,
     texture: null,
     triangles: null,
+    tint: null,
   };
 }
