@@ -1,4 +1,5 @@
-import { expect, test, type Locator, type Page } from '@playwright/test';
+import { expect, test, type Page } from '@playwright/test';
+import { button, canvas, drag, line, toPage, type XY } from './support/canvasPage.ts';
 
 /*
  * Static forces in the Energy brush tool, as a person places them with the mouse:
@@ -7,7 +8,6 @@ import { expect, test, type Locator, type Page } from '@playwright/test';
  * the positions the simulation reports, never only that a click worked.
  */
 
-type XY = [number, number];
 interface DocForce {
   id: string;
   kind: string;
@@ -21,43 +21,12 @@ interface DocLayer {
   forces: DocForce[];
 }
 
-const canvas = (page: Page): Locator => page.getByRole('application', { name: 'Drawing canvas' });
-const button = (page: Page, name: string): Locator =>
-  page.getByRole('button', { name, exact: true });
-
 async function layers(page: Page): Promise<DocLayer[]> {
   return page.evaluate(() => {
     const store = (window as unknown as { __ebStore: { getState(): { doc: { layers: unknown } } } })
       .__ebStore;
     return JSON.parse(JSON.stringify(store.getState().doc.layers)) as DocLayer[];
   });
-}
-
-async function toPage(page: Page, [x, y]: XY): Promise<XY> {
-  const { box, v } = await canvas(page).evaluate((el: HTMLCanvasElement) => {
-    const r = el.getBoundingClientRect();
-    const d = el.dataset;
-    return {
-      box: { x: r.x, y: r.y },
-      v: { z: Number(d.zoom), x: Number(d.viewX), y: Number(d.viewY) },
-    };
-  });
-  return [box.x + v.x + x * v.z, box.y + v.y + y * v.z];
-}
-
-async function drag(page: Page, points: XY[]): Promise<void> {
-  const [sx, sy] = await toPage(page, points[0]);
-  await page.mouse.move(sx, sy);
-  await page.mouse.down();
-  for (const p of points.slice(1)) await page.mouse.move(...(await toPage(page, p)));
-  await page.mouse.up();
-}
-
-function line(a: XY, b: XY, n = 16): XY[] {
-  return Array.from({ length: n + 1 }, (_, i) => [
-    a[0] + ((b[0] - a[0]) * i) / n,
-    a[1] + ((b[1] - a[1]) * i) / n,
-  ]);
 }
 
 /** The first stroke's samples as the simulation has them now. */

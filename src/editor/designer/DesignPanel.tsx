@@ -5,6 +5,8 @@ import type { EditorStore } from '../state/editorStore.ts';
 import { ClearIcon } from '../ui/Icons.tsx';
 import { Slider } from '../ui/Slider.tsx';
 import { ToggleButton } from '../ui/ToggleButton.tsx';
+import { TintEditor } from '../ui/TintEditor.tsx';
+import { dragKey, endDrag } from '../ui/dragKey.ts';
 import { commitRaw, draftFromPreset, newDraft } from './designDraft.ts';
 import { designerFor, type Designer } from './designer.ts';
 import { FieldCanvas } from './FieldCanvas.tsx';
@@ -17,7 +19,7 @@ import { formatDivergence } from './formatDivergence.ts';
  * The Flow particle design tool (paper: "Designing New Flow Particles", Figures
  * 16–17): a library of the scene's particles and presets across the top; the
  * velocity-field canvas with its sketch tools; beside it the design's name and
- * colour, its key-frames, a live preview, and saving, export and import.
+ * colour, its colour change, its key-frames, a live preview, and saving, export and import.
  */
 export function DesignPanel({ store }: { store: EditorStore }) {
   const designer = designerFor(store);
@@ -38,6 +40,12 @@ export function DesignPanel({ store }: { store: EditorStore }) {
         </div>
         <div className="designer-side">
           <Properties designer={designer} />
+          <div className="designer-group" role="group" aria-label="Colour change">
+            <h3 className="designer-heading" aria-hidden="true">
+              Colour change
+            </h3>
+            <DesignTint designer={designer} />
+          </div>
           <div className="designer-group" role="group" aria-label="Key-frames">
             <h3 className="designer-heading" aria-hidden="true">
               Key-frames
@@ -243,6 +251,20 @@ function Properties({ designer }: { designer: Designer }) {
         </label>
       </div>
     </div>
+  );
+}
+
+/** The design's colour change; its brushes without their own take it. */
+function DesignTint({ designer }: { designer: Designer }) {
+  const tint = useStore(designer.state, (s) => s.draft.tint);
+  return (
+    <TintEditor
+      tint={tint}
+      onChange={(next, label, key, committing) => {
+        designer.update({ ...designer.draft, tint: next }, label, dragKey(`design-tint-${key}`));
+        if (committing) endDrag();
+      }}
+    />
   );
 }
 

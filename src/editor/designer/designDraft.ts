@@ -12,6 +12,7 @@ import {
   roundField,
   type CustomParticle,
   type ParticlePreset,
+  type Tint,
 } from '../../core/index.ts';
 
 export const NEW_RESOLUTION = 24;
@@ -35,6 +36,8 @@ export interface DesignDraft {
   color: string;
   resolution: number;
   keyframes: DraftKeyframe[];
+  /** How its particles change the colour of what they pass; null: not at all. */
+  tint: Tint | null;
   /** Index of the key-frame shown on the canvas. */
   active: number;
 }
@@ -65,6 +68,7 @@ export function newDraft(name = 'New particle', color = '#c026d3'): DesignDraft 
     color,
     resolution: NEW_RESOLUTION,
     keyframes: [emptyKeyframe(NEW_RESOLUTION)],
+    tint: null,
     active: 0,
   };
 }
@@ -79,6 +83,7 @@ export function draftFromParticle(p: CustomParticle): DesignDraft {
     keyframes: p.keyframes.map((k) =>
       keyframeFromRaw(Float64Array.from(k.field), p.resolution, k.lifetime),
     ),
+    tint: p.tint ?? null,
     active: 0,
   };
 }
@@ -94,6 +99,7 @@ export function draftFromPreset(preset: ParticlePreset): DesignDraft {
     keyframes: sketch.keyframes.map((k) =>
       keyframeFromRaw(Float64Array.from(k.field), sketch.resolution, k.lifetime),
     ),
+    tint: sketch.tint ?? null,
     active: 0,
   };
 }
@@ -106,6 +112,7 @@ export function toParticle(d: DesignDraft, id: string): CustomParticle {
     color: d.color,
     resolution: d.resolution,
     keyframes: d.keyframes.map((k) => ({ lifetime: k.lifetime, field: Array.from(k.projected) })),
+    tint: d.tint,
   };
 }
 

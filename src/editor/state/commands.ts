@@ -17,6 +17,7 @@ import {
   type Scene,
   type StaticForce,
   type Stroke,
+  type Tint,
 } from '../../core/index.ts';
 
 type D = Draft<Scene>;
@@ -161,6 +162,14 @@ export const setBrush =
   (d: D): void => {
     const found = findBrush(d, id);
     if (found) (found.brush as EnergyBrush)[key] = value;
+  };
+
+/** A brush's colour change (null: its particle's, if any). */
+export const setBrushTint =
+  (id: string, tint: Tint | null) =>
+  (d: D): void => {
+    const found = findBrush(d, id);
+    if (found) found.brush.tint = tint;
   };
 
 export const setRandomness =

@@ -1,10 +1,13 @@
+import type { ReactNode } from 'react';
 import type { Draft } from 'immer';
 import { useStore } from 'zustand';
 import {
   BUILTIN_PARTICLES,
   type EnergyBrush,
   type FadedParameter,
+  type CustomParticle,
   type Scene,
+  type Tint,
 } from '../../core/index.ts';
 import { PARTICLE_COLORS } from '../../render/index.ts';
 import type { Simulation } from '../live/Simulation.ts';
@@ -16,6 +19,7 @@ import {
   setBrush,
   setFade,
   setLayer,
+  setBrushTint,
   setRandomness,
   type BrushNumber,
 } from '../state/commands.ts';
@@ -27,6 +31,7 @@ import { ResetIcon } from './Icons.tsx';
 import { Section } from './Section.tsx';
 import { Slider, percent } from './Slider.tsx';
 import { ToggleButton } from './ToggleButton.tsx';
+import { TintPopover } from './TintPopover.tsx';
 
 interface Props {
   store: EditorStore;
@@ -103,6 +108,7 @@ interface BrushTarget {
   setRandomness(key: BrushNumber, value: number, committing: boolean): void;
   setFade(key: FadedParameter, end: 'in' | 'out', value: number, committing: boolean): void;
   setClockwise(value: boolean): void;
+  setTint(tint: Tint | null, label: string, key: string, committing: boolean): void;
 }
 
 function brushTarget(store: EditorStore, brush: EnergyBrush): BrushTarget {
@@ -122,6 +128,7 @@ function brushTarget(store: EditorStore, brush: EnergyBrush): BrushTarget {
       edit(`Change ${key} fade ${end}`, setFade(id, key, end, v), `${key}-fade-${end}`, c),
     setClockwise: (v) =>
       store.getState().edit('Change swirl direction', setBrush(id, 'clockwise', v)),
+    setTint: (t, label, key, c) => edit(label, setBrushTint(id, t), `tint-${key}`, c),
   };
 }
 
@@ -137,6 +144,7 @@ function defaultsTarget(settings: BrushSettings, particle: string): BrushTarget 
       update({ fade: { ...settings.fade, [key]: { ...fade, [end]: v } } });
     },
     setClockwise: (clockwise) => update({ clockwise }),
+    setTint: (tint) => update({ tint }),
   };
 }
 
@@ -200,6 +208,7 @@ export function EnergyToolbar({ store, sim }: Props) {
           target={target}
           selectedName={selected ? particleName(selected.particle, custom) : null}
           selectedId={selectedId}
+          colour={<BrushTint target={target} particles={custom} />}
         />
       )}
 
@@ -221,6 +230,27 @@ export function EnergyToolbar({ store, sim }: Props) {
   );
 }
 
+/**
+ * The colour change of the selected brush (or of new brushes): its own tint, else
+ * its custom particle's, shown as inherited. Off on a brush whose particle has one
+ * keeps an own tint of amount 0; on again goes back to the particle's.
+ */
+function BrushTint({ target, particles }: { target: BrushTarget; particles: CustomParticle[] }) {
+  const own = target.settings.tint ?? null;
+  const fromParticle = particles.find((p) => p.id === target.particle) ?? null;
+  const inherited = own === null && fromParticle?.tint ? fromParticle : null;
+  const tint = own ?? inherited?.tint ?? null;
+  const onChange = (next: Tint | null, label: string, key: string, committing: boolean) => {
+    let value = next;
+    if (fromParticle?.tint) {
+      if (next === null) value = { ...fromParticle.tint, amount: 0 };
+      else if (key === 'on') value = null;
+    }
+    target.setTint(value, label, key, committing);
+  };
+  return <TintPopover tint={tint} inheritedFrom={inherited?.name ?? null} onChange={onChange} />;
+}
+
 function particleName(id: string, custom: { id: string; name: string }[]): string {
   return BUILTIN_NAMES[id] ?? custom.find((p) => p.id === id)?.name ?? id;
 }
@@ -230,10 +260,12 @@ interface ParametersProps {
   target: BrushTarget;
   selectedName: string | null;
   selectedId: string | null;
+  /** The colour change control, a row under the parameters. */
+  colour: ReactNode;
 }
 
 /** The control panel (Figure 12d): each parameter with its randomness and fades. */
-function BrushParameters({ store, target, selectedName, selectedId }: ParametersProps) {
+function BrushParameters({ store, target, selectedName, selectedId, colour }: ParametersProps) {
   const { settings } = target;
   const title = selectedName === null ? 'New brushes' : `Selected brush · ${selectedName}`;
   return (
@@ -264,6 +296,10 @@ function BrushParameters({ store, target, selectedName, selectedId }: Parameters
         {PARAMETERS.map((p) => (
           <ParameterRowView key={p.key} row={p} target={target} settings={settings} />
         ))}
+        <span className="params-name" aria-hidden="true">
+          Colour
+        </span>
+        <span className="params-wide">{colour}</span>
       </div>
       {target.particle === 'swirl' && (
         <label className="check" title="Which way swirl particles turn">

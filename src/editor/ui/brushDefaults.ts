@@ -9,7 +9,7 @@ import { defaultBrush, type EnergyBrush } from '../../core/index.ts';
 
 export type BrushSettings = Pick<
   EnergyBrush,
-  'interval' | 'speed' | 'size' | 'strength' | 'clockwise' | 'randomness' | 'fade'
+  'interval' | 'speed' | 'size' | 'strength' | 'clockwise' | 'randomness' | 'fade' | 'tint'
 >;
 
 /**
@@ -20,8 +20,8 @@ export type BrushSettings = Pick<
 const NEW_BRUSH_STRENGTH = 0.3;
 
 function initialSettings(): BrushSettings {
-  const { interval, speed, size, clockwise, randomness, fade } = defaultBrush('', []);
-  return { interval, speed, size, strength: NEW_BRUSH_STRENGTH, clockwise, randomness, fade };
+  const { interval, speed, size, clockwise, randomness, fade, tint } = defaultBrush('', []);
+  return { interval, speed, size, strength: NEW_BRUSH_STRENGTH, clockwise, randomness, fade, tint };
 }
 
 /** Replaced immutably (never mutated), so a brush made from it shares nothing it could change. */
