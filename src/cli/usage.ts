@@ -17,7 +17,8 @@ const DETAILS: Record<CommandName, string[]> = {
   render: [
     'Renders N frames (default: 2 s at the scene fps) to OUT: a .gif, .webm or',
     '.mp4 file, a .png of the last frame, a .json Lottie animation (each stroke',
-    'a shape layer key-framed every frame), or a folder/ for frame-0000.png, ….',
+    'a shape layer key-framed every frame, a texture an image layer where its',
+    'mesh stays rigid), or a folder/ for frame-0000.png, ….',
     '--fps sets the playback rate (default the scene fps), --scale the size.',
     '--loop makes a seamless loop: after a warm-up, whole periods of the brushes',
     '(N rounded up to them), the last frames blended into the first; prints the',

@@ -1,6 +1,7 @@
 import { colord, extend } from 'colord';
 import namesPlugin from 'colord/plugins/names';
-import type { Frame } from '../core/index.ts';
+import type { Frame, StrokeView } from '../core/index.ts';
+import type { DrawableImage, ImageLookup } from '../render/Canvas2D.ts';
 
 extend([namesPlugin]);
 
@@ -13,8 +14,18 @@ extend([namesPlugin]);
  * polyline is re-sampled on every frame to one count by arc length, a vertex every
  * three samples, with curves through them.
  *
+ * A texture becomes an image layer when its mesh moves as one rigid piece: Lottie
+ * moves an image only by its layer's transform, not by a mesh. On every frame the
+ * similarity (rotation, uniform scale, translation) that best takes the texture's
+ * pixels to the mesh's samples is fitted by least squares; if the worst sample of
+ * all frames is within TEXTURE_TOLERANCE of it, the image is exported with that
+ * transform key-framed on every frame, masked to the stroke's outline, between the
+ * stroke's fill and its line as the renderer draws them. See fitSimilarity.
+ *
  * What Lottie cannot say is left out, with a warning: a line's varying width (pen
- * pressure) becomes its mean width; textured strokes are not exported.
+ * pressure) becomes its mean width; a texture whose mesh bends further than the
+ * tolerance, or whose image was not decoded, is left out (the stroke's line and
+ * fill stay).
  */
 export interface LottieOptions {
   fps: number;
@@ -23,6 +34,12 @@ export interface LottieOptions {
   name?: string;
   /** Paint the scene's background colour (a solid layer); false leaves it transparent. */
   background?: boolean;
+  /**
+   * Decoded textures by data URL, for their pixel size (the asset's w and h, which
+   * the texture coordinates are fractions of); as `draw` takes them. Textures not in
+   * it are left out, with a warning.
+   */
+  images?: ImageLookup<DrawableImage> | null;
 }
 
 export interface LottieResult {
@@ -40,8 +57,18 @@ export interface LottieAnimation {
   h: number;
   nm: string;
   ddd: 0;
-  assets: [];
+  assets: LottieAsset[];
   layers: LottieLayer[];
+}
+
+/** An embedded image: `e: 1` says `p` is the image itself (a data URL). */
+export interface LottieAsset {
+  id: string;
+  w: number;
+  h: number;
+  u: '';
+  p: string;
+  e: 1;
 }
 
 type LottieLayer = Record<string, unknown>;
@@ -52,6 +79,12 @@ const MAX_VERTICES = 240;
 const SAMPLES_PER_VERTEX = 3;
 /** A turn sharper than this (cosine) keeps its corner: no curve through it. */
 const CORNER_COS = 0.5;
+/**
+ * How far (output px) any sample of a textured mesh may be, on any frame, from where
+ * the fitted rigid motion puts it, for the texture to be exported as an image layer:
+ * a pixel is about what anti-aliasing blurs anyway.
+ */
+export const TEXTURE_TOLERANCE = 1;
 
 interface Track {
   layer: string;
@@ -64,6 +97,21 @@ interface Track {
   /** Per frame, the polyline [x0, y0, …] in output px. */
   polylines: Float64Array[];
   maxCount: number;
+  texture: TextureTrack | null;
+}
+
+interface TextureTrack {
+  image: string;
+  /** The image's size in px: texture coordinates are fractions of it. */
+  width: number;
+  height: number;
+  /** The outline in image px, from the first frame (a rigid mesh keeps it). */
+  outline: Float64Array;
+  /** Per frame, the fitted similarity [a, b, tx, ty]: p = [a −b; b a]·q + t. */
+  fits: Float64Array[];
+  /** The worst residual so far (output px) and its frame. */
+  worst: number;
+  worstFrame: number;
 }
 
 /** Collects frames one by one (each valid only until the next step), then writes the file. */
@@ -80,10 +128,6 @@ export function createLottieBuilder(options: LottieOptions) {
       for (const layer of frame.layers) {
         if (!layer.visible) continue;
         for (const s of layer.strokes) {
-          if (s.texture) {
-            warnings.add(`textured stroke ${s.id} is left out: Lottie has no mesh warp`);
-            continue;
-          }
           const key = `${layer.id}/${s.id}`;
           let t = tracks.get(key);
           if (!t) {
@@ -104,6 +148,7 @@ export function createLottieBuilder(options: LottieOptions) {
               width: (s.count > 0 ? w / s.count : 1) * options.scale,
               polylines: [],
               maxCount: 0,
+              texture: startTexture(s, options.images, warnings),
             };
             tracks.set(key, t);
             order.push(key);
@@ -112,6 +157,7 @@ export function createLottieBuilder(options: LottieOptions) {
           for (let i = 0; i < 2 * s.count; i++) p[i] = s.xy[i] * options.scale;
           t.polylines[frames] = p;
           t.maxCount = Math.max(t.maxCount, s.count);
+          if (t.texture) fitTexture(t.texture, s, p, frames);
         }
       }
       frames++;
@@ -120,14 +166,41 @@ export function createLottieBuilder(options: LottieOptions) {
     finish(): LottieResult {
       const w = Math.round(size.width * options.scale);
       const h = Math.round(size.height * options.scale);
-      // Lottie draws its first layer on top: the last stroke drawn comes first.
-      const layers: LottieLayer[] = order
-        .slice()
-        .reverse()
-        .map((key, i) => strokeLayer(tracks.get(key)!, i + 1, frames));
+      const assets: LottieAsset[] = [];
+      const assetIds = new Map<string, string>();
+      // Bottom to top, as drawn; each entry makes its layer given its index.
+      const stack: ((index: number) => LottieLayer)[] = [];
       if (options.background !== false) {
-        layers.push(solidLayer(layers.length + 1, w, h, size.background, frames));
+        stack.push((i) => solidLayer(i, w, h, size.background, frames));
       }
+      for (const key of order) {
+        const t = tracks.get(key)!;
+        const tex = t.texture;
+        if (tex && tex.worst > TEXTURE_TOLERANCE) {
+          warnings.add(
+            `stroke ${t.id}: its texture is left out: its mesh bends ${round(tex.worst, 1)} px ` +
+              `from a rigid motion (frame ${tex.worstFrame}), and a Lottie image moves only ` +
+              `as a whole (within ${TEXTURE_TOLERANCE} px)`,
+          );
+        }
+        if (!tex || tex.worst > TEXTURE_TOLERANCE) {
+          stack.push((i) => strokeLayer(t, i, frames, { line: true, fill: true }));
+          continue;
+        }
+        let id = assetIds.get(tex.image);
+        if (id === undefined) {
+          id = `image_${assets.length}`;
+          assetIds.set(tex.image, id);
+          assets.push({ id, w: tex.width, h: tex.height, u: '', p: tex.image, e: 1 });
+        }
+        const refId = id;
+        // The renderer's order: fill, then texture, then line.
+        if (t.fill) stack.push((i) => strokeLayer(t, i, frames, { line: false, fill: true }));
+        stack.push((i) => imageLayer(t, tex, refId, i, frames));
+        stack.push((i) => strokeLayer(t, i, frames, { line: true, fill: false }));
+      }
+      // Lottie draws its first layer on top: the last thing drawn comes first.
+      const layers = stack.reverse().map((make, i) => make(i + 1));
       return {
         json: {
           v: '5.7.4',
@@ -138,7 +211,7 @@ export function createLottieBuilder(options: LottieOptions) {
           h,
           nm: options.name ?? 'Energy Brushes',
           ddd: 0,
-          assets: [],
+          assets,
           layers,
         },
         warnings: [...warnings],
@@ -147,7 +220,12 @@ export function createLottieBuilder(options: LottieOptions) {
   };
 }
 
-function strokeLayer(t: Track, index: number, frames: number): LottieLayer {
+function strokeLayer(
+  t: Track,
+  index: number,
+  frames: number,
+  parts: { line: boolean; fill: boolean },
+): LottieLayer {
   // A vertex every few samples, joined by curves through them (Catmull-Rom), is the
   // same line at a third of the file.
   const n = Math.max(2, Math.min(MAX_VERTICES, Math.ceil(t.maxCount / SAMPLES_PER_VERTEX) + 1));
@@ -165,17 +243,19 @@ function strokeLayer(t: Track, index: number, frames: number): LottieLayer {
     );
   }
   const items: Record<string, unknown>[] = [{ ty: 'sh', nm: 'path', ks: { a: 1, k: keys } }];
-  items.push({
-    ty: 'st',
-    nm: 'line',
-    c: { a: 0, k: rgba(t.color) },
-    o: { a: 0, k: opacityPercent(t.color, t.opacity) },
-    w: { a: 0, k: round(t.width) },
-    lc: 2,
-    lj: 2,
-    ml: 4,
-  });
-  if (t.fill) {
+  if (parts.line) {
+    items.push({
+      ty: 'st',
+      nm: 'line',
+      c: { a: 0, k: rgba(t.color) },
+      o: { a: 0, k: opacityPercent(t.color, t.opacity) },
+      w: { a: 0, k: round(t.width) },
+      lc: 2,
+      lj: 2,
+      ml: 4,
+    });
+  }
+  if (t.fill && parts.fill) {
     items.push({
       ty: 'fl',
       nm: 'fill',
@@ -189,7 +269,7 @@ function strokeLayer(t: Track, index: number, frames: number): LottieLayer {
     ddd: 0,
     ind: index,
     ty: 4,
-    nm: `${t.layer}/${t.id}`,
+    nm: `${t.layer}/${t.id}${parts.line ? '' : '/fill'}`,
     sr: 1,
     ks: layerTransform(),
     ao: 0,
@@ -199,6 +279,199 @@ function strokeLayer(t: Track, index: number, frames: number): LottieLayer {
     bm: 0,
     shapes: [{ ty: 'gr', nm: t.id, it: items }],
   };
+}
+
+/**
+ * Starts following a stroke's texture, or says why it cannot be: its image must be
+ * decoded (for its size) and its mesh must have triangles.
+ */
+function startTexture(
+  s: StrokeView,
+  images: ImageLookup<DrawableImage> | null | undefined,
+  warnings: Set<string>,
+): TextureTrack | null {
+  if (!s.texture) return null;
+  const image = images?.get(s.texture.image);
+  if (!image || !(image.width > 0) || !(image.height > 0)) {
+    warnings.add(`stroke ${s.id}: its texture is left out: its image was not decoded`);
+    return null;
+  }
+  if (!s.triangles || s.triangles.length < 3) return null;
+  const outline = new Float64Array(2 * s.count);
+  for (let i = 0; i < s.count; i++) {
+    outline[2 * i] = s.texture.uv[2 * i] * image.width;
+    outline[2 * i + 1] = s.texture.uv[2 * i + 1] * image.height;
+  }
+  return {
+    image: s.texture.image,
+    width: image.width,
+    height: image.height,
+    outline,
+    fits: [],
+    worst: 0,
+    worstFrame: 0,
+  };
+}
+
+/** Fits this frame's rigid motion of the texture and keeps the worst residual. */
+function fitTexture(tex: TextureTrack, s: StrokeView, xy: Float64Array, frame: number): void {
+  if (!s.texture) return;
+  const fit = new Float64Array(4);
+  const residual = fitSimilarity(s.texture.uv, tex.width, tex.height, xy, s.count, fit);
+  tex.fits[frame] = fit;
+  if (!(residual <= tex.worst)) {
+    tex.worst = Number.isFinite(residual) ? residual : Infinity;
+    tex.worstFrame = frame;
+  }
+}
+
+/**
+ * The least-squares similarity from the texture's pixels qᵢ = (uᵢ·w, vᵢ·h) to the
+ * samples pᵢ: p ≈ M·q + t, M = [a −b; b a] (rotation by atan2(b, a), scale |(a, b)|).
+ * With q̄, p̄ the centroids and q′, p′ the points about them, minimizing Σ‖M·q′ − p′‖²
+ * gives a = Σ q′·p′ / Σ|q′|², b = Σ q′×p′ / Σ|q′|², and t = p̄ − M·q̄ (Umeyama's fit
+ * without reflection). Writes [a, b, tx, ty] to out; returns the largest ‖M·q + t − p‖.
+ */
+export function fitSimilarity(
+  uv: ArrayLike<number>,
+  w: number,
+  h: number,
+  xy: ArrayLike<number>,
+  count: number,
+  out: Float64Array,
+): number {
+  if (count === 0) {
+    out.fill(0);
+    return 0;
+  }
+  let qx = 0;
+  let qy = 0;
+  let px = 0;
+  let py = 0;
+  for (let i = 0; i < count; i++) {
+    qx += uv[2 * i] * w;
+    qy += uv[2 * i + 1] * h;
+    px += xy[2 * i];
+    py += xy[2 * i + 1];
+  }
+  qx /= count;
+  qy /= count;
+  px /= count;
+  py /= count;
+  let dot = 0;
+  let cross = 0;
+  let norm = 0;
+  for (let i = 0; i < count; i++) {
+    const ux = uv[2 * i] * w - qx;
+    const uy = uv[2 * i + 1] * h - qy;
+    const vx = xy[2 * i] - px;
+    const vy = xy[2 * i + 1] - py;
+    dot += ux * vx + uy * vy;
+    cross += ux * vy - uy * vx;
+    norm += ux * ux + uy * uy;
+  }
+  // All samples on one texture pixel: no rotation or scale to tell; keep the image's size.
+  const a = norm > 1e-12 ? dot / norm : 1;
+  const b = norm > 1e-12 ? cross / norm : 0;
+  const tx = px - (a * qx - b * qy);
+  const ty = py - (b * qx + a * qy);
+  out[0] = a;
+  out[1] = b;
+  out[2] = tx;
+  out[3] = ty;
+  let worst = 0;
+  for (let i = 0; i < count; i++) {
+    const ux = uv[2 * i] * w;
+    const uy = uv[2 * i + 1] * h;
+    const d = Math.hypot(a * ux - b * uy + tx - xy[2 * i], b * ux + a * uy + ty - xy[2 * i + 1]);
+    if (!(d <= worst)) worst = d;
+  }
+  return worst;
+}
+
+/**
+ * The texture as an image layer: the asset drawn in its own pixels, moved by the
+ * fitted similarity of each frame (anchor at the image's origin, so position is the
+ * translation, rotation and scale the rest), masked to the stroke's outline in image
+ * pixels. The mask need not be key-framed: it moves with the layer, and the mesh is
+ * rigid enough that its outline keeps its place on the image.
+ */
+function imageLayer(
+  t: Track,
+  tex: TextureTrack,
+  refId: string,
+  index: number,
+  frames: number,
+): LottieLayer {
+  const position: [number, number][] = [];
+  const rotation: number[] = [];
+  const scale: number[] = [];
+  let angle = 0;
+  for (let f = 0; f < frames; f++) {
+    const fit = tex.fits[f] ?? tex.fits.find(Boolean);
+    if (!fit) continue;
+    // Unwrapped, so the player's in-between turns the short way.
+    const raw = (Math.atan2(fit[1], fit[0]) * 180) / Math.PI;
+    angle = f === 0 ? raw : angle + ((((raw - angle + 180) % 360) + 360) % 360) - 180;
+    position.push([round(fit[2], 2), round(fit[3], 2)]);
+    rotation.push(round(angle, 3));
+    scale.push(round(100 * Math.hypot(fit[0], fit[1]), 3));
+  }
+  const n = tex.outline.length >> 1;
+  const v: [number, number][] = [];
+  for (let i = 0; i < n; i++)
+    v.push([round(tex.outline[2 * i], 3), round(tex.outline[2 * i + 1], 3)]);
+  const zeros = v.map((): [number, number] => [0, 0]);
+  return {
+    ddd: 0,
+    ind: index,
+    ty: 2,
+    nm: `${t.layer}/${t.id}/texture`,
+    refId,
+    sr: 1,
+    ks: {
+      o: still(opacityPercent('#000', t.opacity)),
+      r: track(rotation, (r) => r),
+      p: track(position, (p) => [...p, 0]),
+      a: still([0, 0, 0]),
+      s: track(scale, (k) => [k, k, 100]),
+    },
+    ao: 0,
+    hasMask: true,
+    masksProperties: [
+      {
+        inv: false,
+        mode: 'a',
+        nm: 'outline',
+        pt: still({ i: zeros, o: zeros, v, c: true }),
+        o: still(100),
+        x: still(0),
+      },
+    ],
+    ip: 0,
+    op: frames,
+    st: 0,
+    bm: 0,
+  };
+}
+
+/** A property key-framed on every frame (linear in-between), or still when it never changes. */
+function track<T>(values: T[], toLottie: (v: T) => unknown) {
+  const first = JSON.stringify(values[0]);
+  if (values.every((v) => JSON.stringify(v) === first)) return still(toLottie(values[0]));
+  return {
+    a: 1,
+    k: values.map((v, f) =>
+      f < values.length - 1
+        ? { t: f, s: wrap(toLottie(v)), i: { x: [1], y: [1] }, o: { x: [0], y: [0] } }
+        : { t: f, s: wrap(toLottie(v)) },
+    ),
+  };
+}
+
+/** Key-frame values are arrays, a scalar's too. */
+function wrap(v: unknown): unknown[] {
+  return Array.isArray(v) ? v : [v];
 }
 
 function solidLayer(index: number, w: number, h: number, color: string, frames: number) {

@@ -72,7 +72,7 @@ export async function render(io: Io, file: string, options: RenderOptions): Prom
   const images = await loadTextures(scene, file);
 
   if (kind === 'lottie') {
-    await renderLottie(io, scene, loop, frames, fps, options);
+    await renderLottie(io, scene, loop, frames, fps, options, images);
     return;
   }
   const canvas = createCanvas(width, height);
@@ -120,8 +120,10 @@ async function renderLottie(
   frames: number,
   fps: number,
   options: RenderOptions,
+  images: Awaited<ReturnType<typeof loadTextures>>,
 ): Promise<void> {
-  const lottie = createLottieBuilder({ fps, scale: options.scale });
+  // The images give the textures their pixel size.
+  const lottie = createLottieBuilder({ fps, scale: options.scale, images });
   const progress = progressBar(io.stderr, 'render', frames);
   const meter = createLoopMeter();
   try {

@@ -82,7 +82,7 @@ export function startExport(
       message:
         `Exported ${name}: ${formatBytes(r.bytes.byteLength)}, ${r.frames} frames, ` +
         `${r.width} × ${r.height}${r.codec ? `, ${r.codec.toUpperCase()}` : ''} in ${seconds.toFixed(1)} s`,
-      details: r.loop,
+      details: [r.loop, ...r.warnings].filter(Boolean).join('; ') || null,
     });
   };
   w.onerror = (e) => {

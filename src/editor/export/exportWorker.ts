@@ -21,6 +21,7 @@ export type ExportReply =
       fps: number;
       codec: string | null;
       loop: string | null;
+      warnings: string[];
     }
   | { type: 'error'; message: string };
 

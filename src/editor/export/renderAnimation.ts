@@ -29,6 +29,8 @@ export interface ExportResult {
   codec: string | null;
   /** The loop's make-up and its seam, for people. */
   loop: string | null;
+  /** What the format could not say (Lottie: a texture left out, and why). */
+  warnings: string[];
 }
 
 export type ProgressReport = (done: number, total: number) => void;
@@ -79,11 +81,16 @@ export async function renderAnimation(
   /** Lottie takes the frames' shapes, not their pixels. */
   const lottie =
     format === 'lottie'
-      ? createLottieBuilder({ fps, scale: settings.scale, background: !transparent })
+      ? createLottieBuilder({ fps, scale: settings.scale, background: !transparent, images })
       : null;
+  let warnings: string[] = [];
   if (format === 'lottie') {
     add = async () => {};
-    finish = async () => new TextEncoder().encode(JSON.stringify(lottie!.finish().json));
+    finish = async () => {
+      const result = lottie!.finish();
+      warnings = result.warnings;
+      return new TextEncoder().encode(JSON.stringify(result.json));
+    };
   } else if (format === 'gif') {
     const gif = createGifEncoder(width, height, fps, {
       palette: settings.gifPalette,
@@ -146,6 +153,7 @@ export async function renderAnimation(
     fps,
     codec,
     loop: loop ? `${describeLoop(loop, scene.fps)}; ${describeLoopJump(meter.result())}` : null,
+    warnings,
   };
 }
 
