@@ -546,6 +546,57 @@ test('Lottie from the dialog: a shape layer per stroke, key-framed on every fram
   await expect(status).toContainText('Exported');
 });
 
+test('Lottie from the dialog: a texture carried rigidly is an image layer, a flapping one is left out and said so', async ({
+  page,
+}) => {
+  const open = async (scene: object) => {
+    const chooser = page.waitForEvent('filechooser');
+    await page.getByRole('button', { name: 'Open' }).click();
+    await (
+      await chooser
+    ).setFiles({
+      name: 'patch.json',
+      mimeType: 'application/json',
+      buffer: Buffer.from(JSON.stringify(scene)),
+    });
+    await expect(page.getByText('320 × 240 px')).toBeVisible();
+  };
+  const lottie = async () => {
+    const download = page.waitForEvent('download');
+    const status = await exportWith(page, {
+      format: 'Lottie',
+      scale: '100%',
+      fps: '30 fps',
+      seconds: '0.5',
+      loop: false,
+    });
+    const file = await downloaded(download);
+    await expect(status).toContainText('Exported');
+    const json = JSON.parse(new TextDecoder().decode(file.bytes)) as {
+      assets: { w: number; h: number; e: number; p: string }[];
+      layers: { ty: number; nm: string }[];
+    };
+    return { json, status };
+  };
+  // A static stroke: the wind cannot bend it, so its mesh is rigid.
+  const rigid = texturedScene() as { layers: { strokes: Record<string, unknown>[] }[] };
+  rigid.layers[0].strokes[0].dynamic = false;
+  await open(rigid);
+  const still = await lottie();
+  expect(still.json.assets).toMatchObject([{ w: 32, h: 32, e: 1 }]);
+  expect(still.json.assets[0].p).toMatch(/^data:image\/png;base64,/);
+  expect(still.json.layers.filter((l) => l.ty === 2).map((l) => l.nm)).toEqual(['l1/s1/texture']);
+  await page.getByRole('button', { name: 'Dismiss' }).click();
+
+  await open(texturedScene());
+  const flapping = await lottie();
+  expect(flapping.json.assets).toEqual([]);
+  expect(flapping.json.layers.some((l) => l.ty === 2)).toBe(false);
+  await expect(flapping.status).toContainText(
+    /stroke s1: its texture is left out: its mesh bends [\d.]+ px from a rigid motion/,
+  );
+});
+
 test('a loop exported from the editor is `render --loop`, frame for frame', async ({ page }) => {
   const doc = await documentJson(page);
   const download = page.waitForEvent('download');

@@ -173,6 +173,8 @@ describe('Lottie export: textures', () => {
             speed: 1,
           },
           strokes: [
+            // Under the texture, but its line is drawn over it, as every line of a layer is.
+            stroke({ id: 'h', points: line(20, 200, 70), dynamic: false }),
             stroke({
               id: 't',
               points: box,
@@ -180,6 +182,14 @@ describe('Lottie export: textures', () => {
               fill: '#ffcc00',
               dynamic: false,
               texture,
+            }),
+            // Filled, never near the texture: one layer, under it.
+            stroke({
+              id: 'far',
+              points: box.map(([x, y]): [number, number] => [x + 300, y + 200]),
+              closed: true,
+              fill: '#00ff00',
+              dynamic: false,
             }),
           ],
         }),
@@ -190,24 +200,27 @@ describe('Lottie export: textures', () => {
     const meshes: { xy: number[]; uv: number[] }[] = [];
     for (let f = 0; f < 12; f++) {
       if (f > 0) step(world);
-      const s = frameOf(world).layers[0].strokes[0];
+      const s = frameOf(world).layers[0].strokes[1];
       meshes.push({ xy: Array.from(s.xy), uv: Array.from(s.texture!.uv) });
       lottie.add(frameOf(world));
     }
     const { json, warnings } = lottie.finish();
     expect(warnings).toEqual([]);
-    // Fill below the image, the line above it, as the renderer draws them.
+    // Fills below the image, the lines above it, as the renderer draws them.
     expect(json.layers.map((l) => [l.nm, l.ty])).toEqual([
       ['l1/t', 4],
+      ['l1/h', 4],
       ['l1/t/texture', 2],
+      ['l1/far', 4],
       ['l1/t/fill', 4],
       ['background', 1],
     ]);
     expect(json.assets).toEqual([{ id: 'image_0', w: 80, h: 60, u: '', p: IMAGE, e: 1 }]);
-    const image = json.layers[1] as Record<string, unknown>;
+    const image = json.layers[2] as Record<string, unknown>;
     expect(image).toMatchObject({ refId: 'image_0', hasMask: true, ip: 0, op: 12 });
     expect(items(json.layers[0]).map((i) => i.ty)).toEqual(['sh', 'st', 'tr']);
-    expect(items(json.layers[2]).map((i) => i.ty)).toEqual(['sh', 'fl', 'tr']);
+    expect(items(json.layers[3]).map((i) => i.ty)).toEqual(['sh', 'st', 'fl', 'tr']);
+    expect(items(json.layers[4]).map((i) => i.ty)).toEqual(['sh', 'fl', 'tr']);
     // The mask is the outline on the image: the whole 80×60 image here.
     const mask = (image.masksProperties as { pt: { k: { v: number[][]; c: boolean } } }[])[0];
     expect(mask.pt.k.c).toBe(true);

@@ -19,8 +19,9 @@ extend([namesPlugin]);
  * similarity (rotation, uniform scale, translation) that best takes the texture's
  * pixels to the mesh's samples is fitted by least squares; if the worst sample of
  * all frames is within TEXTURE_TOLERANCE of it, the image is exported with that
- * transform key-framed on every frame, masked to the stroke's outline, between the
- * stroke's fill and its line as the renderer draws them. See fitSimilarity.
+ * transform key-framed on every frame, masked to the stroke's outline, in the
+ * renderer's order within a layer: over the fills, under the lines (a filled stroke
+ * whose line comes near a texture is split in two layers for it). See fitSimilarity.
  *
  * What Lottie cannot say is left out, with a warning: a line's varying width (pen
  * pressure) becomes its mean width; a texture whose mesh bends further than the
@@ -97,6 +98,8 @@ interface Track {
   /** Per frame, the polyline [x0, y0, …] in output px. */
   polylines: Float64Array[];
   maxCount: number;
+  /** Per frame, the bounds in output px, the line's half width included: [x0, y0, x1, y1]. */
+  boxes: Float64Array[];
   texture: TextureTrack | null;
 }
 
@@ -147,6 +150,7 @@ export function createLottieBuilder(options: LottieOptions) {
               opacity: s.opacity,
               width: (s.count > 0 ? w / s.count : 1) * options.scale,
               polylines: [],
+              boxes: [],
               maxCount: 0,
               texture: startTexture(s, options.images, warnings),
             };
@@ -156,6 +160,7 @@ export function createLottieBuilder(options: LottieOptions) {
           const p = new Float64Array(2 * s.count);
           for (let i = 0; i < 2 * s.count; i++) p[i] = s.xy[i] * options.scale;
           t.polylines[frames] = p;
+          t.boxes[frames] = bounds(p, t.width / 2);
           t.maxCount = Math.max(t.maxCount, s.count);
           if (t.texture) fitTexture(t.texture, s, p, frames);
         }
@@ -173,31 +178,60 @@ export function createLottieBuilder(options: LottieOptions) {
       if (options.background !== false) {
         stack.push((i) => solidLayer(i, w, h, size.background, frames));
       }
-      for (const key of order) {
-        const t = tracks.get(key)!;
-        const tex = t.texture;
-        if (tex && tex.worst > TEXTURE_TOLERANCE) {
+      const rigid = (t: Track): t is Track & { texture: TextureTrack } =>
+        t.texture !== null && t.texture.worst <= TEXTURE_TOLERANCE;
+      for (const t of tracks.values()) {
+        if (t.texture && !rigid(t)) {
           warnings.add(
-            `stroke ${t.id}: its texture is left out: its mesh bends ${round(tex.worst, 1)} px ` +
-              `from a rigid motion (frame ${tex.worstFrame}), and a Lottie image moves only ` +
+            `stroke ${t.id}: its texture is left out: its mesh bends ${round(t.texture.worst, 1)} px ` +
+              `from a rigid motion (frame ${t.texture.worstFrame}), and a Lottie image moves only ` +
               `as a whole (within ${TEXTURE_TOLERANCE} px)`,
           );
         }
-        if (!tex || tex.worst > TEXTURE_TOLERANCE) {
-          stack.push((i) => strokeLayer(t, i, frames, { line: true, fill: true }));
+      }
+      // Scene layers in order, each with its strokes in order.
+      const byLayer = new Map<string, Track[]>();
+      for (const key of order) {
+        const t = tracks.get(key)!;
+        byLayer.set(t.layer, [...(byLayer.get(t.layer) ?? []), t]);
+      }
+      for (const group of byLayer.values()) {
+        const textured = group.filter(rigid);
+        if (textured.length === 0) {
+          // A shape layer per stroke, its fill under its line.
+          for (const t of group) stack.push((i) => strokeLayer(t, i, frames, ALL));
           continue;
         }
-        let id = assetIds.get(tex.image);
-        if (id === undefined) {
-          id = `image_${assets.length}`;
-          assetIds.set(tex.image, id);
-          assets.push({ id, w: tex.width, h: tex.height, u: '', p: tex.image, e: 1 });
+        // The renderer's order within a layer: every fill, then the textures, then every
+        // line. A filled stroke whose line may cross a texture becomes two shape layers,
+        // its fill under the textures and its line over them; one that never comes near
+        // a texture stays one layer, under them (its path is then written once).
+        const near = (t: Track) =>
+          textured.some((u) => u !== t && t.boxes.some((b, f) => overlaps(b, u.boxes[f])));
+        const split = new Set(group.filter((t) => t.fill && (rigid(t) || near(t))));
+        for (const t of group) {
+          if (t.fill) stack.push((i) => strokeLayer(t, i, frames, split.has(t) ? FILL : ALL));
         }
-        const refId = id;
-        // The renderer's order: fill, then texture, then line.
-        if (t.fill) stack.push((i) => strokeLayer(t, i, frames, { line: false, fill: true }));
-        stack.push((i) => imageLayer(t, tex, refId, i, frames));
-        stack.push((i) => strokeLayer(t, i, frames, { line: true, fill: false }));
+        for (const t of textured) {
+          let id = assetIds.get(t.texture.image);
+          if (id === undefined) {
+            id = `image_${assets.length}`;
+            assetIds.set(t.texture.image, id);
+            assets.push({
+              id,
+              w: t.texture.width,
+              h: t.texture.height,
+              u: '',
+              p: t.texture.image,
+              e: 1,
+            });
+          }
+          const refId = id;
+          stack.push((i) => imageLayer(t, t.texture, refId, i, frames));
+        }
+        for (const t of group) {
+          if (!t.fill || split.has(t)) stack.push((i) => strokeLayer(t, i, frames, LINE));
+        }
       }
       // Lottie draws its first layer on top: the last thing drawn comes first.
       const layers = stack.reverse().map((make, i) => make(i + 1));
@@ -219,6 +253,26 @@ export function createLottieBuilder(options: LottieOptions) {
     },
   };
 }
+
+function bounds(p: Float64Array, margin: number): Float64Array {
+  const b = Float64Array.of(Infinity, Infinity, -Infinity, -Infinity);
+  for (let i = 0; i < p.length; i += 2) {
+    b[0] = Math.min(b[0], p[i] - margin);
+    b[1] = Math.min(b[1], p[i + 1] - margin);
+    b[2] = Math.max(b[2], p[i] + margin);
+    b[3] = Math.max(b[3], p[i + 1] + margin);
+  }
+  return b;
+}
+
+/** Whether two bounds meet; a frame where either is missing does not. */
+function overlaps(a: Float64Array | undefined, b: Float64Array | undefined): boolean {
+  return !!a && !!b && a[0] <= b[2] && b[0] <= a[2] && a[1] <= b[3] && b[1] <= a[3];
+}
+
+const ALL = { line: true, fill: true };
+const FILL = { line: false, fill: true };
+const LINE = { line: true, fill: false };
 
 function strokeLayer(
   t: Track,
