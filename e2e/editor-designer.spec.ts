@@ -653,3 +653,109 @@ test('the key-frame list and the eraser, on a saved particle', async ({ page }) 
   await button(page, 'Key-frame 2').click();
   await page.screenshot({ path: `${SHOTS}/designer-saved.png` });
 });
+
+/**
+ * Where the preview's test stroke is, in preview px (the scene's 320 × 200): the mean
+ * row of its dark ink in the column at x, a quarter of the way along the stroke and
+ * out of the particle's reach (it crosses at x = 160).
+ */
+async function previewStrokeY(page: Page, x = 100): Promise<number | null> {
+  return page
+    .getByRole('img', { name: 'Particle preview: one particle crossing a test stroke' })
+    .evaluate((el: HTMLCanvasElement, x) => {
+      const k = el.width / 320;
+      const ctx = el.getContext('2d')!;
+      const column = ctx.getImageData(Math.round(x * k), 0, 1, el.height).data;
+      let sum = 0;
+      let n = 0;
+      for (let row = 0; row < el.height; row++) {
+        const [r, g, b] = column.slice(4 * row, 4 * row + 3);
+        // The stroke's slate (#334155), not the white ground or the coloured overlays.
+        if (r < 90 && g < 110 && b < 130 && Math.abs(r - 0x33) < 40) {
+          sum += row;
+          n++;
+        }
+      }
+      return n > 0 ? sum / n / k : null;
+    }, x);
+}
+
+/** Pixels of the gravity badge's colour (#0f766e) in the preview's top-left corner. */
+async function previewGravityBadge(page: Page): Promise<number> {
+  return page
+    .getByRole('img', { name: 'Particle preview: one particle crossing a test stroke' })
+    .evaluate((el: HTMLCanvasElement) => {
+      const k = el.width / 320;
+      const data = el
+        .getContext('2d')!
+        .getImageData(0, 0, Math.round(100 * k), Math.round(100 * k)).data;
+      let n = 0;
+      for (let i = 0; i < data.length; i += 4)
+        if (
+          Math.abs(data[i] - 0x0f) < 30 &&
+          Math.abs(data[i + 1] - 0x76) < 30 &&
+          Math.abs(data[i + 2] - 0x6e) < 30
+        )
+          n++;
+      return n;
+    });
+}
+
+test('the preview acts with static forces: its own gravity, then the layer’s, the test stroke hanging under them', async ({
+  page,
+}) => {
+  mkdirSync(SHOTS, { recursive: true });
+  await button(page, 'Flow particle design').click();
+  // An empty design: its particle moves nothing, so what moves the stroke is the forces.
+  await button(page, 'New particle').click();
+  const forces = page.getByRole('group', { name: 'Static forces in the preview' });
+  // Without forces the stroke lies where it is drawn, across the middle (y = 100).
+  await expect
+    .poll(async () => Math.abs(((await previewStrokeY(page)) ?? 0) - 100))
+    .toBeLessThan(2);
+  expect(await previewGravityBadge(page)).toBe(0);
+  // The scene's layer has no gravity: nothing to preview with yet.
+  await expect(button(page, "Preview with the layer's static forces")).toBeDisabled();
+
+  await button(page, 'Preview gravity').click();
+  await expect(button(page, 'Preview gravity')).toHaveAttribute('aria-pressed', 'true');
+  // It hangs at once (it has settled before the particle starts), well below the middle.
+  await expect.poll(async () => ((await previewStrokeY(page)) ?? 0) - 100).toBeGreaterThan(20);
+  // Drawn as the main canvas draws a gravity: its badge and arrow.
+  await expect.poll(() => previewGravityBadge(page)).toBeGreaterThan(30);
+
+  // Pulling up, it hangs above the middle; weaker, it sags less.
+  await forces.getByRole('slider', { name: 'Gravity direction' }).fill('-90');
+  await expect.poll(async () => 100 - ((await previewStrokeY(page)) ?? 200)).toBeGreaterThan(20);
+  await forces.getByRole('slider', { name: 'Gravity direction' }).fill('90');
+  await expect.poll(async () => ((await previewStrokeY(page)) ?? 0) - 100).toBeGreaterThan(20);
+  const strong = (await previewStrokeY(page))!;
+  await forces.getByRole('slider', { name: 'Gravity strength' }).fill('3');
+  await expect.poll(async () => (await previewStrokeY(page))!).toBeLessThan(strong - 5);
+  // None of this is in the document.
+  expect(((await docLayers(page))[0] as { forces?: unknown[] }).forces ?? []).toEqual([]);
+
+  // The layer's own gravity, placed with the Energy brush tool, joins the preview.
+  await button(page, 'Preview gravity').click();
+  await expect
+    .poll(async () => Math.abs(((await previewStrokeY(page)) ?? 0) - 100))
+    .toBeLessThan(2);
+  await button(page, 'Energy brush').click();
+  await button(page, 'Gravity').click();
+  const at = await pageTransform(page);
+  await drag(page, at, [[600, 100]]);
+  await expect
+    .poll(async () =>
+      ((await docLayers(page))[0] as { forces?: { kind: string }[] }).forces?.map((f) => f.kind),
+    )
+    .toEqual(['gravity']);
+  await button(page, 'Flow particle design').click();
+  await expect(button(page, "Preview with the layer's static forces")).toBeEnabled();
+  await button(page, "Preview with the layer's static forces").click();
+  await expect.poll(async () => ((await previewStrokeY(page)) ?? 0) - 100).toBeGreaterThan(20);
+  // For a person to look at: a swirling design under the layer's gravity and the preview's own.
+  await button(page, 'Preview gravity').click();
+  await button(page, 'Preset Explosion').click();
+  await page.waitForTimeout(700);
+  await page.screenshot({ path: `${SHOTS}/designer-gravity.png` });
+});

@@ -17,8 +17,15 @@ import {
   toParticle,
 } from '../src/editor/designer/designDraft.ts';
 import { formatDivergence } from '../src/editor/designer/formatDivergence.ts';
-import { keyframeIndexAt, previewScene } from '../src/editor/designer/previewScene.ts';
-import { compile, loadScene, step } from '../src/core/index.ts';
+import {
+  DEFAULT_PREVIEW_FORCES,
+  keyframeIndexAt,
+  previewForces,
+  previewScene,
+  SETTLE_FRAMES,
+  startPreview,
+} from '../src/editor/designer/previewScene.ts';
+import { compile, frameOf, loadScene, step, type StaticForce } from '../src/core/index.ts';
 
 function sceneWithLayer(): Scene {
   return { ...emptyScene(), layers: [defaultLayer('l1', 'Layer 1')] };
@@ -92,6 +99,96 @@ describe('design drafts', () => {
     // The particle travels up (−y on screen) and its field pushes along its travel.
     expect(w.layers[0].strokes[0].s.xy[2 * 15 + 1]).toBeLessThan(y0 - 1);
     expect([0, 4, 5, 12, 13].map((a) => keyframeIndexAt([5, 8], a))).toEqual([0, 0, 1, 1, 0]);
+  });
+});
+
+describe('designer preview with static forces', () => {
+  const particle = toParticle(upward(), 'preview-particle');
+  const layerForces: StaticForce[] = [
+    { id: 'g', kind: 'gravity', strength: 5, direction: [1, 0], path: [], size: 80 },
+    {
+      id: 'w',
+      kind: 'wind',
+      strength: 20,
+      direction: [0, 1],
+      path: [
+        [0, 0],
+        [900, 0],
+      ],
+      size: 40,
+    },
+    { id: 'a', kind: 'attractor', strength: 20, direction: [0, 1], path: [[400, 300]], size: 80 },
+  ];
+  /** The middle of the test stroke's samples, and its anchored first sample. */
+  const middleAndEnd = (xy: Float64Array, count: number) => {
+    const m = count >> 1;
+    return { mid: [xy[2 * m], xy[2 * m + 1]], end: [xy[0], xy[1]] };
+  };
+
+  it('takes its own gravity, and the layer’s gravity forces when asked; other kinds are counted out', () => {
+    expect(previewForces(DEFAULT_PREVIEW_FORCES, layerForces)).toEqual({ forces: [], leftOut: 0 });
+    const own = previewForces({ ...DEFAULT_PREVIEW_FORCES, gravity: true, gravityAngle: 180 }, []);
+    expect(own.forces).toEqual([
+      {
+        id: 'preview-gravity',
+        kind: 'gravity',
+        strength: 10,
+        direction: [-1, 0],
+        path: [],
+        size: 80,
+      },
+    ]);
+    const both = previewForces(
+      { ...DEFAULT_PREVIEW_FORCES, gravity: true, layerForces: true },
+      layerForces,
+    );
+    expect(both.forces.map((f) => [f.id, f.kind, f.direction])).toEqual([
+      ['layer-g', 'gravity', [1, 0]],
+      ['preview-gravity', 'gravity', [0, 1]],
+    ]);
+    expect(both.leftOut).toBe(2);
+    // The scene with them is a valid document.
+    expect(loadScene(previewScene(particle, both.forces)).ok).toBe(true);
+  });
+
+  it('without forces starts at once from the drawn stroke, as before', () => {
+    const { world, start } = startPreview(previewScene(particle));
+    expect(start).toBe(0);
+    expect(world.frame).toBe(0);
+  });
+
+  it('under gravity, the test stroke has sagged and come to rest before the particle starts', () => {
+    const { forces } = previewForces({ ...DEFAULT_PREVIEW_FORCES, gravity: true }, []);
+    const sc = previewScene(particle, forces);
+    const { world, start } = startPreview(sc);
+    expect(start).toBe(SETTLE_FRAMES);
+    const s = frameOf(world).layers[0].strokes[0];
+    const { mid, end } = middleAndEnd(s.xy, s.count);
+    // Anchored ends stay at the drawn height; the middle hangs well below (y down).
+    expect(end[1]).toBeCloseTo(100, 6);
+    expect(mid[1] - end[1]).toBeGreaterThan(10);
+    // At rest: a few more frames without the particle's reach barely move it.
+    const before = Array.from(s.xy.slice(0, 2 * s.count));
+    const probe = compile({ ...sc, layers: sc.layers.map((l) => ({ ...l, brushes: [] })) });
+    for (let i = 0; i < SETTLE_FRAMES + 10; i++) step(probe);
+    const after = probe.layers[0].strokes[0].s.xy;
+    let moved = 0;
+    for (let i = 0; i < before.length; i++) moved = Math.max(moved, Math.abs(after[i] - before[i]));
+    expect(moved).toBeLessThan(0.5);
+    // The brush is in, and emits its particle on the next step.
+    expect(frameOf(world).layers[0].particles).toHaveLength(0);
+    step(world);
+    expect(frameOf(world).layers[0].particles).toHaveLength(1);
+  });
+
+  it('sags the other way under a gravity pulling up', () => {
+    const { forces } = previewForces(
+      { ...DEFAULT_PREVIEW_FORCES, gravity: true, gravityAngle: -90 },
+      [],
+    );
+    const s = frameOf(startPreview(previewScene(particle, forces)).world).layers[0].strokes[0];
+    const { mid, end } = middleAndEnd(s.xy, s.count);
+    expect(end[1] - mid[1]).toBeGreaterThan(10);
   });
 });
 

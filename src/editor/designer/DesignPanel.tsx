@@ -1,6 +1,7 @@
 import { useRef } from 'react';
 import { useStore } from 'zustand';
 import { PARTICLE_PRESETS } from '../../core/index.ts';
+import { FORCE_COLORS } from '../../render/index.ts';
 import type { EditorStore } from '../state/editorStore.ts';
 import { ClearIcon } from '../ui/Icons.tsx';
 import { Slider } from '../ui/Slider.tsx';
@@ -9,7 +10,8 @@ import { commitRaw, draftFromPreset, newDraft } from './designDraft.ts';
 import { designerFor, type Designer } from './designer.ts';
 import { FieldCanvas } from './FieldCanvas.tsx';
 import { KeyframeList } from './KeyframeList.tsx';
-import { ParticlePreview } from './ParticlePreview.tsx';
+import { ParticlePreview, useLayerForces } from './ParticlePreview.tsx';
+import { previewForces, type PreviewForceSettings } from './previewScene.ts';
 import { exportDesign, importParticleFile, PARTICLE_FILE_SUFFIX } from './particleFileIo.ts';
 import { formatDivergence } from './formatDivergence.ts';
 
@@ -48,7 +50,8 @@ export function DesignPanel({ store }: { store: EditorStore }) {
             <h3 className="designer-heading" aria-hidden="true">
               Preview
             </h3>
-            <ParticlePreview designer={designer} />
+            <ParticlePreview designer={designer} store={store} />
+            <PreviewForces store={store} designer={designer} />
           </div>
           <SaveActions store={store} designer={designer} />
         </div>
@@ -242,6 +245,81 @@ function Properties({ designer }: { designer: Designer }) {
           />
         </label>
       </div>
+    </div>
+  );
+}
+
+/**
+ * Static forces in the preview, to design a particle as it will act with them (hair
+ * that falls and swirls): a gravity of the preview's own, and the active layer's
+ * gravity. They change the preview only, never the document.
+ */
+function PreviewForces({ store, designer }: { store: EditorStore; designer: Designer }) {
+  const settings = useStore(designer.state, (s) => s.previewForces);
+  const layerForces = useLayerForces(store);
+  const layerName = useStore(
+    store,
+    (s) => s.doc.layers.find((l) => l.id === s.activeLayerId)?.name ?? null,
+  );
+  const change = (patch: Partial<PreviewForceSettings>) =>
+    designer.set({ previewForces: { ...settings, ...patch } });
+  const gravities = layerForces.filter((f) => f.kind === 'gravity').length;
+  const { leftOut } = previewForces({ ...settings, layerForces: true }, layerForces);
+  return (
+    <div className="preview-forces" role="group" aria-label="Static forces in the preview">
+      <div className="segmented wrap">
+        <ToggleButton
+          pressed={settings.gravity}
+          label="Preview gravity"
+          title="Try the design under a gravity of the preview's own (the scene is not changed)"
+          onClick={() => change({ gravity: !settings.gravity })}
+        >
+          <span className="dot" style={{ background: FORCE_COLORS.gravity }} aria-hidden="true" />
+          Gravity
+        </ToggleButton>
+        <ToggleButton
+          pressed={settings.layerForces && gravities > 0}
+          disabled={gravities === 0}
+          label="Preview with the layer's static forces"
+          title={
+            gravities === 0
+              ? `${layerName ?? 'The active layer'} has no gravity to preview with`
+              : `Add the gravity of ${layerName ?? 'the active layer'} to the preview`
+          }
+          onClick={() => change({ layerForces: !settings.layerForces })}
+        >
+          Layer's forces{gravities > 0 ? ` (${gravities})` : ''}
+        </ToggleButton>
+      </div>
+      {settings.gravity && (
+        <>
+          <Slider
+            label="Gravity strength"
+            min={0}
+            max={60}
+            step={1}
+            value={settings.gravityStrength}
+            title="How fast it pulls, px per unit time, as a Gravity force's strength"
+            onChange={(v) => change({ gravityStrength: v })}
+          />
+          <Slider
+            label="Gravity direction"
+            min={-180}
+            max={180}
+            step={1}
+            value={settings.gravityAngle}
+            format={(v) => `${v}°`}
+            title="The way it pulls: 90° is down"
+            onChange={(v) => change({ gravityAngle: v })}
+          />
+        </>
+      )}
+      {settings.layerForces && leftOut > 0 && (
+        <p className="preview-forces-note">
+          {leftOut === 1 ? 'One force' : `${leftOut} forces`} of the layer (wind, attractor,
+          repeller) act at places on the canvas, not in the preview.
+        </p>
+      )}
     </div>
   );
 }

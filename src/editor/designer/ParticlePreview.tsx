@@ -1,7 +1,8 @@
 import { useEffect, useRef, useState } from 'react';
 import { useStore } from 'zustand';
-import { compile, frameOf, step, type World } from '../../core/index.ts';
+import { frameOf, step, type StaticForce } from '../../core/index.ts';
 import { draw } from '../../render/index.ts';
+import type { EditorStore } from '../state/editorStore.ts';
 import { toParticle } from './designDraft.ts';
 import type { Designer } from './designer.ts';
 import {
@@ -9,13 +10,31 @@ import {
   PREVIEW_FRAMES,
   PREVIEW_HEIGHT,
   PREVIEW_WIDTH,
+  previewForces,
   previewScene,
+  startPreview,
 } from './previewScene.ts';
 
-/** The design acting on a test stroke, looping; it restarts whenever the design changes. */
-export function ParticlePreview({ designer }: { designer: Designer }) {
+const NO_FORCES: StaticForce[] = [];
+
+/** The active layer's static forces (a stable empty list when it has none). */
+export function useLayerForces(store: EditorStore): readonly StaticForce[] {
+  return useStore(
+    store,
+    (s) => s.doc.layers.find((l) => l.id === s.activeLayerId)?.forces ?? NO_FORCES,
+  );
+}
+
+/**
+ * The design acting on a test stroke, looping, with the static forces chosen for the
+ * preview (drawn as the main canvas draws them); it restarts whenever the design or
+ * the forces change.
+ */
+export function ParticlePreview({ designer, store }: { designer: Designer; store: EditorStore }) {
   const ref = useRef<HTMLCanvasElement>(null);
   const draft = useStore(designer.state, (s) => s.draft);
+  const settings = useStore(designer.state, (s) => s.previewForces);
+  const layerForces = useLayerForces(store);
   const [status, setStatus] = useState('');
 
   useEffect(() => {
@@ -23,9 +42,9 @@ export function ParticlePreview({ designer }: { designer: Designer }) {
     const ctx = canvas?.getContext('2d');
     if (!canvas || !ctx) return;
     const particle = toParticle(draft, 'preview-particle');
-    const scene = previewScene(particle);
+    const scene = previewScene(particle, previewForces(settings, layerForces).forces);
     const lifetimes = draft.keyframes.map((k) => k.lifetime);
-    let world: World = compile(scene);
+    let { world, start } = startPreview(scene);
     let last: number | null = null;
     let raf = 0;
     const dpr = window.devicePixelRatio || 1;
@@ -39,7 +58,7 @@ export function ParticlePreview({ designer }: { designer: Designer }) {
       if (steps === 0) return;
       last = last === null ? now : last + steps * (1000 / 60);
       for (let i = 0; i < steps; i++) {
-        if (world.frame >= PREVIEW_FRAMES) world = compile(scene);
+        if (world.frame - start >= PREVIEW_FRAMES) ({ world, start } = startPreview(scene));
         step(world);
       }
       const f = frameOf(world);
@@ -47,13 +66,13 @@ export function ParticlePreview({ designer }: { designer: Designer }) {
       // Changes a few times a run, so React renders seldom.
       setStatus(
         f.layers[0].particles.length > 0
-          ? `Key-frame ${keyframeIndexAt(lifetimes, world.frame) + 1} of ${lifetimes.length}`
+          ? `Key-frame ${keyframeIndexAt(lifetimes, world.frame - start) + 1} of ${lifetimes.length}`
           : 'Restarting…',
       );
     };
     raf = requestAnimationFrame(frame);
     return () => cancelAnimationFrame(raf);
-  }, [draft]);
+  }, [draft, settings, layerForces]);
 
   return (
     <figure className="preview">

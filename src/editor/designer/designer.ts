@@ -18,6 +18,7 @@ import {
   toParticle,
   type DesignDraft,
 } from './designDraft.ts';
+import { DEFAULT_PREVIEW_FORCES, type PreviewForceSettings } from './previewScene.ts';
 
 export type SketchMode = 'sketch' | 'erase';
 
@@ -30,6 +31,8 @@ export interface DesignerState {
   showRaw: boolean;
   /** Bumped when the active key-frame's raw field changes in place, mid-stroke. */
   revision: number;
+  /** The static forces the preview acts with (the design's, not the document's). */
+  previewForces: PreviewForceSettings;
 }
 
 export class Designer {
@@ -46,6 +49,7 @@ export class Designer {
       radius: 0.2,
       showRaw: false,
       revision: 0,
+      previewForces: DEFAULT_PREVIEW_FORCES,
     }));
     editor.subscribe((s, prev) => {
       if (s.doc !== prev.doc) this.followDocument();
