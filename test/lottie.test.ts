@@ -112,6 +112,58 @@ describe('Lottie export', () => {
     ]);
   });
 
+  it('keys a tinted line’s colour every frame at its samples’ mean, and says so', () => {
+    const tinted = scene({
+      layers: [
+        layer({
+          strokes: [stroke({ id: 't', points: line(100, 300, 200), color: '#000000' })],
+          brushes: [
+            brush({
+              path: [
+                [200, 400],
+                [200, 0],
+              ],
+              strength: 0,
+              size: 80,
+              interval: 4,
+              speed: 6,
+              tint: { stops: [{ at: 0, color: '#ff0000', opacity: 0.5 }], amount: 1, recovery: 0 },
+            }),
+          ],
+        }),
+      ],
+    });
+    const world = compile(tinted);
+    const lottie = createLottieBuilder({ fps: 60, scale: 1, images: null });
+    const means: number[][] = [];
+    for (let f = 0; f < 60; f++) {
+      if (f > 0) step(world);
+      const s = frameOf(world).layers[0].strokes[0];
+      const m = [0, 0];
+      for (let i = 0; s.tint && i < s.count; i++) {
+        m[0] += s.tint[i * 5] / s.count; // red, premultiplied by the mix (own is black)
+        m[1] += s.tint[i * 5 + 4] / s.count;
+      }
+      means.push(s.tint ? m : [0, 1]);
+      lottie.add(frameOf(world));
+    }
+    const { json, warnings } = lottie.finish();
+    const st = items(json.layers[0])[1] as unknown as {
+      c: { a: number; k: { t: number; s: number[] }[] };
+      o: { a: number; k: { t: number; s: number[] }[] };
+    };
+    expect(st.c.a).toBe(1);
+    expect(st.c.k).toHaveLength(60);
+    expect(st.c.k[59].s[0]).toBeGreaterThan(0.2);
+    for (const f of [0, 30, 59]) {
+      expect(st.c.k[f].s[0]).toBeCloseTo(means[f][0], 3);
+      expect(st.o.k[f].s[0]).toBeCloseTo(100 * means[f][1], 1);
+    }
+    expect(warnings).toContain(
+      'stroke t: its colour change is drawn in one colour a frame, its mean along the stroke',
+    );
+  });
+
   it('resamples a polyline evenly by arc length, closed ones round to the start', () => {
     const open = resample(Float64Array.from([0, 0, 10, 0, 10, 10]), 5, false);
     expect(open).toEqual([

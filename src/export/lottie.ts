@@ -26,7 +26,8 @@ extend([namesPlugin]);
  * What Lottie cannot say is left out, with a warning: a line's varying width (pen
  * pressure) becomes its mean width; a texture whose mesh bends further than the
  * tolerance, or whose image was not decoded, is left out (the stroke's line and
- * fill stay).
+ * fill stay); colour that particles change along a stroke becomes one colour and
+ * opacity a frame, the mean of its samples'.
  */
 export interface LottieOptions {
   fps: number;
@@ -101,6 +102,11 @@ interface Track {
   /** Per frame, the bounds in output px, the line's half width included: [x0, y0, x1, y1]. */
   boxes: Float64Array[];
   texture: TextureTrack | null;
+  /**
+   * Per frame, once particles tint the stroke: its colour state averaged over the
+   * samples (q·r, q·g, q·b, mix, opacity factor; see the core's tint).
+   */
+  tints: (Float64Array | undefined)[];
 }
 
 interface TextureTrack {
@@ -153,6 +159,7 @@ export function createLottieBuilder(options: LottieOptions) {
               boxes: [],
               maxCount: 0,
               texture: startTexture(s, options.images, warnings),
+              tints: [],
             };
             tracks.set(key, t);
             order.push(key);
@@ -163,6 +170,16 @@ export function createLottieBuilder(options: LottieOptions) {
           t.boxes[frames] = bounds(p, t.width / 2);
           t.maxCount = Math.max(t.maxCount, s.count);
           if (t.texture) fitTexture(t.texture, s, p, frames);
+          if (s.tint && s.count > 0) {
+            warnings.add(
+              `stroke ${s.id}: its colour change is drawn in one colour a frame, its mean along the stroke`,
+            );
+            const mean = new Float64Array(5);
+            for (let i = 0; i < s.count; i++) {
+              for (let c = 0; c < 5; c++) mean[c] += s.tint[i * 5 + c] / s.count;
+            }
+            t.tints[frames] = mean;
+          }
         }
       }
       frames++;
@@ -301,8 +318,7 @@ function strokeLayer(
     items.push({
       ty: 'st',
       nm: 'line',
-      c: { a: 0, k: rgba(t.color) },
-      o: { a: 0, k: opacityPercent(t.color, t.opacity) },
+      ...tintedPaint(t, t.color, frames),
       w: { a: 0, k: round(t.width) },
       lc: 2,
       lj: 2,
@@ -313,8 +329,7 @@ function strokeLayer(
     items.push({
       ty: 'fl',
       nm: 'fill',
-      c: { a: 0, k: rgba(t.fill) },
-      o: { a: 0, k: opacityPercent(t.fill, t.opacity) },
+      ...tintedPaint(t, t.fill, frames),
       r: 1,
     });
   }
@@ -508,6 +523,29 @@ function imageLayer(
     bm: 0,
   };
 }
+
+/**
+ * Colour and opacity of a line or fill of colour `own`: still, or once particles tint
+ * the stroke, key-framed every frame at the mean of its samples' shown colours.
+ */
+function tintedPaint(t: Track, own: string, frames: number): { c: unknown; o: unknown } {
+  const base = rgba(own);
+  const opacity = opacityPercent(own, t.opacity);
+  if (t.tints.length === 0) return { c: { a: 0, k: base }, o: { a: 0, k: opacity } };
+  const states = Array.from({ length: frames }, (_, f) => t.tints[f] ?? NEUTRAL_TINT);
+  return {
+    c: track(states, (m) => [
+      round(base[0] * (1 - m[3]) + m[0], 4),
+      round(base[1] * (1 - m[3]) + m[1], 4),
+      round(base[2] * (1 - m[3]) + m[2], 4),
+      1,
+    ]),
+    o: track(states, (m) => round(opacity * m[4], 2)),
+  };
+}
+
+/** Untinted: mix 0, opacity factor 1. */
+const NEUTRAL_TINT = Float64Array.of(0, 0, 0, 0, 1);
 
 /** A property key-framed on every frame (linear in-between), or still when it never changes. */
 function track<T>(values: T[], toLottie: (v: T) => unknown) {
