@@ -351,7 +351,7 @@ function baseAnchors(outline: XY[]): [number, number][] {
 }
 
 const fire = scene(
-  'Figures 16–17: a red filled stroke flickers under wind and the custom explosion particle.',
+  'Figures 16–17: a red filled stroke flickers under wind and the custom explosion particle; the updraft turns it yellow, then orange, then dark as it rises (colour change, beyond the paper).',
   {
     width: 800,
     height: 600,
@@ -385,7 +385,22 @@ const fire = scene(
               [400, 520],
               [400, 120],
             ],
-            { interval: 10, speed: 3, strength: 0.05, size: 120 },
+            {
+              interval: 10,
+              speed: 3,
+              strength: 0.05,
+              size: 120,
+              // Colour change (beyond the paper): yellow low, orange, dark as it rises.
+              tint: {
+                stops: [
+                  { at: 0, color: '#ffd23f', opacity: 1 },
+                  { at: 0.45, color: '#f97316', opacity: 1 },
+                  { at: 1, color: '#7c2d12', opacity: 0.9 },
+                ],
+                amount: 0.1,
+                recovery: 0.03,
+              },
+            },
           ),
           brush(
             'curl-left',
