@@ -1,5 +1,13 @@
 import { expect, test, type Page } from '@playwright/test';
-import { button, canvas, drag, line, toPage, type XY } from './support/canvasPage.ts';
+import {
+  button,
+  canvas,
+  drag,
+  line,
+  toPage,
+  watchProblems,
+  type XY,
+} from './support/canvasPage.ts';
 
 /*
  * Static forces in the Energy brush tool, as a person places them with the mouse:
@@ -52,11 +60,7 @@ test.setTimeout(90_000);
 
 let problems: string[] = [];
 test.beforeEach(async ({ page }) => {
-  problems = [];
-  page.on('pageerror', (e) => problems.push(e.message));
-  page.on('console', (m) => {
-    if (m.type() === 'error') problems.push(m.text());
-  });
+  problems = watchProblems(page);
   await page.goto('/');
   await expect(canvas(page)).toHaveAttribute('data-zoom', /\d/);
   await button(page, 'Clear layer').click();

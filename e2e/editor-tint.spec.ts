@@ -10,6 +10,7 @@ import {
   line,
   pixelsOf,
   toPage,
+  watchProblems,
   type RGB,
   type XY,
 } from './support/canvasPage.ts';
@@ -42,11 +43,7 @@ test.setTimeout(90_000);
 let problems: string[] = [];
 
 test.beforeEach(async ({ page }) => {
-  problems = [];
-  page.on('pageerror', (e) => problems.push(e.message));
-  page.on('console', (m) => {
-    if (m.type() === 'error') problems.push(m.text());
-  });
+  problems = watchProblems(page);
   await page.goto('/');
   await expect(canvas(page)).toHaveAttribute('data-zoom', /\d/);
 });

@@ -15,6 +15,19 @@ export interface Pixels {
   data: Uint8ClampedArray;
 }
 
+/**
+ * Collects the page's uncaught errors and console errors into the list returned, for
+ * a test to expect empty when it ends.
+ */
+export function watchProblems(page: Page): string[] {
+  const problems: string[] = [];
+  page.on('pageerror', (e) => problems.push(e.message));
+  page.on('console', (m) => {
+    if (m.type() === 'error') problems.push(m.text());
+  });
+  return problems;
+}
+
 export const canvas = (page: Page): Locator =>
   page.getByRole('application', { name: 'Drawing canvas' });
 
