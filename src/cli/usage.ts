@@ -12,7 +12,8 @@ const DETAILS: Record<CommandName, string[]> = {
   validate: ['Checks a scene file; prints ok, or each error with its JSON path.'],
   simulate: [
     'Runs N frames and writes a JSON trace (stdout unless --out): frame 0 is the',
-    'state before the first step, then every K-th frame (K defaults to 1).',
+    'state before the first step, then every K-th frame (K defaults to 1). A',
+    "stroke whose colour particles change also lists its samples' colors.",
   ],
   render: [
     'Renders N frames (default: 2 s at the scene fps) to OUT: a .gif, .webm or',
