@@ -41,6 +41,13 @@ export interface DrawOptions<Image = unknown> {
    * each layer's strongest arrow to a cell instead. Arrows are capped at a cell.
    */
   fieldScale?: number | null;
+  /**
+   * How far, in device px, a line's edge may move so that it can be drawn with fewer
+   * samples (see simplifyLine); 0, the default, draws every sample. The editor's live
+   * view allows a quarter pixel: under the anti-aliasing's resolution, and a third
+   * fewer edges to rasterize. Exports and the command line draw every sample.
+   */
+  tolerance?: number;
 }
 
 export const DEFAULT_DRAW_OPTIONS = {
@@ -57,6 +64,7 @@ export const DEFAULT_DRAW_OPTIONS = {
   offset: { x: 0, y: 0 },
   fieldSpacing: 24,
   fieldScale: 0.3,
+  tolerance: 0,
 } as const satisfies Required<DrawOptions>;
 
 /**
@@ -86,12 +94,15 @@ export function draw<Image>(
     fieldSpacing = DEFAULT_DRAW_OPTIONS.fieldSpacing,
     fieldScale = DEFAULT_DRAW_OPTIONS.fieldScale,
     offset = DEFAULT_DRAW_OPTIONS.offset,
+    tolerance = DEFAULT_DRAW_OPTIONS.tolerance,
   } = options;
   // A bad scale would make every later transform singular; fall back to 1.
   const s = Number.isFinite(scale) && scale > 0 ? scale : 1;
 
   const ox = Number.isFinite(offset.x) ? offset.x : 0;
   const oy = Number.isFinite(offset.y) ? offset.y : 0;
+  // In scene px, the lines' coordinates; a bad tolerance draws every sample.
+  const lineTolerance = Number.isFinite(tolerance) && tolerance > 0 ? tolerance / s : 0;
 
   ctx.save();
   ctx.setTransform(1, 0, 0, 1, 0, 0);
@@ -112,7 +123,7 @@ export function draw<Image>(
         if (image) drawMesh(ctx, stroke, image, s, ox, oy);
       }
     }
-    for (const stroke of layer.strokes) drawStroke(ctx, stroke);
+    for (const stroke of layer.strokes) drawStroke(ctx, stroke, lineTolerance);
   }
 
   if (showField) {

@@ -2,6 +2,12 @@ import type { StrokeView } from '../core/index.ts';
 import type { Canvas2D } from './Canvas2D.ts';
 import { traceInkContour } from './traceInkContour.ts';
 import { traceInkOutline } from './traceInkOutline.ts';
+import { simplifyLine } from './simplifyLine.ts';
+
+/** The samples kept by simplifyLine, reused from stroke to stroke. */
+let keep = new Int32Array(1024);
+let keptXy = new Float64Array(2048);
+let keptWidth = new Float64Array(1024);
 
 /**
  * Draws a stroke's line in its colour and opacity. A line of one width is one
@@ -9,11 +15,31 @@ import { traceInkOutline } from './traceInkOutline.ts';
  * outline, painted once, at about a seventh of the canvas calls. A line whose width
  * varies (pen pressure) is one filled ink outline (traceInkContour; traceInkOutline
  * where a segment has no tangents).
+ *
+ * With a `tolerance` (scene px, > 0), samples whose absence moves the line's edge by
+ * less than it are left out (simplifyLine): fewer edges to rasterize, for a live view.
  */
-export function drawStroke(ctx: Canvas2D, stroke: StrokeView): void {
+export function drawStroke(ctx: Canvas2D, stroke: StrokeView, tolerance = 0): void {
   const opacity = clamp01(stroke.opacity);
-  const { xy, width, count } = stroke;
+  let { xy, width, count } = stroke;
   if (count === 0 || opacity === 0) return;
+  if (tolerance > 0 && count > 2) {
+    if (keep.length < count) {
+      keep = new Int32Array(2 * count);
+      keptXy = new Float64Array(4 * count);
+      keptWidth = new Float64Array(2 * count);
+    }
+    const n = simplifyLine(xy, width, count, tolerance, keep);
+    for (let k = 0; k < n; k++) {
+      const i = keep[k];
+      keptXy[2 * k] = xy[2 * i];
+      keptXy[2 * k + 1] = xy[2 * i + 1];
+      keptWidth[k] = width[i];
+    }
+    xy = keptXy;
+    width = keptWidth;
+    count = n;
+  }
   ctx.globalAlpha = opacity;
   const w = width[0];
   let uniform = count > 1 && w > 0;

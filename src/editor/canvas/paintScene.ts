@@ -4,6 +4,13 @@ import { draw, type DrawableImage, type ImageLookup } from '../../render/index.t
 /** The neutral grey around the scene: the page the artwork lies on. */
 export const PASTEBOARD = '#dfe1e5';
 
+/**
+ * How far (device px) a line's edge may move when the live view leaves out samples
+ * to rasterize fewer edges (draw's `tolerance`): a quarter pixel is under what the
+ * anti-aliasing resolves. Exports draw every sample.
+ */
+export const LIVE_TOLERANCE = 0.25;
+
 /** What the scene canvas shows besides the frame: the view and the overlays switched on. */
 export interface ScenePaint {
   /** CSS px per scene px, and where the scene's origin is, in CSS px. */
@@ -60,6 +67,7 @@ export function paintScene(
     selectedBrush: paint.selectedBrush,
     selectedForce: paint.selectedForce,
     images,
+    tolerance: LIVE_TOLERANCE,
   });
 
   // What lies outside the scene is not in the picture: veil it, still visible.
