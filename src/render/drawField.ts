@@ -17,30 +17,14 @@ const FIELD_COLOR = '#334155';
 const EPSILON = 1e-6;
 
 /**
- * The grid drawField reads the field on: `cols`×`rows` cell centres, the one at
- * column c, row r at ((c + ½)·spacing, (r + ½)·spacing). Exported so that a frame
- * whose field lives elsewhere (the editor's paint worker) can carry it sampled there.
- */
-export function fieldGrid(
-  width: number,
-  height: number,
-  spacing: number,
-): { spacing: number; cols: number; rows: number } {
-  const s = spacing > 0 ? spacing : 24;
-  return {
-    spacing: s,
-    cols: Math.max(1, Math.floor(width / s)),
-    rows: Math.max(1, Math.floor(height / s)),
-  };
-}
-
-/**
  * Draws the velocity field of each visible layer's live particles as arrows on a
  * grid (cell centres), each arrow's length ∝ |v| and capped at about one cell.
  */
 export function drawField(ctx: Canvas2D, frame: Frame, options: FieldViewOptions): void {
   const { scale } = options;
-  const { spacing, cols, rows } = fieldGrid(frame.width, frame.height, options.spacing);
+  const spacing = options.spacing > 0 ? options.spacing : 24;
+  const cols = Math.max(1, Math.floor(frame.width / spacing));
+  const rows = Math.max(1, Math.floor(frame.height / spacing));
   const maxLength = 0.9 * spacing;
   const v = { x: 0, y: 0 };
   const vx = new Float64Array(cols * rows);

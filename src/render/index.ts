@@ -5,4 +5,3 @@ export type { Canvas2D, DrawableImage, ImageLookup } from './Canvas2D.ts';
 export { PARTICLE_COLORS, particleColor } from './particleColor.ts';
 export { ANCHOR_COLOR, RIGID_COLOR } from './drawConstraints.ts';
 export { FORCE_COLORS, forceHandle } from './drawForces.ts';
-export { fieldGrid } from './drawField.ts';

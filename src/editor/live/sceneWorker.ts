@@ -3,19 +3,16 @@
  * main thread, so that stepping and rasterizing a large scene never holds up the
  * pointer, the panels or the stroke being drawn. The main thread sends the
  * document on each edit (patched in, as on the main thread), the play state, the
- * view; this side steps at the scene's fps with the fixed-step clock, and each new
- * frame is painted into the canvas it was handed: by a paint worker of its own
- * (paintWorker.ts, which holds the canvas), so that the next steps run while a frame
- * is painted, or, where no worker can be started from here, by this thread.
+ * view; this side steps at the scene's fps with the fixed-step clock and paints
+ * each new frame into the canvas it was handed.
  */
 import { compile, frameOf, patchWorld, reset, step, type World } from '../../core/index.ts';
-import { MAX_STEPS_PER_FRAME, createClock, restartClock, tick } from '../../player/fixedStep.ts';
-import type { ScenePaint } from '../canvas/paintScene.ts';
-import { copyFrame, frameBuffers, type FrameSnapshot } from './copyFrame.ts';
-import { ScenePainter } from './ScenePainter.ts';
-import { sampleField } from './sampledField.ts';
+import { createClock, restartClock, tick } from '../../player/fixedStep.ts';
+import { decodeBitmap } from '../../player/textures.ts';
+import { paintScene, type ScenePaint } from '../canvas/paintScene.ts';
+import { copyFrame, frameBuffers } from './copyFrame.ts';
 import type { FrameNeeds } from './Simulation.ts';
-import type { FromPainter, FromWorker, ToPainter, ToWorker } from './workerMessages.ts';
+import type { FromWorker, ToWorker } from './workerMessages.ts';
 
 /** What this file uses of a dedicated worker's global scope (the DOM typings lack it). */
 interface WorkerScope {
@@ -29,11 +26,9 @@ const scope = self as unknown as WorkerScope;
 let world: World | null = null;
 let playing = false;
 const clock = createClock();
-let attached = false;
+let canvas: OffscreenCanvas | null = null;
+let ctx: OffscreenCanvasRenderingContext2D | null = null;
 let paint: ScenePaint | null = null;
-/** The backing store's size, device px. */
-let width = 0;
-let height = 0;
 /** Something other than a step changed what the canvas shows. */
 let dirty = true;
 let scheduled = false;
@@ -41,24 +36,15 @@ let needs: FrameNeeds = 'none';
 /** The document revision received, and the one the canvas shows. */
 let revision = 0;
 let paintedRevision = 0;
-/** Steps taken, and their time, since the last paint began: the next paint shows them. */
-let pendingSteps = 0;
-let pendingSimMs = 0;
 
-/**
- * Who paints: a paint worker where this worker can start one, so that stepping and
- * painting overlap on two cores; otherwise this thread, between steps.
- */
-const remote = startPainter();
-const local = remote ? null : new ScenePainter(repaint);
-/**
- * The paints sent to the paint worker and not answered yet, oldest first: the
- * revision and steps each shows. Two at most: the next frame waits there while the
- * painter paints one, so it never idles until this thread, busy stepping, gets to
- * send another; more would only age the frames it shows.
- */
-const inFlight: { revision: number; steps: number; simMs: number; stale: boolean }[] = [];
-const MAX_IN_FLIGHT = 2;
+const bitmaps = new Map<string, ImageBitmap | 'pending' | 'failed'>();
+const images = {
+  get(url: string): ImageBitmap | undefined {
+    const entry = bitmaps.get(url);
+    if (entry === undefined) decode(url);
+    return typeof entry === 'object' ? entry : undefined;
+  },
+};
 
 scope.onmessage = (e: MessageEvent<ToWorker>) => {
   try {
@@ -70,15 +56,12 @@ scope.onmessage = (e: MessageEvent<ToWorker>) => {
 
 function receive(m: ToWorker): void {
   switch (m.type) {
-    case 'doc': {
+    case 'doc':
       revision = m.revision;
       if (world) patchWorld(world, m.doc);
       else world = compile(m.doc);
-      const used = m.doc.layers.flatMap((l) => l.strokes.map((s) => s.texture?.image ?? ''));
-      if (remote) toPainter({ type: 'images', used });
-      else local?.forgetUnused(used);
+      forgetUnused(m.doc.layers.flatMap((l) => l.strokes.map((s) => s.texture?.image ?? '')));
       break;
-    }
     case 'playing':
       playing = m.playing;
       restartClock(clock);
@@ -86,8 +69,6 @@ function receive(m: ToWorker): void {
     case 'reset':
       if (world) reset(world);
       restartClock(clock);
-      // The frames being painted are from before: not to be reported as where it is.
-      for (const job of inFlight) job.stale = true;
       announce(0, 0, 0);
       break;
     case 'step':
@@ -95,19 +76,19 @@ function receive(m: ToWorker): void {
       announce(1, 0, 0);
       break;
     case 'canvas':
-      attached = true;
-      if (remote) toPainter({ type: 'canvas', canvas: m.canvas }, [m.canvas]);
-      else local?.attach(m.canvas);
+      canvas = m.canvas;
+      ctx = canvas.getContext('2d');
       break;
     case 'detach':
-      attached = false;
-      if (remote) toPainter({ type: 'detach' });
-      else local?.detach();
+      canvas = null;
+      ctx = null;
       break;
     case 'paint':
       paint = m.paint;
-      width = m.width;
-      height = m.height;
+      if (canvas && (canvas.width !== m.width || canvas.height !== m.height)) {
+        canvas.width = m.width;
+        canvas.height = m.height;
+      }
       break;
     case 'needs':
       needs = m.needs;
@@ -117,7 +98,8 @@ function receive(m: ToWorker): void {
       if (world) post({ type: 'snapshot', id: m.id, frame: copyFrame(frameOf(world)) });
       return;
   }
-  repaint();
+  dirty = true;
+  schedule();
 }
 
 /** How long the last frame's work took, ms. */
@@ -134,97 +116,37 @@ function onFrame(now: number): void {
   }
 }
 
-/** The steps real time asks for, then a paint if anything changed and the painter is free. */
+/** The steps real time asks for, then a paint if anything changed. */
 function frameWork(now: number): void {
   if (!world) return;
+  let steps = 0;
+  let simMs = 0;
   if (playing) {
-    // At most MAX_STEPS_PER_FRAME steps per painted frame, as when one thread does
-    // both: a painter that falls behind slows the animation down rather than leave
-    // the steps that it cannot show to take the cores it needs.
-    const steps = tick(
-      clock,
-      now,
-      world.scene.fps,
-      Math.max(0, MAX_STEPS_PER_FRAME - pendingSteps),
-    );
+    steps = tick(clock, now, world.scene.fps);
     const t0 = performance.now();
     for (let i = 0; i < steps; i++) step(world);
-    pendingSteps += steps;
-    pendingSimMs += performance.now() - t0;
+    simMs = performance.now() - t0;
     // Keep the clock running while playing, even through frames without a step.
     schedule();
   }
-  // While the paint worker has its fill, steps add up; its answer sends the next paint.
-  if ((pendingSteps > 0 || dirty) && inFlight.length < MAX_IN_FLIGHT) startPaint();
-}
-
-/** Paints the world as it is now: here, or by handing a copy to the paint worker. */
-function startPaint(): void {
-  if (!world) return;
-  const steps = pendingSteps;
-  const simMs = pendingSimMs;
-  pendingSteps = 0;
-  pendingSimMs = 0;
+  if (steps === 0 && !dirty) return;
   dirty = false;
-  if (!attached || !paint) {
-    if (steps > 0) announce(steps, simMs, 0);
-    return;
+  let paintMs = 0;
+  if (ctx && paint) {
+    const t0 = performance.now();
+    paintScene(ctx, frameOf(world), paint, images);
+    paintedRevision = revision;
+    paintMs = performance.now() - t0;
   }
-  if (local) {
-    const paintMs = local.paint(frameOf(world), paint, width, height);
-    if (paintMs > 0) paintedRevision = revision;
-    if (steps > 0 || paintMs > 0) announce(steps, simMs, paintMs);
-    return;
-  }
-  const frame = frameOf(world);
-  const copy = copyFrame(frame);
-  // The field is a function of the live particles: it travels sampled, when it is shown.
-  const field = paint.showField ? sampleField(frame) : null;
-  inFlight.push({ revision, steps, simMs, stale: false });
-  toPainter(
-    { type: 'paint', frame: copy, field, width, height, paint },
-    frameBuffers(copy) as Transferable[],
-  );
+  if (steps > 0 || paintMs > 0) announce(steps, simMs, paintMs);
 }
 
-function fromPainter(m: FromPainter): void {
-  switch (m.type) {
-    case 'painted': {
-      const job = inFlight.shift();
-      if (!job) return;
-      if (m.paintMs > 0) paintedRevision = job.revision;
-      if (job.steps > 0 || m.paintMs > 0) {
-        announce(job.steps, job.simMs, m.paintMs, job.stale ? undefined : m.frame);
-      }
-      // The world moved on meanwhile: send it at once, the painter has room.
-      if (pendingSteps > 0 || dirty) startPaint();
-      return;
-    }
-    case 'decoded':
-      repaint();
-      return;
-    case 'error':
-      inFlight.length = 0;
-      post({ type: 'error', message: m.message });
-  }
-}
-
-/**
- * Tells the main thread where the animation is and what the frame cost; with the
- * copy the tools asked for: of the frame just painted when there is one (the copy
- * the paint worker hands back), so the tools see what the canvas shows.
- */
-function announce(steps: number, simMs: number, paintMs: number, painted?: FrameSnapshot): void {
+function announce(steps: number, simMs: number, paintMs: number): void {
   if (!world) return;
-  let copy: FrameSnapshot | null = null;
-  if (needs !== 'none') {
-    if (!painted) copy = copyFrame(frameOf(world), needs === 'all');
-    else if (needs === 'all') copy = painted;
-    else copy = { ...painted, layers: painted.layers.map((l) => ({ ...l, strokes: [] })) };
-  }
+  const copy = needs === 'none' ? null : copyFrame(frameOf(world), needs === 'all');
   const m: FromWorker = {
     type: 'frame',
-    frame: painted ? painted.frame : world.frame,
+    frame: world.frame,
     steps,
     simMs,
     paintMs,
@@ -234,12 +156,6 @@ function announce(steps: number, simMs: number, paintMs: number, painted?: Frame
   };
   // The copies are this message's alone: moved, not cloned.
   scope.postMessage(m, copy ? (frameBuffers(copy) as Transferable[]) : []);
-}
-
-/** Something besides a step changed what the canvas should show. */
-function repaint(): void {
-  dirty = true;
-  schedule();
 }
 
 function schedule(): void {
@@ -254,27 +170,28 @@ function schedule(): void {
   } else scope.requestAnimationFrame(onFrame);
 }
 
-function startPainter(): Worker | null {
-  // Nested workers: Chromium 69+, Firefox, Safari 15+. Without, this thread paints.
-  if (typeof Worker === 'undefined') return null;
-  try {
-    const w = new Worker(new URL('./paintWorker.ts', import.meta.url), {
-      type: 'module',
-      name: 'Energy Brushes paint',
-    });
-    w.onmessage = (e: MessageEvent<FromPainter>) => fromPainter(e.data);
-    w.onerror = (e) => {
-      inFlight.length = 0;
-      post({ type: 'error', message: `painting failed: ${e.message || 'paint worker error'}` });
-    };
-    return w;
-  } catch {
-    return null;
-  }
+function decode(url: string): void {
+  bitmaps.set(url, 'pending');
+  decodeBitmap(url).then(
+    (bitmap) => {
+      bitmaps.set(url, bitmap);
+      dirty = true;
+      schedule();
+    },
+    () => {
+      // Drawn without its texture, as on the main thread; not tried again.
+      bitmaps.set(url, 'failed');
+    },
+  );
 }
 
-function toPainter(m: ToPainter, transfer: Transferable[] = []): void {
-  remote?.postMessage(m, transfer);
+function forgetUnused(used: string[]): void {
+  const keep = new Set(used);
+  for (const [url, entry] of bitmaps) {
+    if (keep.has(url)) continue;
+    if (typeof entry === 'object') entry.close();
+    bitmaps.delete(url);
+  }
 }
 
 function post(m: FromWorker): void {

@@ -2,7 +2,6 @@ import type { Scene } from '../../core/index.ts';
 import type { FrameSnapshot } from './copyFrame.ts';
 import type { ScenePaint } from '../canvas/paintScene.ts';
 import type { FrameNeeds } from './Simulation.ts';
-import type { FieldSamples } from './sampledField.ts';
 
 /** Main thread → scene worker. */
 export type ToWorker =
@@ -35,31 +34,4 @@ export type FromWorker =
       copy: FrameSnapshot | null;
     }
   | { type: 'snapshot'; id: number; frame: FrameSnapshot }
-  | { type: 'error'; message: string };
-
-/** Scene worker → paint worker (started by the scene worker; see paintWorker.ts). */
-export type ToPainter =
-  | { type: 'canvas'; canvas: OffscreenCanvas }
-  | { type: 'detach' }
-  /** The texture images the document uses; the others' bitmaps are closed. */
-  | { type: 'images'; used: string[] }
-  /**
-   * A frame to paint, its buffers transferred: at the backing store size, with the
-   * overlays asked for; the field samples when the field view is on.
-   */
-  | {
-      type: 'paint';
-      frame: FrameSnapshot;
-      field: FieldSamples | null;
-      width: number;
-      height: number;
-      paint: ScenePaint;
-    };
-
-/** Paint worker → scene worker. */
-export type FromPainter =
-  /** The frame painted (0 ms: there was no canvas), its copy handed back. */
-  | { type: 'painted'; paintMs: number; frame: FrameSnapshot }
-  /** A texture was decoded: the last paint lacks it. */
-  | { type: 'decoded' }
   | { type: 'error'; message: string };
