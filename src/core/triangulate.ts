@@ -15,13 +15,29 @@ import { isSimplePolygon } from './isSimplePolygon.ts';
  */
 export function triangulateOutline(xy: Float64Array, n: number, out: Uint32Array): number {
   if (n < 3) return 0;
-  const coords = xy.subarray(0, n * 2);
+  const coords = snapped(xy, n);
   if (!isSimplePolygon(coords, n)) return earcutFallback(coords, n, out);
   try {
     return constrainedDelaunay(coords, n, out);
   } catch {
     return earcutFallback(coords, n, out);
   }
+}
+
+/** The grid coordinates are snapped to before triangulating: 2⁻³⁰ px, exact in binary. */
+const SNAP = 2 ** 30;
+let scratch = new Float64Array(0);
+
+/**
+ * The outline's coordinates on a grid of 2⁻³⁰ px (a billionth of a pixel: nothing the
+ * triangles' shape could show). Coordinates within a few hundred orders of magnitude
+ * of zero (1e-100, which a random document once held) sent Constrainautor's edge
+ * flipping into an endless loop; on the grid they are 0.
+ */
+function snapped(xy: Float64Array, n: number): Float64Array {
+  if (scratch.length < n * 2) scratch = new Float64Array(n * 2);
+  for (let i = 0; i < n * 2; i++) scratch[i] = Math.round(xy[i] * SNAP) / SNAP;
+  return scratch.subarray(0, n * 2);
 }
 
 function constrainedDelaunay(coords: Float64Array, n: number, out: Uint32Array): number {
