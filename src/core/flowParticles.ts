@@ -82,17 +82,41 @@ const FIELDS = [
 ] as const;
 
 export function createFlowParticles(capacity = 64): FlowParticles {
-  const p = {
+  const f = () => new Float64Array(capacity);
+  // Every field in one literal: an object grown field by field with keyed stores
+  // goes to dictionary mode in V8, and the influence loop's reads of it halved the
+  // step's speed on the medium benchmark scene.
+  return {
     count: 0,
     capacity,
     brush: new Int32Array(capacity),
+    s: f(),
+    speed: f(),
+    strength: f(),
+    size: f(),
+    offX: f(),
+    offY: f(),
+    age: f(),
     seg: new Int32Array(capacity),
     alive: new Uint8Array(capacity),
+    x: f(),
+    y: f(),
+    dx: f(),
+    dy: f(),
+    curSize: f(),
+    curStrength: f(),
+    invSize: f(),
+    gain: f(),
+    tintR: f(),
+    tintG: f(),
+    tintB: f(),
+    tintMix: f(),
+    tintOpacity: f(),
+    tintAmount: f(),
+    tintRecovery: f(),
     field: new Uint8Array(capacity),
     keyframe: new Int32Array(capacity),
-  } as FlowParticles;
-  for (const f of FIELDS) p[f] = new Float64Array(capacity);
-  return p;
+  };
 }
 
 /** Make room for one more particle (doubling: amortized, and rare once a scene runs). */
