@@ -1,6 +1,6 @@
 import { colord, extend } from 'colord';
 import namesPlugin from 'colord/plugins/names';
-import type { Frame, StrokeView } from '../core/index.ts';
+import { TINT_STRIDE, type Frame, type StrokeView } from '../core/index.ts';
 
 extend([namesPlugin]);
 
@@ -60,7 +60,7 @@ function sampleColors(s: StrokeView): [number, number, number, number][] | undef
   const t = s.tint;
   const out: [number, number, number, number][] = [];
   for (let i = 0; i < s.count; i++) {
-    const k = i * 5;
+    const k = i * TINT_STRIDE;
     const m = t[k + 3];
     out.push([
       round(255 * (own.r * (1 - m) + t[k])),

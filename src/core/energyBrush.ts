@@ -91,6 +91,11 @@ export function keyframeAt(p: CompiledParticle, age: number): number {
   return p.ends.length - 1;
 }
 
+/** A brush's colour change: its own, else its custom particle's, else none. */
+export function brushTint(doc: EnergyBrush, custom: CompiledParticle | null): CompiledTint | null {
+  return doc.tint ? compileTint(doc.tint) : (custom?.tint ?? null);
+}
+
 export function compileBrush(
   scene: Scene,
   doc: EnergyBrush,
@@ -121,7 +126,7 @@ export function compileBrush(
     rng: createRng(hashString(doc.id, scene.seed)),
     nextEmit: 0,
     live: 0,
-    tint: doc.tint ? compileTint(doc.tint) : (custom?.tint ?? null),
+    tint: brushTint(doc, custom),
     field: custom
       ? FIELD_CUSTOM
       : doc.particle === 'wind'

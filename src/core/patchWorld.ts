@@ -1,6 +1,6 @@
 import type { Layer, Scene, Stroke } from './scene.ts';
 import type { StrokeState } from './strokeState.ts';
-import { compileBrush, compileParticle, type BrushState } from './energyBrush.ts';
+import { brushTint, compileBrush, compileParticle, type BrushState } from './energyBrush.ts';
 import { compactParticles } from './flowParticles.ts';
 import { compileForces } from './staticForces.ts';
 import { triangulateOutline } from './triangulate.ts';
@@ -52,7 +52,7 @@ function patchLayer(
     for (const b of layer.brushes) {
       if (!b.custom) continue;
       b.custom = particles.get(b.custom.id) ?? b.custom;
-      if (!b.doc.tint) b.tint = b.custom.tint;
+      b.tint = brushTint(b.doc, b.custom);
     }
     return layer;
   }

@@ -1,6 +1,6 @@
 import { colord, extend } from 'colord';
 import namesPlugin from 'colord/plugins/names';
-import type { Frame, StrokeView } from '../core/index.ts';
+import { TINT_STRIDE, type Frame, type StrokeView } from '../core/index.ts';
 import type { DrawableImage, ImageLookup } from '../render/Canvas2D.ts';
 
 extend([namesPlugin]);
@@ -174,9 +174,11 @@ export function createLottieBuilder(options: LottieOptions) {
             warnings.add(
               `stroke ${s.id}: its colour change is drawn in one colour a frame, its mean along the stroke`,
             );
-            const mean = new Float64Array(5);
+            const mean = new Float64Array(TINT_STRIDE);
             for (let i = 0; i < s.count; i++) {
-              for (let c = 0; c < 5; c++) mean[c] += s.tint[i * 5 + c] / s.count;
+              for (let c = 0; c < TINT_STRIDE; c++) {
+                mean[c] += s.tint[i * TINT_STRIDE + c] / s.count;
+              }
             }
             t.tints[frames] = mean;
           }

@@ -1,4 +1,4 @@
-import type { StrokeView } from '../core/index.ts';
+import { TINT_STRIDE, type StrokeView } from '../core/index.ts';
 import { canvasColor } from './canvasColor.ts';
 import type { Canvas2D } from './Canvas2D.ts';
 
@@ -8,6 +8,10 @@ const NEUTRAL = 1 / 512;
 const MAX_STOPS = 24;
 /** Directions tried for the gradient's axis, over half a turn. */
 const AXES = 12;
+/** Scratch, reused from stroke to stroke: shown colours per sample, sums per bin, one stop. */
+let rgbaScratch = new Float64Array(1024);
+const binScratch = new Float64Array(MAX_STOPS * 6);
+const avg = new Float64Array(4);
 
 /**
  * The paint for a stroke's line or fill (`own` its colour) under the stroke's colour
@@ -27,19 +31,21 @@ export function tintPaint(ctx: Canvas2D, stroke: StrokeView, own: string): unkno
   if (!tint || n === 0) return null;
   let tinted = false;
   for (let i = 0; i < n && !tinted; i++) {
-    tinted = tint[i * 5 + 3] > NEUTRAL || Math.abs(tint[i * 5 + 4] - 1) > NEUTRAL;
+    const k = i * TINT_STRIDE;
+    tinted = tint[k + 3] > NEUTRAL || Math.abs(tint[k + 4] - 1) > NEUTRAL;
   }
   if (!tinted) return null;
   const base = canvasColor(ctx, own);
   if (!base) return null;
 
   // Shown colour and alpha per sample, and their means with the samples' centre.
-  const rgba = new Float64Array(n * 4);
+  if (rgbaScratch.length < n * 4) rgbaScratch = new Float64Array(n * 8);
+  const rgba = rgbaScratch;
   const mean = [0, 0, 0, 0];
   let cx = 0;
   let cy = 0;
   for (let i = 0; i < n; i++) {
-    const k = i * 5;
+    const k = i * TINT_STRIDE;
     const m = tint[k + 3];
     rgba[i * 4] = base.r * (1 - m) + tint[k];
     rgba[i * 4 + 1] = base.g * (1 - m) + tint[k + 1];
@@ -53,7 +59,7 @@ export function tintPaint(ctx: Canvas2D, stroke: StrokeView, own: string): unkno
   // The axis along which binned colours explain the samples best: of 12 directions
   // every 15°, the one whose bins leave the least variance within them.
   const bins = Math.min(MAX_STOPS, n);
-  const sum = new Float64Array(bins * 6); // r, g, b, a, t, count per bin
+  const sum = binScratch.subarray(0, bins * 6); // r, g, b, a, t, count per bin
   let best = { residual: Infinity, dx: 1, dy: 0, t0: 0, t1: 0 };
   for (let k = 0; k < AXES; k++) {
     const dx = Math.cos((k * Math.PI) / AXES);
@@ -80,7 +86,7 @@ export function tintPaint(ctx: Canvas2D, stroke: StrokeView, own: string): unkno
   for (let b = 0; b < bins; b++) {
     const count = sum[b * 6 + 5];
     if (count === 0) continue;
-    const avg = [0, 1, 2, 3].map((c) => sum[b * 6 + c] / count);
+    for (let c = 0; c < 4; c++) avg[c] = sum[b * 6 + c] / count;
     gradient.addColorStop(Math.min(1, Math.max(0, sum[b * 6 + 4] / count)), css(avg, 0));
   }
   return gradient;
