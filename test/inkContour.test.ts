@@ -32,6 +32,28 @@ function coverage(line: Line, trace: 'contour' | 'union', opacity = 1): Uint8Cla
   return alpha;
 }
 
+/**
+ * The contour's alpha over pixel (px, py), measured at 16×16 samples: the shape's
+ * own coverage, free of the rasterizer's anti-aliasing where edges cross inside one
+ * pixel (Skia's analytic AA can leave such a pixel 3–6 % light though the geometry
+ * covers it all).
+ */
+function supersampled(line: Line, px: number, py: number, opacity: number): number {
+  const S = 16;
+  const canvas = createCanvas(S, S);
+  const ctx = canvas.getContext('2d');
+  ctx.setTransform(S, 0, 0, S, -px * S, -py * S);
+  ctx.globalAlpha = opacity;
+  ctx.fillStyle = '#000';
+  ctx.beginPath();
+  traceInkContour(ctx as unknown as Canvas2D, line.xy, line.width, line.width.length, line.closed);
+  ctx.fill('nonzero');
+  const rgba = ctx.getImageData(0, 0, S, S).data;
+  let sum = 0;
+  for (let i = 0; i < S * S; i++) sum += rgba[4 * i + 3];
+  return sum / (S * S);
+}
+
 /** Pixels whose alpha differs by more than `tolerance` (anti-aliasing of joins differs a little). */
 function differing(a: Uint8ClampedArray, b: Uint8ClampedArray, tolerance: number): number {
   let n = 0;
@@ -143,7 +165,8 @@ describe('traceInkContour', () => {
     if (contour.length === 0) return; // declined: the union draws it
     const union = coverage(l, 'union', opacity);
     // Never a hole: inside the union (a solid pixel with solid neighbours, away from
-    // the edges' anti-aliasing), the contour is solid too.
+    // the edges' anti-aliasing), the contour is solid too — measured supersampled
+    // where the 1× raster reads light, so that a crossing of edges is not a hole.
     const solid = 250 * opacity;
     let holes = 0;
     for (let y = 1; y < SIZE - 1; y++) {
@@ -152,7 +175,8 @@ describe('traceInkContour', () => {
         for (let dy = -1; dy <= 1 && inside; dy++) {
           for (let dx = -1; dx <= 1; dx++) inside &&= union[(y + dy) * SIZE + x + dx] >= solid;
         }
-        if (inside && contour[y * SIZE + x] < solid) holes++;
+        if (inside && contour[y * SIZE + x] < solid && supersampled(l, x, y, opacity) < solid)
+          holes++;
       }
     }
     expect(holes).toBe(0);
