@@ -180,6 +180,10 @@ test('the always-there controls of DESIGN §5 are present', async ({ page }) => 
 });
 
 test('the global tools switch the contextual toolbar', async ({ page }) => {
+  // Switching tools must not move the artwork: the canvas keeps its box (and so its view).
+  const canvasBox = () => page.getByRole('application', { name: 'Drawing canvas' }).boundingBox();
+  const drawBox = await canvasBox();
+  expect(drawBox?.height).toBeGreaterThan(300);
   const thickness = page.getByRole('slider', { name: 'Thickness', exact: true });
   const interval = page.getByRole('slider', { name: 'Interval', exact: true });
 
@@ -222,6 +226,7 @@ test('the global tools switch the contextual toolbar', async ({ page }) => {
   await expect(button(page, 'Swirl')).toHaveAttribute('aria-pressed', 'true');
   await expect(button(page, 'Smoke')).toHaveAttribute('aria-pressed', 'false');
   await expect(page.getByRole('checkbox', { name: 'Clockwise' })).toBeVisible();
+  expect(await canvasBox()).toEqual(drawBox);
 
   // Motion: the layer's recorded path, its speed and Clear motion (nothing recorded yet).
   await button(page, 'Motion').click();
@@ -230,6 +235,7 @@ test('the global tools switch the contextual toolbar', async ({ page }) => {
   await expect(motion.getByRole('slider', { name: 'Speed' })).toBeDisabled();
   await expect(motion.getByRole('button', { name: 'Clear motion' })).toBeDisabled();
   await expect(interval).toHaveCount(0);
+  expect(await canvasBox()).toEqual(drawBox);
   // Flow particle design opens its workspace: the velocity-field canvas and its tools.
   await button(page, 'Flow particle design').click();
   const design = page.getByRole('region', { name: 'Flow particle design' });

@@ -299,18 +299,20 @@ function BrushParameters({ store, target, selectedName, selectedId, colour }: Pa
         <span className="params-name" aria-hidden="true">
           Colour
         </span>
-        <span className="params-wide">{colour}</span>
+        <span className="params-colour">{colour}</span>
+        {/* On the Colour row, so a swirl brush's extra option adds no row: a taller
+            toolbar would move the canvas. */}
+        {target.particle === 'swirl' && (
+          <label className="check params-rest" title="Which way swirl particles turn">
+            <input
+              type="checkbox"
+              checked={settings.clockwise}
+              onChange={(e) => target.setClockwise(e.currentTarget.checked)}
+            />
+            Clockwise
+          </label>
+        )}
       </div>
-      {target.particle === 'swirl' && (
-        <label className="check" title="Which way swirl particles turn">
-          <input
-            type="checkbox"
-            checked={settings.clockwise}
-            onChange={(e) => target.setClockwise(e.currentTarget.checked)}
-          />
-          Clockwise
-        </label>
-      )}
     </Section>
   );
 }
