@@ -14,7 +14,11 @@ const strokes = async (page: Page) => (await docOf<Doc>(page)).layers[0].strokes
 const zoom = async (page: Page) => Number(await canvas(page).getAttribute('data-zoom'));
 
 /** One touch event with these fingers down (id → page point). */
-function touch(cdp: CDPSession, type: string, fingers: [number, XY][]): Promise<unknown> {
+function touch(
+  cdp: CDPSession,
+  type: 'touchStart' | 'touchMove' | 'touchEnd',
+  fingers: [number, XY][],
+): Promise<unknown> {
   return cdp.send('Input.dispatchTouchEvent', {
     type,
     touchPoints: fingers.map(([id, [x, y]]) => ({ id, x, y, radiusX: 4, radiusY: 4, force: 0.5 })),
