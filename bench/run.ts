@@ -1,7 +1,7 @@
 /**
  * The benchmarks (STYLE habit 8): `npm run bench` (about two minutes), or
  * `npm run bench -- --quick` for a smoke test (few steps, particles short of steady
- * state; its figures are not comparable). `--only=paper-size,medium,stress,scaling,render,editor,player`
+ * state; its figures are not comparable). `--only=paper-size,medium,stress,scaling,render,raster,editor,player`
  * runs a part. Run before and after any change that claims to be faster.
  *
  * 1. The standard scenes of bench/scenes/: each is loaded (it must still validate),
@@ -9,6 +9,7 @@
  *    p10–p90 of the step and of each stage are printed with the issue's target.
  * 2. Scaling, from the medium scene, at equal density (see SCALING_NOTE).
  * 3. The time to draw a 1280×720 frame of each scene with the renderer in Node.
+ * 3b. What painting the medium scene's lines costs, by Skia and by WebGL2 (bench/rasterFloor.ts).
  * 4. The editor in headless Chromium: frame times and a stroke's input-to-paint
  *    latency (bench/editorFrames.ts).
  * 5. The embeddable player on each bundled example, in headless Chromium (bench/playerFrames.ts).
@@ -41,6 +42,7 @@ import {
 } from './measure.ts';
 import { timeRender, type RenderTimes } from './renderTime.ts';
 import { editorFrames } from './editorFrames.ts';
+import { skiaFloor, webglFloor } from './rasterFloor.ts';
 import { playerFrames } from './playerFrames.ts';
 
 const args = process.argv.slice(2);
@@ -115,6 +117,22 @@ async function main(): Promise<void> {
         spread(times.overlays),
       ]),
     );
+  }
+
+  if (wanted('raster')) {
+    const medium = STANDARD_SCENES.find((s) => s.name === 'medium')!;
+    const world = compile(loadStandardScene(medium.file, medium.spec));
+    warmUp(world, warmUpFrames(world, WARM_CAP));
+    const rows = [...skiaFloor(world, RENDER_FRAMES), ...(await webglFloor(world, RENDER_FRAMES))];
+    heading("raster — painting the medium scene's lines here, by Skia (CPU) and by WebGL2");
+    console.log(
+      `  median (p10–p90) of ${RENDER_FRAMES} frames, 1280×720 px; each waits for its pixels`,
+    );
+    printTable(
+      ['way', 'time'],
+      rows.map((r) => [r.way, spread(r.time)]),
+    );
+    summary.push(...rows.map((r) => `raster medium ${r.way}: ${ms(r.time.median)}`));
   }
 
   // Last: the editor in headless Chromium (a build, a preview server, a browser).
