@@ -93,6 +93,10 @@ async function saveToDownload(page: Page): Promise<{ name: string; text: string 
   return { name: download.suggestedFilename(), text: readFileSync(path, 'utf8') };
 }
 
+function frameOf(counter: string | null): number {
+  return Number(/Frame (\d+)/.exec(counter ?? '')?.[1] ?? NaN);
+}
+
 async function openFile(page: Page, name: string, text: string): Promise<void> {
   const [chooser] = await Promise.all([
     page.waitForEvent('filechooser'),
@@ -121,6 +125,15 @@ test.describe('the document', () => {
 
     // Open replaces the document; it starts a fresh history.
     await expect(page.getByRole('button', { name: 'Undo' })).toBeDisabled();
+
+    // An opened document plays from its first frame, as the command line renders it:
+    // paused, the counter reads 0 after Open, not the frame the old work was at.
+    const counter = page.getByLabel('Frame counter');
+    await expect.poll(async () => frameOf(await counter.textContent())).toBeGreaterThan(30);
+    await page.getByRole('button', { name: 'Pause', exact: true }).click();
+    await openFile(page, 'scene.json', file.text);
+    await expect(counter).toHaveText('Frame 0');
+    await page.getByRole('button', { name: 'Play', exact: true }).click();
 
     // The next Save suggests the name of the file that was opened.
     await openFile(page, 'my drawing.json', file.text);

@@ -29,6 +29,7 @@ export class LiveSimulation implements Simulation {
     this.world = compile(store.getState().doc);
     this.unsubscribe = store.subscribe((s, prev) => {
       if (s.doc !== prev.doc) patchWorld(this.world, s.doc);
+      if (s.docSerial !== prev.docSerial) this.reset();
       if (s.playing !== prev.playing) restartClock(this.clock);
     });
   }

@@ -49,6 +49,7 @@ export class WorkerSimulation implements Simulation {
     this.send({ type: 'playing', playing: s.playing });
     this.unsubscribe = store.subscribe((now, prev) => {
       if (now.doc !== prev.doc) this.send({ type: 'doc', doc: now.doc, revision: ++this.revision });
+      if (now.docSerial !== prev.docSerial) this.reset();
       if (now.playing !== prev.playing) this.send({ type: 'playing', playing: now.playing });
     });
   }

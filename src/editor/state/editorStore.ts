@@ -30,6 +30,11 @@ export interface ViewOptions {
 
 export interface EditorState {
   doc: Scene;
+  /**
+   * Counts the documents loaded whole (Open): the live animation starts each one at
+   * frame 0, as the command line and the player do, where an edit patches the world.
+   */
+  docSerial: number;
   history: History;
   tool: Tool;
   drawMode: DrawMode;
@@ -82,6 +87,7 @@ let messageId = 0;
 export function createEditorStore(doc: Scene) {
   return createStore<EditorState & EditorActions>()((set, get) => ({
     doc,
+    docSerial: 0,
     history: emptyHistory(),
     tool: 'draw',
     drawMode: 'brush',
@@ -115,6 +121,7 @@ export function createEditorStore(doc: Scene) {
     load(next) {
       set({
         doc: next,
+        docSerial: get().docSerial + 1,
         history: emptyHistory(),
         activeLayerId: next.layers[0]?.id ?? null,
         selectedBrushId: null,
