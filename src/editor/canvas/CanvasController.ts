@@ -39,6 +39,9 @@ type Pinch = { ids: [number, number]; last: { centre: Vec; distance: number } };
  * top takes the pointer and shows the tools' marks, drawn here only when they
  * change, so a stroke being drawn appears at once whatever the scene costs.
  */
+/** One press of Zoom in: √2, so two presses double the zoom. */
+const ZOOM_STEP = Math.SQRT2;
+
 export class CanvasController {
   private readonly ctx: CanvasRenderingContext2D;
   /** The scene canvas's context when the scene is painted on this thread. */
@@ -135,10 +138,29 @@ export class CanvasController {
     this.gesture = null;
   }
 
+  /** Called with the view whenever it changes (the zoom readout listens). */
+  onView: ((view: View) => void) | null = null;
+
   /** Fit the whole scene into the canvas again, as when the editor opens. */
   fit(): void {
     this.fitted = true;
     this.refit();
+  }
+
+  /** One zoom step in (+1) or out (−1), around the middle of the canvas. */
+  zoomStep(direction: 1 | -1): void {
+    const middle = { x: this.size.width / 2, y: this.size.height / 2 };
+    this.setView(zoomAt(this.view, middle, direction > 0 ? ZOOM_STEP : 1 / ZOOM_STEP), false);
+  }
+
+  /** One scene px per CSS px, around the middle of the canvas. */
+  actualSize(): void {
+    const middle = { x: this.size.width / 2, y: this.size.height / 2 };
+    this.setView(zoomAt(this.view, middle, 1 / this.view.zoom), false);
+  }
+
+  get currentView(): View {
+    return this.view;
   }
 
   private listen<E extends Event>(
@@ -286,6 +308,7 @@ export class CanvasController {
     this.view = view;
     this.fitted = fitted;
     this.invalidate();
+    this.onView?.(view);
     // For tests and tools outside: where the scene is on screen.
     const d = this.canvas.dataset;
     d.zoom = String(view.zoom);
@@ -535,10 +558,21 @@ export class CanvasController {
     } else if (e.key === 'Escape' && this.gesture) {
       this.cancelGesture();
       this.updateCursor();
-    } else if (e.code === 'Digit1' && e.shiftKey && !e.ctrlKey && !e.metaKey && !e.altKey) {
+    } else if (e.ctrlKey || e.metaKey || e.altKey) {
+      // Ctrl/Cmd with + − 0 is the browser's own page zoom: left to it.
+    } else if (e.code === 'Digit1' && e.shiftKey) {
       // Shift+1, as in other design tools: the whole scene in view again.
       e.preventDefault();
       this.fit();
+    } else if (e.code === 'Digit0' && e.shiftKey) {
+      e.preventDefault();
+      this.actualSize();
+    } else if (e.key === '+' || e.key === '=') {
+      e.preventDefault();
+      this.zoomStep(1);
+    } else if (e.key === '-' || e.key === '_') {
+      e.preventDefault();
+      this.zoomStep(-1);
     }
   };
 

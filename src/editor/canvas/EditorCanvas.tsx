@@ -1,7 +1,8 @@
-import { useEffect, useRef } from 'react';
+import { useEffect, useRef, useState } from 'react';
 import type { Simulation } from '../live/Simulation.ts';
 import type { EditorStore } from '../state/editorStore.ts';
 import { CanvasController } from './CanvasController.ts';
+import { ViewControls } from './ViewControls.tsx';
 
 interface Props {
   store: EditorStore;
@@ -25,6 +26,7 @@ const FILL = {
 export function EditorCanvas({ store, sim }: Props) {
   const stage = useRef<HTMLDivElement>(null);
   const ref = useRef<HTMLCanvasElement>(null);
+  const [controller, setController] = useState<CanvasController | null>(null);
 
   useEffect(() => {
     const canvas = ref.current;
@@ -37,11 +39,13 @@ export function EditorCanvas({ store, sim }: Props) {
     Object.assign(scene.style, FILL);
     parent.prepend(scene);
     const controller = new CanvasController(canvas, scene, store, sim);
+    setController(controller);
     // Browser tests read the document and the frame through these (`page.evaluate`).
     const w = window as unknown as Record<string, unknown>;
     w.__ebStore = store;
     w.__ebSim = sim;
     return () => {
+      setController(null);
       controller.dispose();
       scene.remove();
     };
@@ -65,6 +69,7 @@ export function EditorCanvas({ store, sim }: Props) {
           userSelect: 'none',
         }}
       />
+      {controller && <ViewControls controller={controller} />}
     </div>
   );
 }

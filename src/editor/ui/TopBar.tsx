@@ -5,6 +5,7 @@ import type { Simulation } from '../live/Simulation.ts';
 import type { EditorStore } from '../state/editorStore.ts';
 import { ExportDialog } from '../export/ExportDialog.tsx';
 import { ExportProgress } from '../export/ExportProgress.tsx';
+import { ShortcutsButton } from './ShortcutsDialog.tsx';
 import {
   ExportIcon,
   OpenIcon,
@@ -103,6 +104,7 @@ export function TopBar({ store, sim }: Props) {
       <div className="doc-size" title="Scene size and frame rate">
         {size}
       </div>
+      <ShortcutsButton />
     </header>
   );
 }

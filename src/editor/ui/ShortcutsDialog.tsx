@@ -1,0 +1,134 @@
+import { useEffect, useId, useRef, useState } from 'react';
+
+/** The keys and gestures of the editor, by what they are for (⌘ on a Mac for Ctrl). */
+const SHORTCUTS: { group: string; rows: [keys: string, does: string][] }[] = [
+  {
+    group: 'Tools',
+    rows: [
+      ['B', 'Draw, with the brush'],
+      ['V', 'Draw, Select a stroke'],
+      ['E', 'Energy brush'],
+      ['Esc', 'Back to the brush; drop the selection'],
+      ['Delete', 'Remove the selected stroke, brush or force'],
+    ],
+  },
+  {
+    group: 'Animation',
+    rows: [
+      ['Space', 'Play / Pause'],
+      ['R', 'Reset: every stroke back to its drawn shape'],
+    ],
+  },
+  {
+    group: 'View',
+    rows: [
+      ['Space + drag, middle button drag', 'Pan'],
+      ['Wheel, two-finger pinch', 'Zoom around the pointer'],
+      ['+  /  −', 'Zoom in / out'],
+      ['Shift+0', 'Show at 100 %'],
+      ['Shift+1', 'Fit the whole scene'],
+    ],
+  },
+  {
+    group: 'Document',
+    rows: [
+      ['Ctrl+Z', 'Undo'],
+      ['Ctrl+Shift+Z, Ctrl+Y', 'Redo'],
+      ['Ctrl+S', 'Save (Ctrl+Shift+S: save as)'],
+      ['Ctrl+O', 'Open'],
+    ],
+  },
+  {
+    group: 'Layers (on a focused layer)',
+    rows: [
+      ['Alt+↑  /  Alt+↓', 'Move the layer up / down'],
+      ['F2, Enter', 'Rename'],
+    ],
+  },
+];
+
+/**
+ * `Keyboard shortcuts` in the top bar (and the ? key): a dialog listing what the
+ * keys and gestures do, so that none of them has to be guessed.
+ */
+export function ShortcutsButton() {
+  const [open, setOpen] = useState(false);
+  useEffect(() => {
+    const onKey = (e: KeyboardEvent) => {
+      if (e.key !== '?' || e.ctrlKey || e.metaKey || e.altKey || e.defaultPrevented) return;
+      const t = e.target as HTMLElement | null;
+      if (t?.closest('input, textarea, select, [contenteditable="true"]')) return;
+      e.preventDefault();
+      setOpen(true);
+    };
+    window.addEventListener('keydown', onKey);
+    return () => window.removeEventListener('keydown', onKey);
+  }, []);
+  return (
+    <>
+      <button
+        type="button"
+        className="shortcuts-button"
+        aria-haspopup="dialog"
+        aria-label="Keyboard shortcuts"
+        title="Keyboard shortcuts (?)"
+        onClick={() => setOpen(true)}
+      >
+        ?
+      </button>
+      {open && <ShortcutsDialog onClose={() => setOpen(false)} />}
+    </>
+  );
+}
+
+function ShortcutsDialog({ onClose }: { onClose(): void }) {
+  const dialog = useRef<HTMLDialogElement>(null);
+  const id = useId();
+  useEffect(() => {
+    const d = dialog.current;
+    if (d && !d.open) d.showModal();
+    return () => d?.close();
+  }, []);
+  return (
+    <dialog
+      ref={dialog}
+      className="shortcuts-dialog"
+      aria-labelledby={`${id}-title`}
+      onCancel={(e) => {
+        e.preventDefault();
+        onClose();
+      }}
+      // A press on the backdrop (outside the dialog's box) closes it too.
+      onClick={(e) => {
+        if (e.target === e.currentTarget) onClose();
+      }}
+    >
+      <div className="shortcuts-body">
+        <header className="export-head">
+          <h2 id={`${id}-title`}>Keyboard shortcuts</h2>
+          <span className="export-sub">⌘ for Ctrl on a Mac</span>
+        </header>
+        <div className="shortcuts-groups">
+          {SHORTCUTS.map(({ group, rows }) => (
+            <section key={group} aria-label={group}>
+              <h3>{group}</h3>
+              <dl>
+                {rows.map(([keys, does]) => (
+                  <div key={keys}>
+                    <dt>{keys}</dt>
+                    <dd>{does}</dd>
+                  </div>
+                ))}
+              </dl>
+            </section>
+          ))}
+        </div>
+        <footer className="shortcuts-foot">
+          <button type="button" onClick={onClose}>
+            Close
+          </button>
+        </footer>
+      </div>
+    </dialog>
+  );
+}
