@@ -1,6 +1,7 @@
 import { mkdirSync } from 'node:fs';
 import { expect, test, type Locator, type Page } from '@playwright/test';
 import { createCanvas, loadImage } from '@napi-rs/canvas';
+import { SCENE_ONLY } from './support/canvasPage.ts';
 
 /*
  * The editor's main canvas as a person uses it, with the mouse: draw, brush
@@ -114,7 +115,11 @@ async function decode(png: Buffer): Promise<Pixels> {
 
 /** The canvas as it looks now, in page px relative to the canvas's top-left corner. */
 async function pixels(page: Page, name?: string): Promise<Pixels> {
-  const png = await canvas(page).screenshot({ animations: 'allow', caret: 'initial' });
+  const png = await canvas(page).screenshot({
+    animations: 'allow',
+    caret: 'initial',
+    style: SCENE_ONLY,
+  });
   if (name) {
     mkdirSync(SHOTS, { recursive: true });
     await canvas(page).screenshot({ path: `${SHOTS}/${name}.png` });
@@ -741,7 +746,9 @@ test.describe('at a device pixel ratio of 2', () => {
     await drag(page, line([200, 300], [600, 300], 20));
     await button(page, 'Pause').click();
     // A 3 px stroke at ~0.96 zoom is ~6 device px: its core is full ink, not a smear.
-    const shot = await decode(await canvas(page).screenshot({ scale: 'device' }));
+    const shot = await decode(
+      await canvas(page).screenshot({ scale: 'device', style: SCENE_ONLY }),
+    );
     expect(countNear(shot, INK_RGB, undefined, 12)).toBeGreaterThan(1500);
   });
 });

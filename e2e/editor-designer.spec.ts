@@ -1,5 +1,6 @@
 import { mkdirSync, readFileSync } from 'node:fs';
 import { expect, test, type Locator, type Page } from '@playwright/test';
+import { SCENE_ONLY } from './support/canvasPage.ts';
 
 /*
  * The Flow particle design tool and the Motion tool as a person uses them, with the
@@ -461,7 +462,7 @@ test('record a motion on a fire stroke by dragging: the base follows the path, t
 
   // The path is drawn while the Motion tool is active, and only then.
   const purple = async () => {
-    const shot = await canvas(page).screenshot();
+    const shot = await canvas(page).screenshot({ style: SCENE_ONLY });
     const { createCanvas, loadImage } = await import('@napi-rs/canvas');
     const img = await loadImage(shot);
     const c = createCanvas(img.width, img.height);

@@ -1,6 +1,7 @@
 import { mkdirSync, readFileSync } from 'node:fs';
 import { expect, test, type Locator, type Page } from '@playwright/test';
 import { createCanvas, loadImage } from '@napi-rs/canvas';
+import { SCENE_ONLY } from './support/canvasPage.ts';
 
 /*
  * The editor's shell as a person uses it: the layout of Figure 9, the tools and
@@ -34,7 +35,9 @@ async function decode(png: Buffer): Promise<Pixels> {
 
 /** The main canvas area as it looks now (whatever canvases the canvas component uses). */
 async function stagePixels(page: Page): Promise<Pixels> {
-  return decode(await stage(page).screenshot({ animations: 'allow', caret: 'initial' }));
+  return decode(
+    await stage(page).screenshot({ animations: 'allow', caret: 'initial', style: SCENE_ONLY }),
+  );
 }
 
 function stage(page: Page): Locator {

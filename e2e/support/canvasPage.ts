@@ -101,8 +101,16 @@ export async function decode(png: Buffer): Promise<Pixels> {
 
 /** A locator's pixels as they look now, relative to its top-left corner. */
 export async function pixelsOf(target: Locator, path?: string): Promise<Pixels> {
-  return decode(await target.screenshot({ animations: 'allow', caret: 'initial', path }));
+  return decode(
+    await target.screenshot({ animations: 'allow', caret: 'initial', path, style: SCENE_ONLY }),
+  );
 }
+
+/**
+ * Screenshot style that hides the zoom controls floating over the canvas's corner,
+ * so that pixel counts read the scene alone.
+ */
+export const SCENE_ONLY = '.view-controls { visibility: hidden !important; }';
 
 /** Pixels within `tolerance` of colour c (each channel) in the rectangle [x0, y0)–[x1, y1). */
 export function countNear(
