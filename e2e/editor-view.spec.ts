@@ -78,7 +78,19 @@ test('Keyboard shortcuts: the ? key and the button list them; Esc and Close clos
   }
   await expect(dialog.getByRole('region', { name: 'View' })).toContainText('Shift+1');
   await expect(dialog.getByRole('region', { name: 'Animation' })).toContainText('Play / Pause');
+  // While it is open the keys are the dialog's: the editor under it does not act on them.
+  const before = await zoom(page);
+  await page.keyboard.press('e');
+  await page.keyboard.press('+');
+  await page.keyboard.press('r');
+  await expect(dialog).toBeVisible();
+  await expect(button(page, 'Draw')).toHaveAttribute('aria-pressed', 'true');
+  expect(await zoom(page)).toBe(before);
   await page.keyboard.press('Escape');
+  await expect(dialog).toHaveCount(0);
+  await page.keyboard.press('e');
+  await expect(button(page, 'Energy brush')).toHaveAttribute('aria-pressed', 'true');
+  await button(page, 'Draw').click();
   await expect(dialog).toHaveCount(0);
 
   await button(page, 'Keyboard shortcuts').click();

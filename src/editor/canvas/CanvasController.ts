@@ -6,6 +6,7 @@ import { textureDraft } from '../ui/textureDraft.ts';
 import { ImageCache } from './ImageCache.ts';
 import { paintScene, type ScenePaint } from './paintScene.ts';
 import { panState } from './panState.ts';
+import { modalOpen } from '../ui/modalOpen.ts';
 import type { CanvasTool, ToolContext, ToolPointer } from './tools/CanvasTool.ts';
 import { ConstraintTool } from './tools/constraintTool.ts';
 import { EnergyBrushTool } from './tools/energyBrushTool.ts';
@@ -550,7 +551,7 @@ export class CanvasController {
   // ——— Keys ———
 
   private readonly onKeyDown = (e: KeyboardEvent): void => {
-    if (isTyping(e.target)) return;
+    if (isTyping(e.target) || modalOpen()) return;
     if (e.code === 'Space') {
       // A new press: no pan has happened with it yet (the shortcuts read this on keyup).
       if (!e.repeat) panState.spaceDragged = false;

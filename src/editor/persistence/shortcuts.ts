@@ -12,6 +12,7 @@
 import type { EditorStore } from '../state/editorStore.ts';
 import { removeBrush, removeForce, removeStroke } from '../state/commands.ts';
 import { panState } from '../canvas/panState.ts';
+import { modalOpen } from '../ui/modalOpen.ts';
 import { openSceneFile } from './openSceneFile.ts';
 import { saveSceneFile } from './saveSceneFile.ts';
 
@@ -89,7 +90,7 @@ export function installShortcuts(store: EditorStore, sim: ResettableSimulation):
   };
 
   const onKeyDown = (e: KeyboardEvent): void => {
-    if (e.defaultPrevented || e.isComposing) return;
+    if (e.defaultPrevented || e.isComposing || modalOpen()) return;
     const typing = isTextEntry(e.target);
     const mod = e.ctrlKey || e.metaKey;
     const key = letter(e);
