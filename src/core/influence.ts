@@ -7,10 +7,69 @@ import {
   type FlowParticles,
 } from './flowParticles.ts';
 import type { ParticleGrid } from './particleGrid.ts';
-import { gridField, smokeField, swirlField, windField, type Vec } from './fields.ts';
+import { gridField, type Vec } from './fields.ts';
 
 /** The paper's time step t_g: p′ = p + t_g·v. */
 export const TIME_STEP = 0.1;
+
+// The layout of a grid item's copy of its particle in ParticleGrid.data, and the
+// field codes stored there. Unexported on purpose: V8 folds a module's own constants
+// into the loop, but loads an exported or imported one from memory on every use (the
+// loop took ×1.15 as long with these exported; run unbundled, as under tsx).
+const X = 0;
+const Y = 1;
+const INV_SIZE = 2;
+const DX = 3;
+const DY = 4;
+const GAIN = 5;
+const KIND = 6;
+/** The particle's index in FlowParticles: custom particles look up their key-frame. */
+const INDEX = 7;
+const STRIDE = 8;
+
+const WIND = 0;
+const SWIRL_CW = 1;
+const SWIRL_CCW = 2;
+const SMOKE = 3;
+const CUSTOM = 4;
+
+/** This module's code for a FIELD_* kind. */
+function kindOf(field: number): number {
+  switch (field) {
+    case FIELD_WIND:
+      return WIND;
+    case FIELD_SWIRL_CW:
+      return SWIRL_CW;
+    case FIELD_SWIRL_CCW:
+      return SWIRL_CCW;
+    case FIELD_SMOKE:
+      return SMOKE;
+    default:
+      return CUSTOM;
+  }
+}
+
+/**
+ * Copy what addVelocity reads of each grid item's particle into g.data, in the
+ * items' order, so its loop walks one array straight through instead of seven
+ * arrays in the particles' scattered order. Run after every buildParticleGrid.
+ */
+export function packParticleItems(g: ParticleGrid, p: FlowParticles): void {
+  const total = g.cols === 0 ? 0 : g.start[g.cols * g.rows];
+  if (g.data.length < total * STRIDE) g.data = new Float64Array(g.items.length * STRIDE);
+  const { items, data } = g;
+  for (let k = 0, o = 0; k < total; k++, o += STRIDE) {
+    const i = items[k];
+    data[o + X] = p.x[i];
+    data[o + Y] = p.y[i];
+    data[o + INV_SIZE] = p.invSize[i];
+    data[o + DX] = p.dx[i];
+    data[o + DY] = p.dy[i];
+    data[o + GAIN] = p.gain[i];
+    data[o + KIND] = kindOf(p.field[i]);
+    data[o + INDEX] = i;
+  }
+}
 
 const local: Vec = { x: 0, y: 0 };
 
@@ -23,7 +82,8 @@ const local: Vec = { x: 0, y: 0 };
  * (d.y, −d.x) (a rotation, so swirls keep their sense). Velocities scale with the
  * map too: F(q, s) = e·r·R·f(Rᵀ(s − q)/r). A pattern drawn twice as large thus moves
  * samples twice as fast and looks the same, only bigger; e is dimensionless.
- * 1/r, e·r and the field's kind come precomputed per particle from the move stage.
+ * 1/r, e·r and the field's kind come precomputed per particle from the move stage,
+ * copied per grid item by packParticleItems.
  */
 export function addVelocity(
   brushes: BrushState[],
@@ -38,38 +98,54 @@ export function addVelocity(
   const row = Math.floor((y - g.minY) * g.invCell);
   if (col < 0 || row < 0 || col >= g.cols || row >= g.rows) return;
   const c = row * g.cols + col;
-  const end = g.start[c + 1];
-  const items = g.items;
-  for (let k = g.start[c]; k < end; k++) {
-    const i = items[k];
-    const inv = p.invSize[i];
-    const rx = (x - p.x[i]) * inv;
-    const ry = (y - p.y[i]) * inv;
+  const data = g.data;
+  const end = g.start[c + 1] * STRIDE;
+  // Summed in locals, in the same order as into `out` would be (the same bits).
+  let vx = out.x;
+  let vy = out.y;
+  for (let o = g.start[c] * STRIDE; o < end; o += STRIDE) {
+    const inv = data[o + INV_SIZE];
+    const rx = (x - data[o + X]) * inv;
+    const ry = (y - data[o + Y]) * inv;
     if (rx * rx + ry * ry >= 1) continue;
-    const dx = p.dx[i];
-    const dy = p.dy[i];
+    const dx = data[o + DX];
+    const dy = data[o + DY];
     const lx = rx * dy - ry * dx;
     const ly = rx * dx + ry * dy;
-    switch (p.field[i]) {
-      case FIELD_WIND:
-        windField(lx, ly, local);
-        break;
-      case FIELD_SWIRL_CW:
-        swirlField(lx, ly, true, local);
-        break;
-      case FIELD_SWIRL_CCW:
-        swirlField(lx, ly, false, local);
-        break;
-      case FIELD_SMOKE:
-        smokeField(lx, ly, local);
-        break;
-      default: {
-        const cp = brushes[p.brush[i]].custom!;
-        gridField(cp.grids[p.keyframe[i]], cp.n, lx, ly, local);
+    // f(lx, ly): the fields of fields.ts, inlined with the very same arithmetic (so
+    // the same bits) to keep f in registers rather than in a Vec. Most common first.
+    let fx = 0;
+    let fy = 0;
+    const kind = data[o + KIND];
+    if (kind === SMOKE) {
+      const r2 = lx * lx + ly * ly;
+      if (r2 < 1) {
+        const gs = Math.exp(-r2);
+        const w = 1 - r2;
+        fx = 4 * lx * ly * gs * w * (3 - r2);
+        fy = 2 * gs * w * (w * (1 - 2 * lx * lx) - 4 * lx * lx);
       }
+    } else if (kind === WIND) {
+      const r = Math.sqrt(lx * lx + ly * ly);
+      fy = r < 1 ? 1 - r : 0;
+    } else if (kind === SWIRL_CW || kind === SWIRL_CCW) {
+      const r = Math.sqrt(lx * lx + ly * ly);
+      if (r < 1 && r !== 0) {
+        const k = ((kind === SWIRL_CW ? -1 : 1) * (1 - r)) / r;
+        fx = k * ly;
+        fy = -k * lx;
+      }
+    } else {
+      const i = data[o + INDEX];
+      const cp = brushes[p.brush[i]].custom!;
+      gridField(cp.grids[p.keyframe[i]], cp.n, lx, ly, local);
+      fx = local.x;
+      fy = local.y;
     }
-    const e = p.gain[i];
-    out.x += e * (local.x * dy + local.y * dx);
-    out.y += e * (-local.x * dx + local.y * dy);
+    const e = data[o + GAIN];
+    vx += e * (fx * dy + fy * dx);
+    vy += e * (-fx * dx + fy * dy);
   }
+  out.x = vx;
+  out.y = vy;
 }

@@ -19,6 +19,11 @@ export interface ParticleGrid {
   /** Particles of cell c are items[start[c] .. start[c + 1]). */
   start: Int32Array;
   items: Int32Array;
+  /**
+   * The influence stage's copy of each item's particle, in the items' order (written
+   * by packParticleItems of influence.ts, which alone knows its layout).
+   */
+  data: Float64Array;
   /** Scratch: the next free slot of each cell while filling. */
   cursor: Int32Array;
 }
@@ -33,6 +38,7 @@ export function createParticleGrid(): ParticleGrid {
     rows: 0,
     start: new Int32Array(1),
     items: new Int32Array(64),
+    data: new Float64Array(0),
     cursor: new Int32Array(1),
   };
 }

@@ -11,7 +11,7 @@ import {
 } from './energyBrush.ts';
 import { createFlowParticles, type FlowParticles } from './flowParticles.ts';
 import { buildParticleGrid, createParticleGrid, type ParticleGrid } from './particleGrid.ts';
-import { addVelocity, TIME_STEP } from './influence.ts';
+import { addVelocity, packParticleItems, TIME_STEP } from './influence.ts';
 import { applyStretch } from './stretch.ts';
 import { solveRigidSegment } from './rigidity.ts';
 import { resampleStroke } from './resample.ts';
@@ -130,6 +130,7 @@ function stepLayer(layer: LayerState, t: number, probe?: (stage: Stage) => void)
   // 4. Influence: p′ = p + t_g·v(s) for every free dynamic sample, v from the
   // flow particles and the static forces.
   buildParticleGrid(grid, particles);
+  packParticleItems(grid, particles);
   if (particles.count > 0 || forces.length > 0) {
     const v: Vec = { x: 0, y: 0 };
     for (const st of strokes) {
