@@ -15,7 +15,7 @@ import {
   createParticleGrid,
   type ParticleGrid,
 } from '../src/core/particleGrid.ts';
-import { addVelocity, packParticleItems } from '../src/core/influence.ts';
+import { addVelocities, addVelocity, packParticleItems } from '../src/core/influence.ts';
 import { gridField, smokeField, swirlField, windField, type Vec } from '../src/core/fields.ts';
 import { createRng, nextRandom } from '../src/core/rng.ts';
 
@@ -110,6 +110,25 @@ describe('influence', () => {
         addVelocity(brushes, p, g, x, y, got);
         referenceVelocity(brushes, p, g, x, y, want);
         expect(Object.is(got.x, want.x) && Object.is(got.y, want.y)).toBe(true);
+      }
+    }
+  });
+
+  it('addVelocities does the same for each sample of a stroke, and leaves skipped ones', () => {
+    for (let seed = 1; seed <= 10; seed++) {
+      const { brushes, p, g, u } = randomWorld(seed);
+      const count = 3000;
+      const xy = Float64Array.from({ length: count * 2 }, (_, k) =>
+        k % 2 ? u() * 400 - 50 : u() * 500 - 50,
+      );
+      const skip = Uint8Array.from({ length: count }, () => (u() < 0.2 ? 1 : 0));
+      const vel = Float64Array.from({ length: count * 2 }, () => u() - 0.5);
+      const before = vel.slice();
+      addVelocities(brushes, p, g, xy, skip, count, vel);
+      for (let s = 0; s < count; s++) {
+        const want = { x: before[s * 2], y: before[s * 2 + 1] };
+        if (!skip[s]) referenceVelocity(brushes, p, g, xy[s * 2], xy[s * 2 + 1], want);
+        expect(Object.is(vel[s * 2], want.x) && Object.is(vel[s * 2 + 1], want.y)).toBe(true);
       }
     }
   });

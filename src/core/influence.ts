@@ -74,8 +74,9 @@ export function packParticleItems(g: ParticleGrid, p: FlowParticles): void {
 const local: Vec = { x: 0, y: 0 };
 
 /**
- * v(s) = Σᵢ e(qᵢ)·F(qᵢ, s): the velocity at (x, y) from the particles listed in the
- * grid cell there, added to `out`.
+ * v(s) = Σᵢ e(qᵢ)·F(qᵢ, s) for every sample s of a stroke not marked in `skip`: the
+ * velocity at (xy[2s], xy[2s + 1]) from the particles listed in the grid cell there,
+ * added to (vel[2s], vel[2s + 1]).
  *
  * A particle of size r maps its normalized field f (range 1) onto a disk of radius r
  * around it, with local +y along its direction of travel d and local +x along
@@ -83,8 +84,86 @@ const local: Vec = { x: 0, y: 0 };
  * map too: F(q, s) = e·r·R·f(Rᵀ(s − q)/r). A pattern drawn twice as large thus moves
  * samples twice as fast and looks the same, only bigger; e is dimensionless.
  * 1/r, e·r and the field's kind come precomputed per particle from the move stage,
- * copied per grid item by packParticleItems.
+ * copied per grid item by packParticleItems. A whole stroke per call, so the loop
+ * over its samples pays no call per sample.
  */
+export function addVelocities(
+  brushes: BrushState[],
+  p: FlowParticles,
+  g: ParticleGrid,
+  xy: Float64Array,
+  skip: Uint8Array,
+  count: number,
+  vel: Float64Array,
+): void {
+  if (g.cols === 0) return;
+  const { minX, minY, invCell, cols, rows, start, data } = g;
+  for (let s = 0; s < count; s++) {
+    if (skip[s]) continue;
+    const x = xy[s * 2];
+    const y = xy[s * 2 + 1];
+    const col = Math.floor((x - minX) * invCell);
+    const row = Math.floor((y - minY) * invCell);
+    if (col < 0 || row < 0 || col >= cols || row >= rows) continue;
+    const c = row * cols + col;
+    const end = start[c + 1] * STRIDE;
+    // Summed in locals, in the same order as into vel itself would be (the same bits).
+    let vx = vel[s * 2];
+    let vy = vel[s * 2 + 1];
+    for (let o = start[c] * STRIDE; o < end; o += STRIDE) {
+      const inv = data[o + INV_SIZE];
+      const rx = (x - data[o + X]) * inv;
+      const ry = (y - data[o + Y]) * inv;
+      if (rx * rx + ry * ry >= 1) continue;
+      const dx = data[o + DX];
+      const dy = data[o + DY];
+      const lx = rx * dy - ry * dx;
+      const ly = rx * dx + ry * dy;
+      // f(lx, ly): the fields of fields.ts, inlined with the very same arithmetic (so
+      // the same bits) to keep f in registers rather than in a Vec. Most common first.
+      let fx = 0;
+      let fy = 0;
+      const kind = data[o + KIND];
+      if (kind === SMOKE) {
+        const r2 = lx * lx + ly * ly;
+        if (r2 < 1) {
+          const gs = Math.exp(-r2);
+          const w = 1 - r2;
+          fx = 4 * lx * ly * gs * w * (3 - r2);
+          fy = 2 * gs * w * (w * (1 - 2 * lx * lx) - 4 * lx * lx);
+        }
+      } else if (kind === WIND) {
+        const r = Math.sqrt(lx * lx + ly * ly);
+        fy = r < 1 ? 1 - r : 0;
+      } else if (kind === SWIRL_CW || kind === SWIRL_CCW) {
+        const r = Math.sqrt(lx * lx + ly * ly);
+        if (r < 1 && r !== 0) {
+          const k = ((kind === SWIRL_CW ? -1 : 1) * (1 - r)) / r;
+          fx = k * ly;
+          fy = -k * lx;
+        }
+      } else {
+        // Custom particles are rarer; inlining their bilinear lookup gained nothing.
+        const i = data[o + INDEX];
+        const cp = brushes[p.brush[i]].custom!;
+        gridField(cp.grids[p.keyframe[i]], cp.n, lx, ly, local);
+        fx = local.x;
+        fy = local.y;
+      }
+      const e = data[o + GAIN];
+      vx += e * (fx * dy + fy * dx);
+      vy += e * (-fx * dx + fy * dy);
+    }
+    vel[s * 2] = vx;
+    vel[s * 2 + 1] = vy;
+  }
+}
+
+const point = new Float64Array(2);
+const pointVel = new Float64Array(2);
+const noSkip = new Uint8Array(1);
+
+/** v at one point (x, y), added to `out`: addVelocities for a one-sample stroke. */
 export function addVelocity(
   brushes: BrushState[],
   p: FlowParticles,
@@ -93,59 +172,11 @@ export function addVelocity(
   y: number,
   out: Vec,
 ): void {
-  if (g.cols === 0) return;
-  const col = Math.floor((x - g.minX) * g.invCell);
-  const row = Math.floor((y - g.minY) * g.invCell);
-  if (col < 0 || row < 0 || col >= g.cols || row >= g.rows) return;
-  const c = row * g.cols + col;
-  const data = g.data;
-  const end = g.start[c + 1] * STRIDE;
-  // Summed in locals, in the same order as into `out` would be (the same bits).
-  let vx = out.x;
-  let vy = out.y;
-  for (let o = g.start[c] * STRIDE; o < end; o += STRIDE) {
-    const inv = data[o + INV_SIZE];
-    const rx = (x - data[o + X]) * inv;
-    const ry = (y - data[o + Y]) * inv;
-    if (rx * rx + ry * ry >= 1) continue;
-    const dx = data[o + DX];
-    const dy = data[o + DY];
-    const lx = rx * dy - ry * dx;
-    const ly = rx * dx + ry * dy;
-    // f(lx, ly): the fields of fields.ts, inlined with the very same arithmetic (so
-    // the same bits) to keep f in registers rather than in a Vec. Most common first.
-    let fx = 0;
-    let fy = 0;
-    const kind = data[o + KIND];
-    if (kind === SMOKE) {
-      const r2 = lx * lx + ly * ly;
-      if (r2 < 1) {
-        const gs = Math.exp(-r2);
-        const w = 1 - r2;
-        fx = 4 * lx * ly * gs * w * (3 - r2);
-        fy = 2 * gs * w * (w * (1 - 2 * lx * lx) - 4 * lx * lx);
-      }
-    } else if (kind === WIND) {
-      const r = Math.sqrt(lx * lx + ly * ly);
-      fy = r < 1 ? 1 - r : 0;
-    } else if (kind === SWIRL_CW || kind === SWIRL_CCW) {
-      const r = Math.sqrt(lx * lx + ly * ly);
-      if (r < 1 && r !== 0) {
-        const k = ((kind === SWIRL_CW ? -1 : 1) * (1 - r)) / r;
-        fx = k * ly;
-        fy = -k * lx;
-      }
-    } else {
-      const i = data[o + INDEX];
-      const cp = brushes[p.brush[i]].custom!;
-      gridField(cp.grids[p.keyframe[i]], cp.n, lx, ly, local);
-      fx = local.x;
-      fy = local.y;
-    }
-    const e = data[o + GAIN];
-    vx += e * (fx * dy + fy * dx);
-    vy += e * (-fx * dx + fy * dy);
-  }
-  out.x = vx;
-  out.y = vy;
+  point[0] = x;
+  point[1] = y;
+  pointVel[0] = out.x;
+  pointVel[1] = out.y;
+  addVelocities(brushes, p, g, point, noSkip, 1, pointVel);
+  out.x = pointVel[0];
+  out.y = pointVel[1];
 }

@@ -11,7 +11,7 @@ import {
 } from './energyBrush.ts';
 import { createFlowParticles, type FlowParticles } from './flowParticles.ts';
 import { buildParticleGrid, createParticleGrid, type ParticleGrid } from './particleGrid.ts';
-import { addVelocity, packParticleItems, TIME_STEP } from './influence.ts';
+import { addVelocities, addVelocity, packParticleItems, TIME_STEP } from './influence.ts';
 import { applyStretch } from './stretch.ts';
 import { solveRigidSegment } from './rigidity.ts';
 import { resampleStroke } from './resample.ts';
@@ -136,11 +136,12 @@ function stepLayer(layer: LayerState, t: number, probe?: (stage: Stage) => void)
     for (const st of strokes) {
       if (!st.dynamic) continue;
       const { xy, anchored } = st.s;
+      const vel = velocityScratch(st.count);
+      addVelocities(brushes, particles, grid, xy, anchored, st.count, vel);
       for (let i = 0; i < st.count; i++) {
         if (anchored[i]) continue;
-        v.x = 0;
-        v.y = 0;
-        addVelocity(brushes, particles, grid, xy[i * 2], xy[i * 2 + 1], v);
+        v.x = vel[i * 2];
+        v.y = vel[i * 2 + 1];
         if (forces.length > 0)
           addForceVelocity(forces, xy[i * 2], xy[i * 2 + 1], offset.x, offset.y, v);
         xy[i * 2] += TIME_STEP * v.x;
@@ -189,6 +190,15 @@ function stepLayer(layer: LayerState, t: number, probe?: (stage: Stage) => void)
     else st.trianglesStale = true;
   }
   probe?.('triangulate');
+}
+
+let velocity = new Float64Array(1024);
+
+/** Zeroed room for `count` samples' velocities [vx, vy, …], reused by every stroke. */
+function velocityScratch(count: number): Float64Array {
+  if (velocity.length < count * 2) velocity = new Float64Array(count * 4);
+  velocity.fill(0, 0, count * 2);
+  return velocity;
 }
 
 /** Anchored samples (and every sample of a static stroke) sit at home + offset. */
