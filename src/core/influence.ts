@@ -15,7 +15,7 @@ export const TIME_STEP = 0.1;
 // The layout of a grid item's copy of its particle in ParticleGrid.data, and the
 // field codes stored there. Unexported on purpose: V8 folds a module's own constants
 // into the loop, but loads an exported or imported one from memory on every use (the
-// loop took ×1.15 as long with these exported; run unbundled, as under tsx).
+// loop took about ×1.15 as long with these exported, run unbundled as under tsx).
 const X = 0;
 const Y = 1;
 const INV_SIZE = 2;
@@ -50,7 +50,7 @@ function kindOf(field: number): number {
 }
 
 /**
- * Copy what addVelocity reads of each grid item's particle into g.data, in the
+ * Copy what addVelocities reads of each grid item's particle into g.data, in the
  * items' order, so its loop walks one array straight through instead of seven
  * arrays in the particles' scattered order. Run after every buildParticleGrid.
  */
