@@ -1,4 +1,9 @@
 import { describe, expect, it } from 'vitest';
+import { readFileSync } from 'node:fs';
+import { parseSceneText } from '../src/core/index.ts';
+import { addVelocity, packParticleItems } from '../src/core/influence.ts';
+import { buildParticleGrid, createParticleGrid } from '../src/core/particleGrid.ts';
+import { addForceVelocity } from '../src/core/staticForces.ts';
 import { compile, frameOf, step, type World } from '../src/core/world.ts';
 import { patchWorld } from '../src/core/patchWorld.ts';
 import { brush, layer, line, scene, stroke } from './support/makeScene.ts';
@@ -132,5 +137,70 @@ describe('patchWorld', () => {
     patchWorld(w, edited);
     step(w);
     expect(frameOf(w).layers[1].particles.length).toBe(1);
+  });
+});
+
+describe('patchWorld and the velocity field view', () => {
+  // The field view asks frameOf(world).velocityAt between an edit and the next step
+  // (paused, Show velocity field on): it must see the particles the edit left.
+  const medium = (): Scene => {
+    const r = parseSceneText(readFileSync('bench/scenes/medium.json', 'utf8'));
+    if (!r.ok) throw new Error('bench/scenes/medium.json does not load');
+    return r.scene;
+  };
+  const fieldSum = (w: World, l: number): number => {
+    const f = frameOf(w);
+    const v = { x: 0, y: 0 };
+    let sum = 0;
+    for (let y = 0; y < f.height; y += 8) {
+      for (let x = 0; x < f.width; x += 8) {
+        f.velocityAt(l, x, y, v);
+        sum += Math.abs(v.x) + Math.abs(v.y);
+      }
+    }
+    return sum;
+  };
+
+  it('is zero at once when a layer loses its brushes, custom particles included', () => {
+    const doc = medium();
+    const w = compile(doc);
+    run(w, 120);
+    expect(fieldSum(w, 0)).toBeGreaterThan(0);
+    const [first, ...rest] = doc.layers;
+    patchWorld(w, { ...doc, layers: [{ ...first, brushes: [] }, ...rest] });
+    expect(w.layers[0].particles.count).toBe(0);
+    expect(fieldSum(w, 0)).toBe(0);
+    // The other layers' fields are as before the edit.
+    expect(fieldSum(w, 1)).toBeGreaterThan(0);
+  });
+
+  it('reads the particles left when one brush of several goes', () => {
+    const doc = medium();
+    const w = compile(doc);
+    run(w, 120);
+    const [first, ...rest] = doc.layers;
+    patchWorld(w, { ...doc, layers: [{ ...first, brushes: first.brushes.slice(1) }, ...rest] });
+    const left = w.layers[0];
+    expect(left.particles.count).toBeGreaterThan(0);
+    // The same velocities as from a grid built afresh over the particles left.
+    const grid = createParticleGrid();
+    buildParticleGrid(grid, left.particles);
+    packParticleItems(grid, left.particles);
+    const f = frameOf(w);
+    const got = { x: 0, y: 0 };
+    const want = { x: 0, y: 0 };
+    let nonzero = 0;
+    for (let y = 0; y < f.height; y += 8) {
+      for (let x = 0; x < f.width; x += 8) {
+        f.velocityAt(0, x, y, got);
+        want.x = 0;
+        want.y = 0;
+        addVelocity(left.brushes, left.particles, grid, x, y, want);
+        addForceVelocity(left.forces, x, y, left.offset.x, left.offset.y, want);
+        expect(got).toEqual(want);
+        if (got.x !== 0 || got.y !== 0) nonzero++;
+      }
+    }
+    expect(nonzero).toBeGreaterThan(50);
   });
 });

@@ -2,6 +2,8 @@ import type { Layer, Scene, Stroke } from './scene.ts';
 import type { StrokeState } from './strokeState.ts';
 import { brushTint, compileBrush, compileParticle, type BrushState } from './energyBrush.ts';
 import { compactParticles } from './flowParticles.ts';
+import { packParticleItems } from './influence.ts';
+import { buildParticleGrid } from './particleGrid.ts';
 import { compileForces } from './staticForces.ts';
 import { triangulateOutline } from './triangulate.ts';
 import { compileLayer, compileStrokeAt, type LayerState, type World } from './world.ts';
@@ -88,6 +90,11 @@ function patchLayer(
     }
   }
   compactParticles(p);
+  // The grid listed the particles as they were: the field view may ask for the
+  // velocity before the next step rebuilds it (a removed brush's particles, or
+  // indices the compaction moved, would be read).
+  buildParticleGrid(layer.grid, p);
+  packParticleItems(layer.grid, p);
   layer.brushes = brushes;
   // Static forces hold no state: compiled anew (cheap) when the layer changed.
   if (doc.forces !== layer.doc.forces) layer.forces = compileForces(doc.forces);
