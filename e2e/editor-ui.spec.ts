@@ -200,6 +200,13 @@ test('the global tools switch the contextual toolbar', async ({ page }) => {
   await expect(page.getByLabel('Colour', { exact: true })).toBeVisible();
   await expect(page.getByRole('slider', { name: 'Opacity', exact: true })).toBeVisible();
   await expect(interval).toHaveCount(0);
+  // A line of help says what a drag does in the mode chosen.
+  const drawBar = page.getByRole('toolbar', { name: 'Draw options' });
+  await expect(drawBar).toContainText('Drag on the canvas to draw a stroke');
+  await button(page, 'Anchor').click();
+  await expect(drawBar).toContainText('pin the part you cover (red)');
+  await button(page, 'Brush').click();
+  expect(await canvasBox()).toEqual(drawBox);
 
   await button(page, 'Energy brush').click();
   await expect(button(page, 'Energy brush')).toHaveAttribute('aria-pressed', 'true');

@@ -229,6 +229,10 @@ export function DrawToolbar({ store }: { store: EditorStore }) {
           onChange={(opacity, c) => setStyle({ opacity }, c)}
         />
       </Section>
+      {/* What a drag on the canvas does now, in words: the bar has room for a line. */}
+      <p className="hint draw-hint" aria-live="polite">
+        {MODE_HINTS[mode]}
+      </p>
     </div>
   );
 }
@@ -281,3 +285,17 @@ async function loadTexture(file: File): Promise<{ url: string; width: number; he
   if (!(image.naturalWidth > 0 && image.naturalHeight > 0)) throw new Error('the image is empty');
   return { url, width: image.naturalWidth, height: image.naturalHeight };
 }
+
+/** What a drag on the canvas does in each Draw mode. */
+const MODE_HINTS: Record<DrawMode, string> = {
+  brush:
+    'Drag on the canvas to draw a stroke. Dynamic strokes move with the energy brushes of their layer; with Fill on, a stroke closes into a filled shape.',
+  select:
+    'Click a stroke to select it, drag it to move it, change its style here; Delete removes it.',
+  texture:
+    'Drag the image to place it and its corners to size it, then draw round the part to keep: it becomes a textured stroke.',
+  anchor: 'Brush over a stroke to pin the part you cover (red): it stays put while the rest moves.',
+  rigidity:
+    'Brush over a stroke to make the part you cover rigid (green): it moves and turns as one piece.',
+  erase: 'Brush over a stroke to take the anchors and rigidity you cover off it.',
+};
