@@ -203,4 +203,30 @@ describe('patchWorld and the velocity field view', () => {
     }
     expect(nonzero).toBeGreaterThan(50);
   });
+
+  it('does not throw when a brush leaves its custom particle, or the particle loses key-frames', () => {
+    const doc = medium();
+    const w = compile(doc);
+    run(w, 120);
+    // The custom "burst" brush of layer 0 now emits smoke: its live particles still
+    // carry the custom field until the next step.
+    const [first, ...rest] = doc.layers;
+    const brushes = first.brushes.map((b) =>
+      b.particle === 'burst' ? { ...b, particle: 'smoke' } : b,
+    );
+    patchWorld(w, { ...doc, layers: [{ ...first, brushes }, ...rest] });
+    expect(Number.isFinite(fieldSum(w, 0))).toBe(true);
+    run(w, 1);
+    expect(Number.isFinite(fieldSum(w, 0))).toBe(true);
+
+    // Burst redefined with one key-frame: particles in their second one have none.
+    const w2 = compile(doc);
+    run(w2, 120);
+    const burst = doc.particles[0];
+    expect(burst.keyframes.length).toBe(2);
+    patchWorld(w2, { ...doc, particles: [{ ...burst, keyframes: burst.keyframes.slice(0, 1) }] });
+    expect(Number.isFinite(fieldSum(w2, 1))).toBe(true);
+    run(w2, 1);
+    expect(fieldSum(w2, 1)).toBeGreaterThan(0);
+  });
 });

@@ -145,8 +145,13 @@ export function addVelocities(
       } else {
         // Custom particles are rarer; inlining their bilinear lookup gained nothing.
         const i = data[o + INDEX];
-        const cp = brushes[p.brush[i]].custom!;
-        gridField(cp.grids[p.keyframe[i]], cp.n, lx, ly, local);
+        const cp = brushes[p.brush[i]]?.custom;
+        // Between an edit and the next step (the field view asks then), the brush may
+        // no longer emit a custom particle, or the particle have fewer key-frames: the
+        // move stage brings the particle up to date; until then it adds nothing.
+        const field = cp?.grids[p.keyframe[i]];
+        if (!cp || !field) continue;
+        gridField(field, cp.n, lx, ly, local);
         fx = local.x;
         fy = local.y;
       }
