@@ -205,8 +205,11 @@ test('the global tools switch the contextual toolbar', async ({ page }) => {
   await expect(drawBar).toContainText('Drag on the canvas to draw a stroke');
   await button(page, 'Anchor').click();
   await expect(drawBar).toContainText('pin the part you cover (red)');
-  await button(page, 'Brush').click();
   expect(await canvasBox()).toEqual(drawBox);
+  await button(page, 'Select').click();
+  await expect(drawBar).toContainText('Click a stroke to select it');
+  expect(await canvasBox()).toEqual(drawBox);
+  await button(page, 'Brush').click();
 
   await button(page, 'Energy brush').click();
   await expect(button(page, 'Energy brush')).toHaveAttribute('aria-pressed', 'true');

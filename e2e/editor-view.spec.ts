@@ -86,12 +86,18 @@ test('Keyboard shortcuts: the ? key and the button list them; Esc and Close clos
   await expect(dialog).toBeVisible();
   await expect(button(page, 'Draw')).toHaveAttribute('aria-pressed', 'true');
   expect(await zoom(page)).toBe(before);
+  // Nor does Ctrl+S save (or the browser's Save page open) under the list.
+  let downloads = 0;
+  page.on('download', () => downloads++);
+  await page.keyboard.press('Control+s');
+  await expect(dialog).toBeVisible();
   await page.keyboard.press('Escape');
   await expect(dialog).toHaveCount(0);
   await page.keyboard.press('e');
   await expect(button(page, 'Energy brush')).toHaveAttribute('aria-pressed', 'true');
   await button(page, 'Draw').click();
   await expect(dialog).toHaveCount(0);
+  expect(downloads).toBe(0);
 
   await button(page, 'Keyboard shortcuts').click();
   await expect(dialog).toBeVisible();

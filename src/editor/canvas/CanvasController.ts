@@ -561,6 +561,13 @@ export class CanvasController {
       this.updateCursor();
     } else if (e.ctrlKey || e.metaKey || e.altKey) {
       // Ctrl/Cmd with + − 0 is the browser's own page zoom: left to it.
+    } else if (e.key === '+' || e.key === '=') {
+      // By the character first: on some layouts + is Shift+1 itself.
+      e.preventDefault();
+      this.zoomStep(1);
+    } else if (e.key === '-' || e.key === '_') {
+      e.preventDefault();
+      this.zoomStep(-1);
     } else if (e.code === 'Digit1' && e.shiftKey) {
       // Shift+1, as in other design tools: the whole scene in view again.
       e.preventDefault();
@@ -568,12 +575,6 @@ export class CanvasController {
     } else if (e.code === 'Digit0' && e.shiftKey) {
       e.preventDefault();
       this.actualSize();
-    } else if (e.key === '+' || e.key === '=') {
-      e.preventDefault();
-      this.zoomStep(1);
-    } else if (e.key === '-' || e.key === '_') {
-      e.preventDefault();
-      this.zoomStep(-1);
     }
   };
 

@@ -28,8 +28,12 @@ export class LiveSimulation implements Simulation {
   constructor(private store: EditorStore) {
     this.world = compile(store.getState().doc);
     this.unsubscribe = store.subscribe((s, prev) => {
-      if (s.doc !== prev.doc) patchWorld(this.world, s.doc);
-      if (s.docSerial !== prev.docSerial) this.reset();
+      if (s.docSerial !== prev.docSerial) {
+        // Loaded whole (Open): from frame 0, compiled once (not patched, then reset).
+        this.world = compile(s.doc);
+        restartClock(this.clock);
+        this.changed();
+      } else if (s.doc !== prev.doc) patchWorld(this.world, s.doc);
       if (s.playing !== prev.playing) restartClock(this.clock);
     });
   }

@@ -45,11 +45,13 @@ export class WorkerSimulation implements Simulation {
     };
     const s = store.getState();
     this.latest = emptyFrame(s.doc.width, s.doc.height);
-    this.send({ type: 'doc', doc: s.doc, revision: ++this.revision });
+    this.send({ type: 'doc', doc: s.doc, revision: ++this.revision, fresh: true });
     this.send({ type: 'playing', playing: s.playing });
     this.unsubscribe = store.subscribe((now, prev) => {
-      if (now.doc !== prev.doc) this.send({ type: 'doc', doc: now.doc, revision: ++this.revision });
-      if (now.docSerial !== prev.docSerial) this.reset();
+      if (now.doc !== prev.doc || now.docSerial !== prev.docSerial) {
+        const fresh = now.docSerial !== prev.docSerial;
+        this.send({ type: 'doc', doc: now.doc, revision: ++this.revision, fresh });
+      }
       if (now.playing !== prev.playing) this.send({ type: 'playing', playing: now.playing });
     });
   }

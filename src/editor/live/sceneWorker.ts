@@ -58,8 +58,12 @@ function receive(m: ToWorker): void {
   switch (m.type) {
     case 'doc':
       revision = m.revision;
-      if (world) patchWorld(world, m.doc);
-      else world = compile(m.doc);
+      if (world && !m.fresh) patchWorld(world, m.doc);
+      else {
+        world = compile(m.doc);
+        restartClock(clock);
+        announce(0, 0, 0);
+      }
       forgetUnused(m.doc.layers.flatMap((l) => l.strokes.map((s) => s.texture?.image ?? '')));
       break;
     case 'playing':

@@ -5,8 +5,11 @@ import type { FrameNeeds } from './Simulation.ts';
 
 /** Main thread → scene worker. */
 export type ToWorker =
-  /** The document, numbered: frames report the number of the one they show. */
-  | { type: 'doc'; doc: Scene; revision: number }
+  /**
+   * The document, numbered: frames report the number of the one they show. `fresh`:
+   * a document loaded whole (Open), started at frame 0 rather than patched in.
+   */
+  | { type: 'doc'; doc: Scene; revision: number; fresh: boolean }
   | { type: 'playing'; playing: boolean }
   | { type: 'reset' }
   | { type: 'step' }

@@ -90,11 +90,16 @@ export function installShortcuts(store: EditorStore, sim: ResettableSimulation):
   };
 
   const onKeyDown = (e: KeyboardEvent): void => {
-    if (e.defaultPrevented || e.isComposing || modalOpen()) return;
+    if (e.defaultPrevented || e.isComposing) return;
     const typing = isTextEntry(e.target);
     const mod = e.ctrlKey || e.metaKey;
     const key = letter(e);
     const s = store.getState();
+    if (modalOpen()) {
+      // Nor may the browser's own Save page / Open file take Ctrl+S, Ctrl+O there.
+      if (mod && (key === 's' || key === 'o')) e.preventDefault();
+      return;
+    }
 
     if (mod && !e.altKey) {
       if (key === 's') {
@@ -150,6 +155,7 @@ export function installShortcuts(store: EditorStore, sim: ResettableSimulation):
     }
     if (e.key === 'Escape') {
       if (s.selectedStrokeId !== null) s.set({ selectedStrokeId: null });
+      else if (s.selectedForceId !== null) s.set({ selectedForceId: null });
       else if (s.selectedBrushId !== null || s.drawMode !== 'brush') {
         s.set({ selectedBrushId: null, drawMode: 'brush' });
       }

@@ -1,4 +1,6 @@
-import { useEffect, useId, useRef, useState } from 'react';
+import { useEffect, useId, useLayoutEffect, useRef, useState } from 'react';
+import { isTextEntry } from '../persistence/shortcuts.ts';
+import { modalOpen } from './modalOpen.ts';
 
 /** The keys and gestures of the editor, by what they are for (⌘ on a Mac for Ctrl). */
 const SHORTCUTS: { group: string; rows: [keys: string, does: string][] }[] = [
@@ -8,8 +10,8 @@ const SHORTCUTS: { group: string; rows: [keys: string, does: string][] }[] = [
       ['B', 'Draw, with the brush'],
       ['V', 'Draw, Select a stroke'],
       ['E', 'Energy brush'],
-      ['Esc', 'Back to the brush; drop the selection'],
-      ['Delete', 'Remove the selected stroke, brush or force'],
+      ['Esc', 'Drop the selection (then, in Draw, back to the brush); stop a drag'],
+      ['Delete, Backspace', 'Remove the selected stroke, brush or force'],
     ],
   },
   {
@@ -33,7 +35,7 @@ const SHORTCUTS: { group: string; rows: [keys: string, does: string][] }[] = [
     group: 'Document',
     rows: [
       ['Ctrl+Z', 'Undo'],
-      ['Ctrl+Shift+Z, Ctrl+Y', 'Redo'],
+      ['Ctrl+Shift+Z (Ctrl+Y on Windows)', 'Redo'],
       ['Ctrl+S', 'Save (Ctrl+Shift+S: save as)'],
       ['Ctrl+O', 'Open'],
     ],
@@ -42,7 +44,8 @@ const SHORTCUTS: { group: string; rows: [keys: string, does: string][] }[] = [
     group: 'Layers (on a focused layer)',
     rows: [
       ['Alt+↑  /  Alt+↓', 'Move the layer up / down'],
-      ['F2, Enter', 'Rename'],
+      ['F2, or double-click the name', 'Rename (Enter keeps the name, Esc cancels)'],
+      ['Enter', 'Make it the active layer'],
     ],
   },
 ];
@@ -55,9 +58,9 @@ export function ShortcutsButton() {
   const [open, setOpen] = useState(false);
   useEffect(() => {
     const onKey = (e: KeyboardEvent) => {
-      if (e.key !== '?' || e.ctrlKey || e.metaKey || e.altKey || e.defaultPrevented) return;
-      const t = e.target as HTMLElement | null;
-      if (t?.closest('input, textarea, select, [contenteditable="true"]')) return;
+      if (e.key !== '?' || e.defaultPrevented || isTextEntry(e.target) || modalOpen()) return;
+      // AltGr (some layouts type ? with it) reports as Ctrl+Alt: not a shortcut.
+      if ((e.ctrlKey || e.metaKey || e.altKey) && !e.getModifierState('AltGraph')) return;
       e.preventDefault();
       setOpen(true);
     };
@@ -84,7 +87,8 @@ export function ShortcutsButton() {
 function ShortcutsDialog({ onClose }: { onClose(): void }) {
   const dialog = useRef<HTMLDialogElement>(null);
   const id = useId();
-  useEffect(() => {
+  // A layout effect: closed before the node goes, so focus returns to the ? button.
+  useLayoutEffect(() => {
     const d = dialog.current;
     if (d && !d.open) d.showModal();
     return () => d?.close();
@@ -98,6 +102,8 @@ function ShortcutsDialog({ onClose }: { onClose(): void }) {
         e.preventDefault();
         onClose();
       }}
+      // However it closed (a close request the page cannot cancel, too), the state follows.
+      onClose={onClose}
       // A press on the backdrop (outside the dialog's box) closes it too.
       onClick={(e) => {
         if (e.target === e.currentTarget) onClose();

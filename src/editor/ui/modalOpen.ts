@@ -3,5 +3,10 @@
  * not switch tools, play or undo while it is open.
  */
 export function modalOpen(): boolean {
-  return document.querySelector('dialog:modal') !== null;
+  try {
+    return document.querySelector('dialog:modal') !== null;
+  } catch {
+    // A browser without :modal (before Chrome 105, Safari 15.6): any open dialog.
+    return document.querySelector('dialog[open]') !== null;
+  }
 }
