@@ -64,7 +64,8 @@ export function skiaFloor(world: World, n: number): RasterFloorRow[] {
     },
     { way: 'Skia: lines alone, at their widths', time: time(lines((w) => w)) },
     { way: 'Skia: lines alone, 0.8 px wide', time: time(lines(() => 0.8)) },
-    { way: 'Skia: lines alone, hairlines', time: time(lines(() => 0)) },
+    // 0 would be ignored (the width stays as it was); Skia draws a sub-pixel width as a hairline.
+    { way: 'Skia: lines alone, 0.01 px (hairlines)', time: time(lines(() => 0.01)) },
   ];
 }
 
@@ -105,11 +106,13 @@ export async function webglFloor(world: World, n: number): Promise<RasterFloorRo
           canvas.height = height;
           document.body.append(canvas);
           const gl = canvas.getContext('webgl2', { antialias });
-          if (!gl) return { error: 'no WebGL2', times: [], renderer: '' };
+          if (!gl) return { error: 'no WebGL2', times: [], renderer: '', samples: 0 };
           const compile = (type: number, src: string) => {
             const sh = gl.createShader(type)!;
             gl.shaderSource(sh, src);
             gl.compileShader(sh);
+            if (!gl.getShaderParameter(sh, gl.COMPILE_STATUS))
+              throw new Error(gl.getShaderInfoLog(sh) ?? '');
             return sh;
           };
           const program = gl.createProgram();
@@ -128,6 +131,8 @@ export async function webglFloor(world: World, n: number): Promise<RasterFloorRo
             ),
           );
           gl.linkProgram(program);
+          if (!gl.getProgramParameter(program, gl.LINK_STATUS))
+            throw new Error(gl.getProgramInfoLog(program) ?? '');
           gl.useProgram(program);
           gl.uniform2f(gl.getUniformLocation(program, 's'), 2 / width, 2 / height);
           const data = Float32Array.from(triangles);
@@ -149,17 +154,24 @@ export async function webglFloor(world: World, n: number): Promise<RasterFloorRo
           once();
           const times: number[] = [];
           for (let i = 0; i < n; i++) times.push(once());
+          // What was drawn (the whole frame read once): ink, and the multisampling granted.
+          const all = new Uint8Array(width * height * 4);
+          gl.readPixels(0, 0, width, height, gl.RGBA, gl.UNSIGNED_BYTE, all);
+          let ink = 0;
+          for (let k = 0; k < all.length; k += 4) if (all[k] < 200) ink++;
+          const inked = ink > 1000;
+          const samples = Number(gl.getParameter(gl.SAMPLES));
           const info = gl.getExtension('WEBGL_debug_renderer_info');
           const renderer = info ? String(gl.getParameter(info.UNMASKED_RENDERER_WEBGL)) : '';
           canvas.remove();
-          return { error: '', times, renderer };
+          return { error: inked ? '' : 'nothing drawn', times, renderer, samples };
         },
         { triangles, width: frame.width, height: frame.height, antialias, n },
       );
       if (result.error) throw new Error(result.error);
       const renderer = result.renderer.includes('SwiftShader') ? 'SwiftShader' : result.renderer;
       rows.push({
-        way: `WebGL2 (${renderer}): ${triangles.length / 6} triangles, ${antialias ? '4× MSAA' : 'no AA'}`,
+        way: `WebGL2 (${renderer}): ${triangles.length / 6} triangles, ${result.samples > 0 ? `${result.samples}× MSAA` : 'no AA'}`,
         time: stats(result.times),
       });
     }
