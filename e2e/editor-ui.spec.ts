@@ -272,6 +272,27 @@ test('Pause stops the frame counter and Play starts it again', async ({ page }) 
   await expect.poll(() => frameNumber(page)).toBeGreaterThan(stopped + 5);
 });
 
+test('Next frame and the . key step one frame while paused; the picture moves', async ({
+  page,
+}) => {
+  const next = page.getByRole('button', { name: 'Next frame' });
+  await expect(next).toBeDisabled();
+  await expect.poll(() => frameNumber(page)).toBeGreaterThan(5);
+  await pause(page);
+  await page.waitForTimeout(400);
+  const at = await frameNumber(page);
+  const before = await stagePixels(page);
+  await next.click();
+  await expect.poll(() => frameNumber(page)).toBe(at + 1);
+  await page.keyboard.press('.');
+  await page.keyboard.press('.');
+  await expect.poll(() => frameNumber(page)).toBe(at + 3);
+  expect(countChanged(before, await stagePixels(page))).toBeGreaterThan(20);
+  // Still paused: no frames but the stepped ones.
+  await page.waitForTimeout(500);
+  expect(await frameNumber(page)).toBe(at + 3);
+});
+
 test('layers: add, rename, hide, remove', async ({ page }) => {
   await pause(page);
   // Particle icons would drift over the canvas; only the strokes are compared.

@@ -19,6 +19,7 @@ import { saveSceneFile } from './saveSceneFile.ts';
 /** What the shortcuts need of the live simulation. */
 export interface ResettableSimulation {
   reset(): void;
+  stepOnce(): void;
 }
 
 /** Inputs that take no text: letters typed on them are shortcuts. */
@@ -174,6 +175,11 @@ export function installShortcuts(store: EditorStore, sim: ResettableSimulation):
       case 'r':
         sim.reset();
         break;
+    }
+    // One frame on while paused, as the Next frame button.
+    if (e.key === '.' && !s.playing) {
+      e.preventDefault();
+      sim.stepOnce();
     }
   };
 

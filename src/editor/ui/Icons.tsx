@@ -62,6 +62,13 @@ export const PlayIcon = () => (
   </Icon>
 );
 
+export const StepIcon = () => (
+  <Icon>
+    <path d="M6 5.5v13l9-6.5-9-6.5Z" fill="currentColor" stroke="none" />
+    <path d="M18 5.5v13" strokeWidth="2.5" />
+  </Icon>
+);
+
 export const PauseIcon = () => (
   <Icon>
     <path d="M8 5.5v13M16 5.5v13" strokeWidth="3" />

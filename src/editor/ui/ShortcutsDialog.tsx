@@ -18,6 +18,7 @@ const SHORTCUTS: { group: string; rows: [keys: string, does: string][] }[] = [
     group: 'Animation',
     rows: [
       ['Space', 'Play / Pause'],
+      ['.', 'One frame on, while paused'],
       ['R', 'Reset: every stroke back to its drawn shape'],
     ],
   },

@@ -13,6 +13,7 @@ import {
   PlayIcon,
   RedoIcon,
   SaveIcon,
+  StepIcon,
   UndoIcon,
 } from './Icons.tsx';
 
@@ -54,6 +55,15 @@ export function TopBar({ store, sim }: Props) {
         >
           {playing ? <PauseIcon /> : <PlayIcon />}
           {playing ? 'Pause' : 'Play'}
+        </button>
+        <button
+          type="button"
+          aria-label="Next frame"
+          title="One frame on, while paused (.)"
+          disabled={playing}
+          onClick={() => sim.stepOnce()}
+        >
+          <StepIcon />
         </button>
         <FrameCounter sim={sim} />
       </div>
