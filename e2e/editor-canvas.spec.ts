@@ -1,7 +1,21 @@
 import { mkdirSync } from 'node:fs';
-import { expect, test, type Locator, type Page } from '@playwright/test';
-import { createCanvas, loadImage } from '@napi-rs/canvas';
-import { SCENE_ONLY } from './support/canvasPage.ts';
+import { expect, test, type Page } from '@playwright/test';
+import { createCanvas } from '@napi-rs/canvas';
+import {
+  SCENE_ONLY,
+  button,
+  canvas,
+  dab,
+  decode,
+  drag,
+  line,
+  pageTransform,
+  toPage,
+  zoom,
+  type Pixels,
+  type RGB,
+  type XY,
+} from './support/canvasPage.ts';
 
 /*
  * The editor's main canvas as a person uses it, with the mouse: draw, brush
@@ -15,15 +29,6 @@ const SHOTS = '.tmp/canvas';
 /** The stroke colour the tests pick: far from every overlay colour. */
 const INK = '#111111';
 const INK_RGB: RGB = [0x11, 0x11, 0x11];
-
-type RGB = [number, number, number];
-type XY = [number, number];
-
-interface Pixels {
-  width: number;
-  height: number;
-  data: Uint8ClampedArray;
-}
 
 interface DocStroke {
   id: string;
@@ -49,14 +54,6 @@ interface DocLayer {
 
 // ——— Reading the page ———
 
-function canvas(page: Page): Locator {
-  return page.getByRole('application', { name: 'Drawing canvas' });
-}
-
-function button(page: Page, name: string): Locator {
-  return page.getByRole('button', { name, exact: true });
-}
-
 async function layers(page: Page): Promise<DocLayer[]> {
   return page.evaluate(() => {
     const store = (window as unknown as { __ebStore: { getState(): { doc: { layers: unknown } } } })
@@ -73,44 +70,6 @@ async function editorState<T>(page: Page, key: string): Promise<T> {
       ).__ebStore.getState()[k] as T,
     key,
   );
-}
-
-/** The scene → page transform now (the canvas publishes its view as data attributes). */
-async function pageTransform(page: Page): Promise<(p: XY) => XY> {
-  const c = canvas(page);
-  const { box, v } = await c.evaluate((el: HTMLCanvasElement) => {
-    const r = el.getBoundingClientRect();
-    return {
-      box: { x: r.x, y: r.y },
-      v: {
-        zoom: Number(el.dataset.zoom),
-        x: Number(el.dataset.viewX),
-        y: Number(el.dataset.viewY),
-      },
-    };
-  });
-  return ([x, y]) => [box.x + v.x + x * v.zoom, box.y + v.y + y * v.zoom];
-}
-
-/** Where a scene point is on the page now. */
-async function toPage(page: Page, p: XY): Promise<XY> {
-  return (await pageTransform(page))(p);
-}
-
-async function zoom(page: Page): Promise<number> {
-  return Number(await canvas(page).getAttribute('data-zoom'));
-}
-
-async function decode(png: Buffer): Promise<Pixels> {
-  const image = await loadImage(png);
-  const c = createCanvas(image.width, image.height);
-  const ctx = c.getContext('2d');
-  ctx.drawImage(image, 0, 0);
-  return {
-    width: image.width,
-    height: image.height,
-    data: ctx.getImageData(0, 0, image.width, image.height).data,
-  };
 }
 
 /** The canvas as it looks now, in page px relative to the canvas's top-left corner. */
@@ -222,37 +181,6 @@ function inkSpread(p: Pixels, lineY: number, r: Rect): number {
 }
 
 // ——— Acting as a person ———
-
-/** Presses the mouse at the first scene point, moves through the others, releases. */
-async function drag(page: Page, points: XY[]): Promise<void> {
-  const at = await pageTransform(page);
-  const [sx, sy] = at(points[0]);
-  await page.mouse.move(sx, sy);
-  await page.mouse.down();
-  for (const p of points.slice(1)) {
-    const [x, y] = at(p);
-    await page.mouse.move(x, y);
-  }
-  await page.mouse.up();
-}
-
-/** n + 1 points from a to b. */
-function line(a: XY, b: XY, n = 16): XY[] {
-  return Array.from({ length: n + 1 }, (_, i) => [
-    a[0] + ((b[0] - a[0]) * i) / n,
-    a[1] + ((b[1] - a[1]) * i) / n,
-  ]);
-}
-
-/** A small scribble over a point, as one brushes a constraint on. */
-function dab([x, y]: XY): XY[] {
-  return [
-    [x - 8, y - 6],
-    [x + 8, y - 3],
-    [x - 8, y + 3],
-    [x + 8, y + 6],
-  ];
-}
 
 /** The default example's layer, emptied (a person presses Clear layer). */
 async function startEmpty(page: Page): Promise<void> {

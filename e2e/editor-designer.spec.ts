@@ -1,6 +1,6 @@
 import { mkdirSync, readFileSync } from 'node:fs';
 import { expect, test, type Locator, type Page } from '@playwright/test';
-import { SCENE_ONLY } from './support/canvasPage.ts';
+import { SCENE_ONLY, button, canvas, type XY } from './support/canvasPage.ts';
 
 /*
  * The Flow particle design tool and the Motion tool as a person uses them, with the
@@ -12,8 +12,6 @@ import { SCENE_ONLY } from './support/canvasPage.ts';
  */
 
 const SHOTS = '.tmp/designer';
-
-type XY = [number, number];
 
 let problems: string[] = [];
 
@@ -38,16 +36,8 @@ test.afterEach(() => {
 
 // ——— Reading the page ———
 
-function canvas(page: Page): Locator {
-  return page.getByRole('application', { name: 'Drawing canvas' });
-}
-
 function fieldCanvas(page: Page): Locator {
   return page.getByRole('application', { name: 'Velocity field canvas' });
-}
-
-function button(page: Page, name: string): Locator {
-  return page.getByRole('button', { name, exact: true });
 }
 
 interface DocParticle {

@@ -4,14 +4,21 @@
  * sends them, so the page sees pointer events of type "touch".
  */
 import { expect, test, type CDPSession, type Page } from '@playwright/test';
-import { button, canvas, docOf, toPage, watchProblems, type XY } from './support/canvasPage.ts';
+import {
+  button,
+  canvas,
+  docOf,
+  toPage,
+  watchProblems,
+  zoom,
+  type XY,
+} from './support/canvasPage.ts';
 
 test.use({ hasTouch: true });
 
 type Doc = { layers: { strokes: { points: number[][] }[] }[] };
 
 const strokes = async (page: Page) => (await docOf<Doc>(page)).layers[0].strokes;
-const zoom = async (page: Page) => Number(await canvas(page).getAttribute('data-zoom'));
 
 /** One touch event with these fingers down (id → page point). */
 function touch(

@@ -1,7 +1,6 @@
 import { mkdirSync, readFileSync } from 'node:fs';
 import { expect, test, type Locator, type Page } from '@playwright/test';
-import { createCanvas, loadImage } from '@napi-rs/canvas';
-import { SCENE_ONLY } from './support/canvasPage.ts';
+import { SCENE_ONLY, button, decode, type Pixels, type RGB } from './support/canvasPage.ts';
 
 /*
  * The editor's shell as a person uses it: the layout of Figure 9, the tools and
@@ -15,23 +14,6 @@ const SHOTS = '.tmp';
 
 /** The default example's stroke colour (examples/smoke.json, "filament"). */
 const FILAMENT: RGB = [0x33, 0x41, 0x55];
-
-type RGB = [number, number, number];
-
-interface Pixels {
-  width: number;
-  height: number;
-  data: Uint8ClampedArray;
-}
-
-async function decode(png: Buffer): Promise<Pixels> {
-  const image = await loadImage(png);
-  const canvas = createCanvas(image.width, image.height);
-  const ctx = canvas.getContext('2d');
-  ctx.drawImage(image, 0, 0);
-  const { data } = ctx.getImageData(0, 0, image.width, image.height);
-  return { width: image.width, height: image.height, data };
-}
 
 /** The main canvas area as it looks now (whatever canvases the canvas component uses). */
 async function stagePixels(page: Page): Promise<Pixels> {
@@ -71,10 +53,6 @@ function countChanged(a: Pixels, b: Pixels, tolerance = 8): number {
     if (d > tolerance) n++;
   }
   return n;
-}
-
-function button(page: Page, name: string): Locator {
-  return page.getByRole('button', { name, exact: true });
 }
 
 async function frameNumber(page: Page): Promise<number> {

@@ -3,9 +3,8 @@
  * and the list of keyboard shortcuts.
  */
 import { expect, test, type Page } from '@playwright/test';
-import { button, canvas, toPage, watchProblems, type XY } from './support/canvasPage.ts';
+import { button, canvas, toPage, watchProblems, zoom, type XY } from './support/canvasPage.ts';
 
-const zoom = async (page: Page) => Number(await canvas(page).getAttribute('data-zoom'));
 const readout = (page: Page) =>
   page.getByRole('toolbar', { name: 'Zoom' }).getByRole('button', { name: /^Zoom \d+ %/ });
 

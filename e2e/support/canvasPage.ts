@@ -55,6 +55,11 @@ export async function pageTransform(page: Page): Promise<(p: XY) => XY> {
   return ([x, y]) => [box.x + v.x + x * v.z, box.y + v.y + y * v.z];
 }
 
+/** CSS px per scene px of the canvas's view now. */
+export async function zoom(page: Page): Promise<number> {
+  return Number(await canvas(page).getAttribute('data-zoom'));
+}
+
 /** Where a scene point is on the page now. */
 export async function toPage(page: Page, p: XY): Promise<XY> {
   return (await pageTransform(page))(p);

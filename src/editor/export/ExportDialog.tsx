@@ -1,10 +1,11 @@
-import { useEffect, useId, useMemo, useRef, useState, type ReactNode } from 'react';
+import { useEffect, useId, useMemo, useState, type ReactNode } from 'react';
 import { useStore } from 'zustand';
 import { planLoop, type LoopPlan } from '../../export/planLoop.ts';
 import type { Simulation } from '../live/Simulation.ts';
 import { saveSceneFile } from '../persistence/index.ts';
 import { currentFile } from '../persistence/sceneFile.ts';
 import type { EditorStore } from '../state/editorStore.ts';
+import { useModalDialog } from '../ui/useModalDialog.ts';
 import { downloadBlob } from './downloadBlob.ts';
 import { exportJobs, startExport } from './exportJob.ts';
 import {
@@ -48,7 +49,7 @@ export function ExportDialog({ store, sim, onClose }: Props) {
   const [video, setVideo] = useState<Record<'mp4' | 'webm', VideoSupport> | null>(null);
   const [busy, setBusy] = useState(false);
   const [error, setError] = useState<string | null>(null);
-  const dialog = useRef<HTMLDialogElement>(null);
+  const modal = useModalDialog(onClose);
   const id = useId();
 
   const format = FORMATS[settings.format];
@@ -67,12 +68,6 @@ export function ExportDialog({ store, sim, onClose }: Props) {
       return next;
     });
   };
-
-  useEffect(() => {
-    const d = dialog.current;
-    if (d && !d.open) d.showModal();
-    return () => d?.close();
-  }, []);
 
   // Codecs can depend on the picture size (codec levels), so ask again when it changes.
   useEffect(() => {
@@ -155,15 +150,7 @@ export function ExportDialog({ store, sim, onClose }: Props) {
         : `Export ${format.label}`;
 
   return (
-    <dialog
-      ref={dialog}
-      className="export-dialog"
-      aria-labelledby={`${id}-title`}
-      onCancel={(e) => {
-        e.preventDefault();
-        onClose();
-      }}
-    >
+    <dialog {...modal} className="export-dialog" aria-labelledby={`${id}-title`}>
       <form
         onSubmit={(e) => {
           e.preventDefault();

@@ -1,6 +1,7 @@
-import { useEffect, useId, useLayoutEffect, useRef, useState } from 'react';
+import { useEffect, useId, useState } from 'react';
 import { isTextEntry } from '../persistence/shortcuts.ts';
 import { modalOpen } from './modalOpen.ts';
+import { useModalDialog } from './useModalDialog.ts';
 
 /** The keys and gestures of the editor, by what they are for (⌘ on a Mac for Ctrl). */
 const SHORTCUTS: { group: string; rows: [keys: string, does: string][] }[] = [
@@ -86,25 +87,13 @@ export function ShortcutsButton() {
 }
 
 function ShortcutsDialog({ onClose }: { onClose(): void }) {
-  const dialog = useRef<HTMLDialogElement>(null);
+  const modal = useModalDialog(onClose);
   const id = useId();
-  // A layout effect: closed before the node goes, so focus returns to the ? button.
-  useLayoutEffect(() => {
-    const d = dialog.current;
-    if (d && !d.open) d.showModal();
-    return () => d?.close();
-  }, []);
   return (
     <dialog
-      ref={dialog}
+      {...modal}
       className="shortcuts-dialog"
       aria-labelledby={`${id}-title`}
-      onCancel={(e) => {
-        e.preventDefault();
-        onClose();
-      }}
-      // However it closed (a close request the page cannot cancel, too), the state follows.
-      onClose={onClose}
       // A press on the backdrop (outside the dialog's box) closes it too.
       onClick={(e) => {
         if (e.target === e.currentTarget) onClose();
