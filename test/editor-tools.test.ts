@@ -661,8 +661,11 @@ describe('ConstraintTool', () => {
 
   it('uses the current shape of a deformed stroke', () => {
     // A smoke brush deforms the stroke; brushing over where it is now still hits it.
+    // No elastic pull: this strong a jet then stretches the free line to its sample
+    // cap, folded many times over the middle, where any fraction is a fair answer.
     const layer = {
       ...defaultLayer('l1', 'A'),
+      elasticity: 0,
       strokes: [stroke()],
       brushes: [
         {

@@ -41,10 +41,21 @@ describe('seamless loops of the bundled examples', () => {
     expect(loop.frames).toBe(plan.length);
     expect(loop.meanStep).toBeGreaterThan(0);
     expect(loop.jump).toBeLessThanOrEqual(loop.meanStep);
-    // Without the blend the seam is a visible jump: the blend is what closes it.
+    // The blend never opens the seam wider. (With the elastic pull the examples settle
+    // into their repeating pattern, so the raw seam may already be within one step.)
     const raw = measure(scene, { blend: 0 });
-    expect(raw.jump).toBeGreaterThan(1.5 * loop.jump);
+    expect(loop.jump).toBeLessThanOrEqual(raw.jump);
+  });
+
+  it('closes with the blend a seam that is a visible jump without it', () => {
+    // Random emission intervals: no period repeats the particles, so the raw seam jumps.
+    const scene = example('smoke.json');
+    for (const l of scene.layers) for (const b of l.brushes) b.randomness.interval = 0.5;
+    const loop = measure(scene);
+    const raw = measure(scene, { blend: 0 });
     expect(raw.jump).toBeGreaterThan(raw.meanStep);
+    expect(raw.jump).toBeGreaterThan(1.5 * loop.jump);
+    expect(loop.jump).toBeLessThanOrEqual(loop.meanStep);
   });
 
   it('keeps the seam closed when a GIF keeps every other frame', () => {

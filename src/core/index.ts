@@ -16,6 +16,7 @@ export {
   defaultParticle,
   defaultForce,
   emptyScene,
+  DEFAULT_ELASTICITY,
 } from './sceneDefaults.ts';
 export { MIGRATIONS, migrateScene } from './migrations.ts';
 export type { Migration } from './migrations.ts';
@@ -45,3 +46,5 @@ export { PARTICLE_PRESETS, presetSketch, presetParticle, roundField } from './pa
 export type { ParticlePreset } from './particlePresets.ts';
 export { depositSegment, eraseSegment, depositStroke } from './sketchField.ts';
 export { motionOffset } from './motion.ts';
+export { MATERIALS, MATERIAL_NAMES, materialOf } from './materials.ts';
+export type { MaterialName, MaterialSettings } from './materials.ts';

@@ -142,6 +142,12 @@ export interface Layer extends Extra {
   running: boolean;
   stretch: number;
   rigidity: number;
+  /**
+   * Elastic pull (an extension of v1): the fraction of each free dynamic sample's
+   * offset from its drawn place (relative to the layer's motion) taken back every
+   * frame, 0..1. The loader fills it in (see sceneSchema); code may omit it (0).
+   */
+  elasticity?: number;
   motion: Motion | null;
   strokes: Stroke[];
   brushes: EnergyBrush[];

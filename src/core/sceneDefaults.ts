@@ -62,7 +62,14 @@ export function defaultForce(
   return { id, kind, strength: 10, direction: [0, 1], path, size: 80 };
 }
 
-/** An empty, visible, running layer: 4 stretch iterations, rigidity 0.6, no motion. */
+/**
+ * The elastic pull a layer gets unless it says otherwise: enough that a stroke pushed
+ * out of a brush's path swings back into the next particle's (so a scene that emits
+ * periodically keeps moving in a repeating pattern), small beside a particle's push.
+ */
+export const DEFAULT_ELASTICITY = 0.02;
+
+/** An empty, visible, running layer: 4 stretch iterations, rigidity 0.6, the default elastic pull, no motion. */
 export function defaultLayer(id: string, name: string): Layer {
   return {
     id,
@@ -71,6 +78,7 @@ export function defaultLayer(id: string, name: string): Layer {
     running: true,
     stretch: 4,
     rigidity: 0.6,
+    elasticity: DEFAULT_ELASTICITY,
     motion: null,
     strokes: [],
     brushes: [],

@@ -14,6 +14,7 @@ import { isCssColor } from './isCssColor.ts';
 import { HEX_COLOR } from './parseColor.ts';
 import { numberSchema, type NumberRule } from './numberRule.ts';
 import { numberList, type NumberList } from './numberList.ts';
+import { DEFAULT_ELASTICITY } from './sceneDefaults.ts';
 
 // ---- numbers -------------------------------------------------------------------------
 
@@ -255,6 +256,11 @@ export const LayerSchema = z.looseObject({
   running: z.boolean().default(true),
   stretch: num({ min: 0, max: L.maxStretch, int: true }).default(4),
   rigidity: num(FRACTION).default(0.6),
+  elasticity: num(FRACTION)
+    .default(DEFAULT_ELASTICITY)
+    .describe(
+      'Elastic pull toward the drawn shape: the fraction of a free sample’s offset from its drawn place taken back per frame (an extension of v1).',
+    ),
   motion: MotionSchema.nullable().default(null),
   strokes: z
     .array(StrokeSchema)

@@ -1,6 +1,7 @@
 import type { Stroke } from './scene.ts';
 import { inRanges, sampleStroke } from './sampleStroke.ts';
 import { createRigidSegment, type RigidSegment } from './rigidity.ts';
+import { length } from './length.ts';
 
 /**
  * How far a stroke may grow. Chaotic flows stretch free lines exponentially and
@@ -58,6 +59,13 @@ export interface StrokeState {
   trianglesStale: boolean;
   /** Anchored samples; none means the anchor stage can skip the stroke. */
   anchoredCount: number;
+  /**
+   * The drawn shape, for the elastic pull: the compiled samples' positions (before
+   * the layer's offset), and the arc length at each (one more for a loop's closing
+   * pair, so drawnArc[count] is the whole length).
+   */
+  drawn: Float64Array;
+  drawnArc: Float64Array;
 }
 
 function allocSamples(capacity: number, textured: boolean): Samples {
@@ -142,9 +150,21 @@ export function compileStroke(doc: Stroke): StrokeState {
     triangleCount: 0,
     trianglesStale: false,
     anchoredCount: s.anchored.reduce((a, b) => a + b, 0),
+    drawn: s.xy.slice(0, n0 * 2),
+    drawnArc: arcLengths(s.xy, n0, smp.closed),
   };
   if (doc.dynamic) findRigidSegments(state);
   return state;
+}
+
+/** Cumulative arc length at each of n points (and, for a loop, back at the first). */
+function arcLengths(xy: Float64Array, n: number, closed: boolean): Float64Array {
+  const arc = new Float64Array(n + (closed ? 1 : 0));
+  for (let i = 1; i < arc.length; i++) {
+    const j = i % n;
+    arc[i] = arc[i - 1] + length(xy[j * 2] - xy[i * 2 - 2], xy[j * 2 + 1] - xy[i * 2 - 1]);
+  }
+  return arc;
 }
 
 /** Mark each maximal run of rigid samples as a segment with its own solver. */

@@ -19,6 +19,7 @@ import { triangulateOutline } from './triangulate.ts';
 import { motionOffset } from './motion.ts';
 import { addForceVelocity, compileForces, type CompiledForce } from './staticForces.ts';
 import type { Vec } from './fields.ts';
+import { length } from './length.ts';
 import { applyTint, enableTint, TINT_STRIDE } from './tint.ts';
 
 /** The stages of one step, in order (DESIGN §3). */
@@ -28,6 +29,7 @@ export const STAGES = [
   'move',
   'influence',
   'tint',
+  'elastic',
   'anchor',
   'stretch',
   'rigidity',
@@ -164,6 +166,11 @@ function stepLayer(layer: LayerState, t: number, probe?: (stage: Stage) => void)
   }
   probe?.('tint');
 
+  // 4c. Elastic pull (an extension): free samples back toward their drawn place.
+  const elasticity = doc.elasticity ?? 0;
+  if (elasticity > 0) for (const st of strokes) if (st.dynamic) pullElastic(st, elasticity, offset);
+  probe?.('elastic');
+
   // 5. Anchor: p′ = p (plus the layer's motion); static strokes move only with the layer.
   for (const st of strokes) placeAnchored(st, offset);
   probe?.('anchor');
@@ -199,6 +206,62 @@ function velocityScratch(count: number): Float64Array {
   if (velocity.length < count * 2) velocity = new Float64Array(count * 4);
   velocity.fill(0, 0, count * 2);
   return velocity;
+}
+
+/**
+ * The elastic pull: p′ = p + e·(d(u) + o − p) for each free sample, d the drawn
+ * shape, u the sample's arc-length fraction along the stroke as it is now, and o
+ * the layer's motion offset.
+ *
+ * Why a pull: the flow and the constraints only ever move samples, so a line pushed
+ * out of a brush's path stays out of it and the scene settles into a still picture.
+ * With the pull each stroke is a damped system driven by the periodic emission,
+ * which settles into a periodic motion instead (a contraction under a periodic force
+ * has a periodic orbit): the paper's "stable and perfectly repetitive" pattern.
+ * Why by arc length: resampling adds and removes samples every frame, so a sample has
+ * no lasting drawn place of its own; its fraction along the stroke does not depend on
+ * how the stroke is sampled, and evenly spaced samples get evenly spaced targets,
+ * which agree with the stretch constraint instead of fighting it.
+ */
+function pullElastic(st: StrokeState, e: number, offset: Vec): void {
+  const { xy, anchored } = st.s;
+  const { drawn, drawnArc } = st;
+  const n = st.count;
+  const m = drawn.length / 2;
+  if (n < 2 || m < 2) return;
+  const loop = st.closed;
+  // Arc length of the stroke now, at each sample (and around the loop).
+  const arc = arcScratch(n + 1);
+  for (let i = 1; i <= n; i++) {
+    const j = i === n ? 0 : i;
+    if (i === n && !loop) break;
+    arc[i] = arc[i - 1] + length(xy[j * 2] - xy[i * 2 - 2], xy[j * 2 + 1] - xy[i * 2 - 1]);
+  }
+  const total = arc[loop ? n : n - 1];
+  const drawnTotal = drawnArc[drawnArc.length - 1];
+  if (!(total > 1e-9)) return;
+  const scale = drawnTotal / total;
+  let k = 0; // drawn segment [k, k + 1] holding the target, moving forward only
+  for (let i = 0; i < n; i++) {
+    const s = arc[i] * scale;
+    while (k < drawnArc.length - 2 && drawnArc[k + 1] < s) k++;
+    const k1 = k + 1 === m ? 0 : k + 1;
+    const span = drawnArc[k + 1] - drawnArc[k];
+    const t = span > 0 ? Math.min(1, Math.max(0, (s - drawnArc[k]) / span)) : 0;
+    if (anchored[i]) continue;
+    const tx = drawn[k * 2] + (drawn[k1 * 2] - drawn[k * 2]) * t + offset.x;
+    const ty = drawn[k * 2 + 1] + (drawn[k1 * 2 + 1] - drawn[k * 2 + 1]) * t + offset.y;
+    xy[i * 2] += e * (tx - xy[i * 2]);
+    xy[i * 2 + 1] += e * (ty - xy[i * 2 + 1]);
+  }
+}
+
+let arcBuffer = new Float64Array(1024);
+
+function arcScratch(count: number): Float64Array {
+  if (arcBuffer.length < count) arcBuffer = new Float64Array(count * 2);
+  arcBuffer[0] = 0;
+  return arcBuffer;
 }
 
 /** Anchored samples (and every sample of a static stroke) sit at home + offset. */

@@ -12,6 +12,7 @@ import {
   type EnergyBrush,
   type FadedParameter,
   type Layer,
+  type MaterialSettings,
   type Point,
   type Range,
   type Scene,
@@ -81,7 +82,7 @@ export const clearLayer =
   };
 
 export const setLayer =
-  <K extends 'name' | 'visible' | 'running' | 'stretch' | 'rigidity'>(
+  <K extends 'name' | 'visible' | 'running' | 'stretch' | 'rigidity' | 'elasticity'>(
     id: string,
     key: K,
     value: Layer[K],
@@ -89,6 +90,17 @@ export const setLayer =
   (d: D): void => {
     const l = findLayer(d, id);
     if (l) (l as Layer)[key] = value;
+  };
+
+/** A material's recipe: the layer's stretch, rigidity and elastic pull in one edit. */
+export const setMaterial =
+  (id: string, settings: MaterialSettings) =>
+  (d: D): void => {
+    const l = findLayer(d, id);
+    if (!l) return;
+    l.stretch = settings.stretch;
+    l.rigidity = settings.rigidity;
+    l.elasticity = settings.elasticity;
   };
 
 export const moveLayer =

@@ -3,6 +3,10 @@ import type { Draft } from 'immer';
 import { useStore } from 'zustand';
 import {
   BUILTIN_PARTICLES,
+  MATERIALS,
+  MATERIAL_NAMES,
+  materialOf,
+  type MaterialName,
   type EnergyBrush,
   type FadedParameter,
   type CustomParticle,
@@ -19,6 +23,7 @@ import {
   setBrush,
   setFade,
   setLayer,
+  setMaterial,
   setBrushTint,
   setRandomness,
   type BrushNumber,
@@ -385,7 +390,10 @@ function ParameterRowView({
   );
 }
 
-/** Stretch and rigidity strength of the active layer (Figure 12f, g; Figure 15). */
+/**
+ * The active layer's material (a recipe for the three settings below it) and its
+ * stretch, rigidity strength (Figure 12f, g; Figure 15) and elastic pull.
+ */
 function LayerConstraints({ store }: { store: EditorStore }) {
   const layer = useStore(store, (s) =>
     s.activeLayerId === null ? null : (findLayer(s.doc, s.activeLayerId) ?? null),
@@ -393,7 +401,7 @@ function LayerConstraints({ store }: { store: EditorStore }) {
   const id = layer?.id ?? null;
   const change = (
     label: string,
-    key: 'stretch' | 'rigidity',
+    key: 'stretch' | 'rigidity' | 'elasticity',
     value: number,
     committing: boolean,
   ) => {
@@ -401,8 +409,31 @@ function LayerConstraints({ store }: { store: EditorStore }) {
     store.getState().edit(label, setLayer(id, key, value), dragKey(`layer:${id}:${key}`));
     if (committing) endDrag();
   };
+  const material = layer ? (materialOf(layer) ?? 'custom') : 'custom';
+  const chooseMaterial = (name: string) => {
+    if (id === null || !(name in MATERIALS)) return;
+    const m = MATERIALS[name as MaterialName];
+    store.getState().edit(`Material: ${m.label}`, setMaterial(id, m));
+  };
   return (
     <Section title={layer ? `Layer · ${layer.name}` : 'Layer'} className="constraints">
+      <label className="material" title="Sets stretch, rigidity and elasticity for this layer">
+        <span>Material</span>
+        <select
+          value={material}
+          disabled={!layer}
+          onChange={(e) => chooseMaterial(e.currentTarget.value)}
+        >
+          {MATERIAL_NAMES.map((name) => (
+            <option key={name} value={name}>
+              {MATERIALS[name].label}
+            </option>
+          ))}
+          <option value="custom" disabled={material !== 'custom'}>
+            Custom
+          </option>
+        </select>
+      </label>
       <Slider
         label="Stretch"
         title="Stretch iterations per frame: higher keeps strokes closer to their length"
@@ -415,7 +446,8 @@ function LayerConstraints({ store }: { store: EditorStore }) {
       />
       <Slider
         label="Rigidity strength"
-        title="How strongly rigid parts keep their local shape"
+        shortLabel="Rigidity"
+        title="Rigidity strength: how strongly rigid parts and filled shapes keep their local shape"
         min={0}
         max={1}
         step={0.01}
@@ -423,6 +455,17 @@ function LayerConstraints({ store }: { store: EditorStore }) {
         disabled={!layer}
         format={(v) => v.toFixed(2)}
         onChange={(v, c) => change('Change rigidity strength', 'rigidity', v, c)}
+      />
+      <Slider
+        label="Elasticity"
+        title="How much of its way back to the drawn shape a stroke swings each frame: keeps the motion going"
+        min={0}
+        max={0.2}
+        step={0.005}
+        value={layer?.elasticity ?? 0}
+        disabled={!layer}
+        format={(v) => `${(v * 100).toFixed(1)}%`}
+        onChange={(v, c) => change('Change elasticity', 'elasticity', v, c)}
       />
     </Section>
   );

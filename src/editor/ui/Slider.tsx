@@ -19,6 +19,8 @@ export interface SliderProps {
   disabled?: boolean;
   /** A longer description, shown as a tooltip. */
   title?: string;
+  /** Shown instead of `label` where room is short; `label` stays the accessible name. */
+  shortLabel?: string;
 }
 
 /** A labelled range input with its value shown beside it. */
@@ -44,7 +46,7 @@ export function Slider(props: SliderProps) {
   return (
     <div className={hideLabel ? 'slider bare' : 'slider'} title={title}>
       <label htmlFor={id} className={hideLabel ? 'visually-hidden' : 'slider-label'}>
-        {label}
+        {props.shortLabel ?? label}
       </label>
       <input
         ref={input}
@@ -55,6 +57,7 @@ export function Slider(props: SliderProps) {
         step={step}
         value={Number.isFinite(value) ? value : min}
         disabled={disabled}
+        aria-label={props.shortLabel ? label : undefined}
         aria-valuetext={shown}
         onChange={(e) => props.onChange(e.currentTarget.valueAsNumber, false)}
       />
