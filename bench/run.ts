@@ -288,6 +288,7 @@ function describe(stage: Stage, m: number, w: Workload): string {
     case 'motion':
       return `${w.layers} layers`;
     case 'tint':
+    case 'elastic':
       return `${num(w.dynamicSamples)} samples of dynamic strokes, ${per(w.dynamicSamples)} per sample`;
   }
 }
