@@ -1,0 +1,740 @@
+/**
+ * Motion quality, as an artist judges it (issue 11, "Shapes that hold and motion
+ * that lives"): every bundled example and the test scenes of qualityScenes.ts are
+ * run for 30 s, and per layer we measure
+ *
+ *  - shape (first 20 s): each closed stroke's area and height against frame 0's,
+ *    the frames its outline crosses itself, and for meshed strokes the triangles
+ *    that flip and each triangle's area against its rest (frame 0) area;
+ *  - life: mean visible sample motion per frame over seconds 2–5 and 20–30, and
+ *    their ratio (a flow that dies out scores low);
+ *  - smoothness: kinks (a turn over 60° between two segments shorter than 10 px)
+ *    that the drawn shape does not have, as a share of the layer's samples;
+ *  - growth: the most samples and the largest |coordinate| seen.
+ *
+ * `npx tsx bench/quality.ts [--quick]`, or `npm run bench -- --only=quality`.
+ * test/quality.test.ts holds the issue's thresholds (QUALITY_TARGETS) on these figures.
+ */
+import { readFileSync, readdirSync } from 'node:fs';
+import { performance } from 'node:perf_hooks';
+import { pathToFileURL } from 'node:url';
+import {
+  compile,
+  formatSceneError,
+  frameOf,
+  loadScene,
+  parseSceneText,
+  step,
+  type Frame,
+  type Scene,
+  type World,
+} from '../src/core/index.ts';
+import { isSimplePolygon } from '../src/core/isSimplePolygon.ts';
+import { polylineDistanceSum } from '../src/export/polylineDistance.ts';
+import { qualityScenes } from './qualityScenes.ts';
+
+// ---- what is measured, and the issue's targets ------------------------------------
+
+export interface QualityOptions {
+  /** Length of the run, s. */
+  seconds: number;
+  /** Shape figures are taken over frames 0 … shapeSeconds·fps. */
+  shapeSeconds: number;
+  /** Life windows, [from, to] in s: motion of frames f with from·fps < f ≤ to·fps. */
+  early: [number, number];
+  late: [number, number];
+}
+
+/** The issue's run: 30 s, shape over the first 20, life s 2–5 against s 20–30. */
+export const QUALITY_OPTIONS: QualityOptions = {
+  seconds: 30,
+  shapeSeconds: 20,
+  early: [2, 5],
+  late: [20, 30],
+};
+
+/** The issue's thresholds. */
+export const QUALITY_TARGETS = {
+  /** A cloth's area, as a fraction of the drawn area, at every frame. */
+  area: [0.85, 1.15],
+  /** A cloth's bounding-box height, as a fraction of the drawn height. */
+  height: [0.8, 1.2],
+  /** Each mesh triangle's area, as a fraction of its rest area. */
+  triangleArea: [0.5, 2],
+  /** Late motion (s 20–30) at least this share of early motion (s 2–5). */
+  life: 0.3,
+  /** New kinks at most this share of a layer's samples, at every frame. */
+  kinks: 0.005,
+  /** Coordinates stay within this many canvas sizes of the origin (no runaway samples). */
+  reach: 2,
+} as const;
+
+/** Below this early motion (px per frame) a layer is still: its life ratio is NaN, not judged. */
+export const STILL_MOTION = 1e-3;
+
+/** A kink: a turn of more than this… */
+export const KINK_TURN_DEGREES = 60;
+/** …between two segments each shorter than this (px): a sample-level zig, not a drawn corner. */
+export const KINK_SEGMENT = 10;
+/** A kink within this arc (px) of a drawn kink is the drawn one (one sample at 6 px spacing). */
+export const KINK_MATCH_PX = 6;
+
+// ---- per-frame geometry -------------------------------------------------------------
+
+/** Signed area of the polygon through the n points of xy (shoelace; positive counterclockwise in y-up axes). */
+export function polygonArea(xy: ArrayLike<number>, n: number): number {
+  let a = 0;
+  for (let i = 0, j = n - 1; i < n; j = i++) {
+    a += xy[j * 2] * xy[i * 2 + 1] - xy[i * 2] * xy[j * 2 + 1];
+  }
+  return a / 2;
+}
+
+/** Height of the bounding box of the n points of xy. */
+export function boundsHeight(xy: ArrayLike<number>, n: number): number {
+  let lo = Infinity;
+  let hi = -Infinity;
+  for (let i = 0; i < n; i++) {
+    lo = Math.min(lo, xy[i * 2 + 1]);
+    hi = Math.max(hi, xy[i * 2 + 1]);
+  }
+  return n > 0 ? hi - lo : 0;
+}
+
+/** Signed area of triangle t of `triangles` over the points `vertices`. */
+export function triangleArea(
+  vertices: ArrayLike<number>,
+  triangles: ArrayLike<number>,
+  t: number,
+): number {
+  const a = triangles[t * 3] * 2;
+  const b = triangles[t * 3 + 1] * 2;
+  const c = triangles[t * 3 + 2] * 2;
+  return (
+    ((vertices[b] - vertices[a]) * (vertices[c + 1] - vertices[a + 1]) -
+      (vertices[b + 1] - vertices[a + 1]) * (vertices[c] - vertices[a])) /
+    2
+  );
+}
+
+const KINK_COS = Math.cos((KINK_TURN_DEGREES * Math.PI) / 180);
+
+/**
+ * The kinks of a polyline, as the relative arc-length positions (0..1, increasing)
+ * of the samples where it turns by more than 60° between segments both shorter than
+ * 10 px. A loop's samples all have two neighbours (its closing segment counts); an
+ * open line's ends have none. Zero-length segments have no direction: no kink.
+ */
+export function kinkPositions(xy: ArrayLike<number>, n: number, closed: boolean): number[] {
+  const out: number[] = [];
+  if (n < 3) return out;
+  let total = 0;
+  for (let i = 1; i < n; i++) total += dist(xy, i - 1, i);
+  if (closed) total += dist(xy, n - 1, 0);
+  if (!(total > 0)) return out;
+  let along = 0;
+  for (let i = 0; i < n; i++) {
+    if (i > 0) along += dist(xy, i - 1, i);
+    if (!closed && (i === 0 || i === n - 1)) continue;
+    const p = (i + n - 1) % n;
+    const q = (i + 1) % n;
+    const ax = xy[i * 2] - xy[p * 2];
+    const ay = xy[i * 2 + 1] - xy[p * 2 + 1];
+    const bx = xy[q * 2] - xy[i * 2];
+    const by = xy[q * 2 + 1] - xy[i * 2 + 1];
+    const la = Math.hypot(ax, ay);
+    const lb = Math.hypot(bx, by);
+    if (!(la > 0 && lb > 0 && la < KINK_SEGMENT && lb < KINK_SEGMENT)) continue;
+    if ((ax * bx + ay * by) / (la * lb) < KINK_COS) out.push(along / total);
+  }
+  return out;
+}
+
+/** Length of the polyline (a loop with its closing segment). */
+export function polylineLength(xy: ArrayLike<number>, n: number, closed: boolean): number {
+  let total = 0;
+  for (let i = 1; i < n; i++) total += dist(xy, i - 1, i);
+  if (closed && n > 2) total += dist(xy, n - 1, 0);
+  return total;
+}
+
+/**
+ * How many of `kinks` (positions 0..1, see kinkPositions) the drawn shape does not
+ * have: a kink counts unless a drawn one lies within `tolerance` of it (a fraction
+ * of the length; around the seam for a loop). `drawn` must be sorted.
+ */
+export function countNewKinks(
+  kinks: readonly number[],
+  drawn: readonly number[],
+  tolerance: number,
+  closed: boolean,
+): number {
+  let count = 0;
+  for (const k of kinks) {
+    if (!nearAny(k, drawn, tolerance, closed)) count++;
+  }
+  return count;
+}
+
+function nearAny(k: number, sorted: readonly number[], tol: number, closed: boolean): boolean {
+  if (sorted.length === 0) return false;
+  // The first drawn kink at or after k, and the one before it; a loop wraps both.
+  let lo = 0;
+  let hi = sorted.length;
+  while (lo < hi) {
+    const mid = (lo + hi) >> 1;
+    if (sorted[mid] < k) lo = mid + 1;
+    else hi = mid;
+  }
+  const candidates = [sorted[lo % sorted.length], sorted[(lo + sorted.length - 1) % sorted.length]];
+  for (const g of candidates) {
+    let d = Math.abs(k - g);
+    if (closed) d = Math.min(d, 1 - d);
+    if (d <= tol) return true;
+  }
+  return false;
+}
+
+function dist(p: ArrayLike<number>, i: number, j: number): number {
+  return Math.hypot(p[j * 2] - p[i * 2], p[j * 2 + 1] - p[i * 2 + 1]);
+}
+
+/** Late motion over early motion; NaN for a layer that is still early on (nothing to judge). */
+export function lifeRatio(early: number, late: number): number {
+  return early > STILL_MOTION ? late / early : NaN;
+}
+
+// ---- the figures ---------------------------------------------------------------------
+
+/** Shape of a layer's closed strokes over the shape window (ratios to frame 0; min/max over strokes and frames). */
+export interface ShapeFigures {
+  strokes: number;
+  areaMin: number;
+  areaMax: number;
+  heightMin: number;
+  heightMax: number;
+  /** Frames at which some closed stroke's outline is not simple. */
+  crossingFrames: number;
+  /** The first such frame, or null. */
+  firstCrossing: number | null;
+  /** Whether a drawn outline (frame 0) already crosses itself. */
+  drawnCrossing: boolean;
+}
+
+/** A layer's meshed strokes over the shape window. */
+export interface MeshFigures {
+  strokes: number;
+  /** The first frame whose triangle list differs from frame 0's (re-triangulated), or null. */
+  topologyChange: number | null;
+  /** Stroke-frames whose triangles were frame 0's and could be compared (frame 0 included). */
+  measuredFrames: number;
+  /** Triangle-frames whose signed area changed sign against the rest area. */
+  flips: number;
+  firstFlip: number | null;
+  /** Signed area / rest area, min and max over triangles and measured frames. */
+  areaMin: number;
+  areaMax: number;
+}
+
+export interface LayerQuality {
+  id: string;
+  samples0: number;
+  samplesMax: number;
+  /** Whether some stroke reached its sample capacity (growth cut off by the cap). */
+  capacityReached: boolean;
+  /** Largest |x| or |y| of any sample; Infinity if one was not finite. */
+  maxAbs: number;
+  shape: ShapeFigures | null;
+  mesh: MeshFigures | null;
+  /** Mean sample motion per frame (px), seconds 2–5 and 20–30, and late / early. */
+  lifeEarly: number;
+  lifeLate: number;
+  lifeRatio: number;
+  /** New kinks / layer samples: the largest share and its frame, and the mean over frames 1…. */
+  kinksMax: number;
+  kinksMaxFrame: number;
+  kinksMean: number;
+}
+
+export interface SceneQuality {
+  name: string;
+  width: number;
+  height: number;
+  fps: number;
+  frames: number;
+  /** Wall time of the run with its measurements. */
+  ms: number;
+  layers: LayerQuality[];
+}
+
+interface StrokeTrack {
+  closed: boolean;
+  area0: number;
+  height0: number;
+  /** Drawn kinks (positions, sorted) and one drawn sample's share of the length. */
+  kinks0: number[];
+  sample0: number;
+  /** Frame 0's triangles and their signed areas, for meshed strokes. */
+  restTriangles: Uint32Array | null;
+  restAreas: Float64Array | null;
+  /** The triangle list differed from frame 0's at some frame: no rest areas from then on. */
+  retriangulated: boolean;
+  prev: Float64Array;
+  prevCount: number;
+}
+
+interface LayerTrack {
+  quality: LayerQuality;
+  strokes: StrokeTrack[];
+  earlySum: number;
+  earlyFrames: number;
+  lateSum: number;
+  lateFrames: number;
+  kinksSum: number;
+}
+
+/**
+ * Measures a world's frames, fed in order from frame 0 (see measureScene). Reads a
+ * meshed stroke's `vertices` when the frame has them (a mesh with inner vertices;
+ * triangles index into it), else its samples.
+ */
+export function createQualityMeter(
+  world: World,
+  options: QualityOptions = QUALITY_OPTIONS,
+): { add(frame: Frame): void; result(): LayerQuality[] } {
+  const fps = world.scene.fps;
+  const shapeLast = Math.round(options.shapeSeconds * fps);
+  const inWindow = (f: number, [from, to]: [number, number]) => f > from * fps && f <= to * fps;
+  let tracks: LayerTrack[] = [];
+  let lastFrame = 0;
+
+  function start(frame: Frame): void {
+    tracks = frame.layers.map((layer) => {
+      const strokes = layer.strokes.map((s): StrokeTrack => {
+        const n = s.count;
+        const closed = s.closed;
+        const meshed = s.triangles !== null;
+        const tris = meshed ? s.triangles!.slice() : null;
+        const verts = verticesOf(s);
+        const areas = tris ? new Float64Array(tris.length / 3) : null;
+        if (tris && areas)
+          for (let t = 0; t < areas.length; t++) areas[t] = triangleArea(verts, tris, t);
+        const segments = closed ? n : n - 1;
+        return {
+          closed,
+          area0: Math.abs(polygonArea(s.xy, n)),
+          height0: boundsHeight(s.xy, n),
+          kinks0: kinkPositions(s.xy, n, closed),
+          sample0: segments > 0 ? 1 / segments : 1,
+          restTriangles: tris,
+          restAreas: areas,
+          retriangulated: false,
+          prev: s.xy.slice(0, n * 2),
+          prevCount: n,
+        };
+      });
+      const closedCount = strokes.filter((t) => t.closed && t.prevCount >= 3).length;
+      const meshCount = strokes.filter((t) => t.restTriangles).length;
+      const quality: LayerQuality = {
+        id: layer.id,
+        samples0: layer.strokes.reduce((a, s) => a + s.count, 0),
+        samplesMax: 0,
+        capacityReached: false,
+        maxAbs: 0,
+        shape:
+          closedCount > 0
+            ? {
+                strokes: closedCount,
+                areaMin: Infinity,
+                areaMax: -Infinity,
+                heightMin: Infinity,
+                heightMax: -Infinity,
+                crossingFrames: 0,
+                firstCrossing: null,
+                drawnCrossing: false,
+              }
+            : null,
+        mesh:
+          meshCount > 0
+            ? {
+                strokes: meshCount,
+                topologyChange: null,
+                measuredFrames: 0,
+                flips: 0,
+                firstFlip: null,
+                areaMin: Infinity,
+                areaMax: -Infinity,
+              }
+            : null,
+        lifeEarly: 0,
+        lifeLate: 0,
+        lifeRatio: NaN,
+        kinksMax: 0,
+        kinksMaxFrame: 0,
+        kinksMean: 0,
+      };
+      return {
+        quality,
+        strokes,
+        earlySum: 0,
+        earlyFrames: 0,
+        lateSum: 0,
+        lateFrames: 0,
+        kinksSum: 0,
+      };
+    });
+  }
+
+  function add(frame: Frame): void {
+    const f = frame.frame;
+    if (f === 0 || tracks.length === 0) start(frame);
+    frame.layers.forEach((layer, l) => {
+      const track = tracks[l];
+      const q = track.quality;
+      const shapeFrame = f <= shapeLast;
+      let samples = 0;
+      let newKinks = 0;
+      let motion = 0;
+      let moved = 0;
+      let crossed = false;
+      layer.strokes.forEach((s, k) => {
+        const st = track.strokes[k];
+        const n = s.count;
+        const xy = s.xy;
+        samples += n;
+        if (n >= world.layers[l].strokes[k].capacity) q.capacityReached = true;
+        for (let i = 0; i < n * 2; i++) {
+          const a = Math.abs(xy[i]);
+          if (!(a <= q.maxAbs)) q.maxAbs = Number.isFinite(a) ? a : Infinity;
+        }
+
+        if (shapeFrame && q.shape && st.closed && st.prevCount >= 3 && n >= 3) {
+          if (st.area0 > 0) {
+            const r = Math.abs(polygonArea(xy, n)) / st.area0;
+            q.shape.areaMin = Math.min(q.shape.areaMin, r);
+            q.shape.areaMax = Math.max(q.shape.areaMax, r);
+          }
+          if (st.height0 > 0) {
+            const r = boundsHeight(xy, n) / st.height0;
+            q.shape.heightMin = Math.min(q.shape.heightMin, r);
+            q.shape.heightMax = Math.max(q.shape.heightMax, r);
+          }
+          if (!isSimplePolygon(xy, n)) {
+            crossed = true;
+            if (f === 0) q.shape.drawnCrossing = true;
+          }
+        }
+
+        if (shapeFrame && q.mesh && !st.retriangulated) measureMesh(q.mesh, st, s, f);
+
+        if (f > 0) {
+          const kinks = kinkPositions(xy, n, st.closed);
+          if (kinks.length > 0) {
+            const length = polylineLength(xy, n, st.closed);
+            const tolerance = Math.max(st.sample0, length > 0 ? KINK_MATCH_PX / length : 1);
+            newKinks += countNewKinks(kinks, st.kinks0, tolerance, st.closed);
+          }
+          // Visible motion: each previous sample's distance to this frame's line, near
+          // its arc-length match (the export dialog's loop meter measures the same).
+          motion += polylineDistanceSum(st.prev, st.prevCount, xy, n, st.closed);
+          moved += st.prevCount;
+        }
+        if (st.prev.length < n * 2) st.prev = new Float64Array(n * 4);
+        st.prev.set(xy.subarray(0, n * 2));
+        st.prevCount = n;
+      });
+      q.samplesMax = Math.max(q.samplesMax, samples);
+      if (q.shape && crossed && shapeFrame) {
+        q.shape.crossingFrames++;
+        q.shape.firstCrossing ??= f;
+      }
+      if (f === 0) return;
+      const share = samples > 0 ? newKinks / samples : 0;
+      track.kinksSum += share;
+      if (share > q.kinksMax) {
+        q.kinksMax = share;
+        q.kinksMaxFrame = f;
+      }
+      const mean = moved > 0 ? motion / moved : 0;
+      if (inWindow(f, options.early)) {
+        track.earlySum += mean;
+        track.earlyFrames++;
+      }
+      if (inWindow(f, options.late)) {
+        track.lateSum += mean;
+        track.lateFrames++;
+      }
+    });
+    lastFrame = f;
+  }
+
+  function result(): LayerQuality[] {
+    return tracks.map((t) => {
+      const q = t.quality;
+      q.lifeEarly = t.earlyFrames > 0 ? t.earlySum / t.earlyFrames : 0;
+      q.lifeLate = t.lateFrames > 0 ? t.lateSum / t.lateFrames : 0;
+      q.lifeRatio = lifeRatio(q.lifeEarly, q.lifeLate);
+      q.kinksMean = lastFrame > 0 ? t.kinksSum / lastFrame : 0;
+      return q;
+    });
+  }
+
+  return { add, result };
+}
+
+/** All mesh vertices (outline first) when the frame has them, else the samples. */
+function verticesOf(s: Frame['layers'][number]['strokes'][number]): Float64Array {
+  return (s as { vertices?: Float64Array | null }).vertices ?? s.xy;
+}
+
+/**
+ * Flips and area ratios of a meshed stroke's triangles against frame 0's, while
+ * the triangle list is frame 0's: a mesh re-made from the moved outline (today's
+ * code re-triangulates every frame) has other triangles, which have no rest area,
+ * so from its first change on the stroke is not measured.
+ */
+function measureMesh(
+  m: MeshFigures,
+  st: StrokeTrack,
+  s: Frame['layers'][number]['strokes'][number],
+  f: number,
+): void {
+  const rest = st.restTriangles;
+  const restAreas = st.restAreas;
+  if (!rest || !restAreas) return;
+  const tris = s.triangles;
+  if (!tris || tris.length !== rest.length || tris.some((v, i) => v !== rest[i])) {
+    st.retriangulated = true;
+    m.topologyChange ??= f;
+    return;
+  }
+  m.measuredFrames++;
+  const verts = verticesOf(s);
+  let flipped = false;
+  for (let t = 0; t < restAreas.length; t++) {
+    const r0 = restAreas[t];
+    if (r0 === 0) continue; // degenerate at rest: no ratio
+    const r = triangleArea(verts, tris, t) / r0;
+    m.areaMin = Math.min(m.areaMin, r);
+    m.areaMax = Math.max(m.areaMax, r);
+    if (r <= 0) {
+      m.flips++;
+      flipped = true;
+    }
+  }
+  if (flipped) m.firstFlip ??= f;
+}
+
+/** Runs a scene for options.seconds and measures every frame, from frame 0. */
+export function measureScene(
+  name: string,
+  scene: Scene,
+  options: QualityOptions = QUALITY_OPTIONS,
+): SceneQuality {
+  const t0 = performance.now();
+  const world = compile(scene);
+  const meter = createQualityMeter(world, options);
+  const frames = Math.round(options.seconds * scene.fps);
+  meter.add(frameOf(world));
+  for (let f = 0; f < frames; f++) {
+    step(world);
+    meter.add(frameOf(world));
+  }
+  const layers = meter.result();
+  return {
+    name,
+    width: scene.width,
+    height: scene.height,
+    fps: scene.fps,
+    frames,
+    ms: performance.now() - t0,
+    layers,
+  };
+}
+
+// ---- the scenes --------------------------------------------------------------------
+
+/** A scene document through the loader (defaults filled, validated); throws with its errors. */
+export function validated(name: string, scene: unknown): Scene {
+  const r = loadScene(scene);
+  if (!r.ok)
+    throw new Error(`${name} does not load:\n${r.errors.map(formatSceneError).join('\n')}`);
+  return r.scene;
+}
+
+/** The bundled examples (examples/*.json) and the issue's test scenes, validated. */
+export function allQualityScenes(): { name: string; scene: Scene; test: boolean }[] {
+  const dir = new URL('../examples/', import.meta.url);
+  const examples = readdirSync(dir)
+    .filter((f) => f.endsWith('.json'))
+    .sort()
+    .map((file) => {
+      const r = parseSceneText(readFileSync(new URL(file, dir), 'utf8'));
+      if (!r.ok) throw new Error(`examples/${file}: ${r.errors.map(formatSceneError).join('; ')}`);
+      return { name: file.replace(/\.json$/, ''), scene: r.scene, test: false };
+    });
+  const tests = qualityScenes().map((s) => ({
+    ...s,
+    scene: validated(s.name, s.scene),
+    test: true,
+  }));
+  return [...examples, ...tests];
+}
+
+/** --quick: a 10 s run, life s 1–3 against 7–10, shape over 10 s (figures not comparable). */
+export const QUICK_OPTIONS: QualityOptions = {
+  seconds: 10,
+  shapeSeconds: 10,
+  early: [1, 3],
+  late: [7, 10],
+};
+
+// ---- the report --------------------------------------------------------------------
+
+export interface ReportTools {
+  heading(text: string): void;
+  printTable(header: string[], rows: string[][]): void;
+}
+
+/** Runs and prints the quality part; returns summary lines (bench/run.ts). */
+export function qualityReport(quick: boolean, tools: ReportTools = defaultTools): string[] {
+  const options = quick ? QUICK_OPTIONS : QUALITY_OPTIONS;
+  const t0 = performance.now();
+  const results = allQualityScenes().map(({ name, scene }) => measureScene(name, scene, options));
+  const totalS = (performance.now() - t0) / 1000;
+  tools.heading(
+    `quality — every example and the issue-11 test scenes, ${options.seconds} s each${quick ? ' (--quick: not comparable)' : ''}`,
+  );
+  console.log(
+    `  shape over s 0–${options.shapeSeconds} (ratios to frame 0, min–max over closed strokes); ` +
+      `life: mean visible sample motion per frame, s ${options.early.join('–')} and s ${options.late.join('–')}`,
+  );
+  console.log(
+    `  kinks: turn > ${KINK_TURN_DEGREES}° between segments < ${KINK_SEGMENT} px, not drawn, per layer sample ` +
+      `(max @frame, mean); targets: area ${range(QUALITY_TARGETS.area)}, height ${range(QUALITY_TARGETS.height)}, ` +
+      `triangles ${QUALITY_TARGETS.triangleArea.join('–')}×, life ≥ ${QUALITY_TARGETS.life}, kinks ≤ ${pct(QUALITY_TARGETS.kinks, 1)}`,
+  );
+  tools.printTable(
+    [
+      'scene',
+      'layer',
+      'area %',
+      'height %',
+      'crossings',
+      'flips',
+      'tri area',
+      'life 2–5',
+      '20–30',
+      'ratio',
+      'kinks max @f',
+      'mean',
+      'samples',
+      'max |xy|',
+      'run',
+    ],
+    results.flatMap((r) => r.layers.map((l, i) => row(r, l, i === 0))),
+  );
+  const misses = results.flatMap((r) =>
+    r.layers.flatMap((l) => missedTargets(r, l).map((m) => `${r.name}/${l.id}: ${m}`)),
+  );
+  console.log(`  ${results.length} scenes in ${totalS.toFixed(1)} s`);
+  for (const m of misses) console.log(`  missed: ${m}`);
+  return [
+    `quality: ${results.length} scenes, ${misses.length} targets missed${quick ? ' (--quick)' : ''}, ${totalS.toFixed(0)} s`,
+  ];
+}
+
+/**
+ * The issue's targets a layer misses (shape targets apply to every closed stroke
+ * here; the tests hold them on the cloth scenes only). Still layers have no life to judge.
+ */
+export function missedTargets(scene: SceneQuality, l: LayerQuality): string[] {
+  const T = QUALITY_TARGETS;
+  const out: string[] = [];
+  if (l.shape) {
+    const s = l.shape;
+    if (s.areaMin < T.area[0] || s.areaMax > T.area[1])
+      out.push(`area ${pctRange(s.areaMin, s.areaMax)}`);
+    if (s.heightMin < T.height[0] || s.heightMax > T.height[1])
+      out.push(`height ${pctRange(s.heightMin, s.heightMax)}`);
+    if (s.crossingFrames > 0 && !s.drawnCrossing)
+      out.push(`outline crosses itself in ${s.crossingFrames} frames`);
+  }
+  if (l.mesh) {
+    const m = l.mesh;
+    if (m.topologyChange !== null) out.push(`mesh re-triangulated at frame ${m.topologyChange}`);
+    if (m.flips > 0) out.push(`${m.flips} triangle flips`);
+    if (m.measuredFrames > 0 && (m.areaMin < T.triangleArea[0] || m.areaMax > T.triangleArea[1]))
+      out.push(`triangle area ${m.areaMin.toFixed(2)}–${m.areaMax.toFixed(2)}×`);
+  }
+  if (!Number.isNaN(l.lifeRatio) && l.lifeRatio < T.life)
+    out.push(`life ratio ${l.lifeRatio.toFixed(2)}`);
+  if (l.kinksMax > T.kinks) out.push(`kinks ${pct(l.kinksMax, 2)} at frame ${l.kinksMaxFrame}`);
+  if (l.capacityReached) out.push('a stroke reached its sample capacity');
+  if (!(l.maxAbs <= T.reach * Math.max(scene.width, scene.height)))
+    out.push(`|xy| reached ${l.maxAbs.toFixed(0)}`);
+  return out;
+}
+
+function row(r: SceneQuality, l: LayerQuality, first: boolean): string[] {
+  const s = l.shape;
+  const m = l.mesh;
+  let flips = '—';
+  let tri = '—';
+  if (m) {
+    // Re-triangulated: flips cannot be counted; the area range is of the frames before.
+    flips =
+      m.topologyChange !== null ? `n/a (topology changes @${m.topologyChange})` : `${m.flips}`;
+    tri = `${m.areaMin.toFixed(2)}–${m.areaMax.toFixed(2)}×`;
+    if (m.topologyChange !== null)
+      tri += m.topologyChange > 1 ? ` to @${m.topologyChange - 1}` : ' (n/a)';
+  }
+  return [
+    first ? r.name : '',
+    l.id,
+    s ? pctRange(s.areaMin, s.areaMax) : '—',
+    s ? pctRange(s.heightMin, s.heightMax) : '—',
+    s ? `${s.crossingFrames}${s.drawnCrossing ? ' (drawn)' : ''}` : '—',
+    flips,
+    tri,
+    l.lifeEarly.toFixed(3),
+    l.lifeLate.toFixed(3),
+    Number.isNaN(l.lifeRatio) ? '— (still)' : l.lifeRatio.toFixed(2),
+    `${pct(l.kinksMax, 2)} @${l.kinksMaxFrame}`,
+    pct(l.kinksMean, 3),
+    `${l.samples0}→${l.samplesMax}${l.capacityReached ? ' CAP' : ''}`,
+    Number.isFinite(l.maxAbs) ? l.maxAbs.toFixed(0) : 'NaN/∞',
+    first ? `${(r.ms / 1000).toFixed(1)} s` : '',
+  ];
+}
+
+function pct(v: number, digits = 0): string {
+  return `${(100 * v).toFixed(digits)}%`;
+}
+
+function pctRange(lo: number, hi: number): string {
+  return `${(100 * lo).toFixed(0)}–${(100 * hi).toFixed(0)}%`;
+}
+
+function range([lo, hi]: readonly [number, number]): string {
+  return `${pctRange(lo, hi)}`;
+}
+
+const defaultTools: ReportTools = {
+  heading: (text) => console.log(`\n== ${text}`),
+  printTable(header, rows) {
+    const all = [header, ...rows];
+    const widths = header.map((_, c) => Math.max(...all.map((r) => (r[c] ?? '').length)));
+    for (const r of all) {
+      const line = r
+        .map((cell, c) => (c <= 1 ? cell.padEnd(widths[c]) : cell.padStart(widths[c])))
+        .join('  ');
+      console.log(`  ${line.trimEnd()}`);
+    }
+  },
+};
+
+// Run alone: npx tsx bench/quality.ts [--quick]
+if (process.argv[1] && import.meta.url === pathToFileURL(process.argv[1]).href) {
+  qualityReport(process.argv.includes('--quick'));
+}
