@@ -562,8 +562,11 @@ export function validated(name: string, scene: unknown): Scene {
   return r.scene;
 }
 
-/** The bundled examples (examples/*.json) and the issue's test scenes, validated. */
-export function allQualityScenes(): { name: string; scene: Scene; test: boolean }[] {
+/**
+ * The bundled examples (examples/*.json) and the issue's test scenes, validated;
+ * `cloth`: the shape targets apply (the flag scenes (a) and (b)).
+ */
+export function allQualityScenes(): { name: string; scene: Scene; cloth: boolean }[] {
   const dir = new URL('../examples/', import.meta.url);
   const examples = readdirSync(dir)
     .filter((f) => f.endsWith('.json'))
@@ -571,12 +574,11 @@ export function allQualityScenes(): { name: string; scene: Scene; test: boolean 
     .map((file) => {
       const r = parseSceneText(readFileSync(new URL(file, dir), 'utf8'));
       if (!r.ok) throw new Error(`examples/${file}: ${r.errors.map(formatSceneError).join('; ')}`);
-      return { name: file.replace(/\.json$/, ''), scene: r.scene, test: false };
+      return { name: file.replace(/\.json$/, ''), scene: r.scene, cloth: false };
     });
   const tests = qualityScenes().map((s) => ({
     ...s,
     scene: validated(s.name, s.scene),
-    test: true,
   }));
   return [...examples, ...tests];
 }
@@ -600,7 +602,8 @@ export interface ReportTools {
 export function qualityReport(quick: boolean, tools: ReportTools = defaultTools): string[] {
   const options = quick ? QUICK_OPTIONS : QUALITY_OPTIONS;
   const t0 = performance.now();
-  const results = allQualityScenes().map(({ name, scene }) => measureScene(name, scene, options));
+  const scenes = allQualityScenes();
+  const results = scenes.map(({ name, scene }) => measureScene(name, scene, options));
   const totalS = (performance.now() - t0) / 1000;
   tools.heading(
     `quality — every example and the issue-11 test scenes, ${options.seconds} s each${quick ? ' (--quick: not comparable)' : ''}`,
@@ -634,8 +637,10 @@ export function qualityReport(quick: boolean, tools: ReportTools = defaultTools)
     ],
     results.flatMap((r) => r.layers.map((l, i) => row(r, l, i === 0))),
   );
-  const misses = results.flatMap((r) =>
-    r.layers.flatMap((l) => missedTargets(r, l).map((m) => `${r.name}/${l.id}: ${m}`)),
+  const misses = results.flatMap((r, i) =>
+    r.layers.flatMap((l) =>
+      missedTargets(r, l, scenes[i].cloth).map((m) => `${r.name}/${l.id}: ${m}`),
+    ),
   );
   console.log(`  ${results.length} scenes in ${totalS.toFixed(1)} s`);
   for (const m of misses) console.log(`  missed: ${m}`);
@@ -645,13 +650,13 @@ export function qualityReport(quick: boolean, tools: ReportTools = defaultTools)
 }
 
 /**
- * The issue's targets a layer misses (shape targets apply to every closed stroke
- * here; the tests hold them on the cloth scenes only). Still layers have no life to judge.
+ * The issue's targets a layer misses. Shape targets (`cloth`) are the cloth's: the
+ * flag scenes' (a fire's outline is meant to change). Still layers have no life to judge.
  */
-export function missedTargets(scene: SceneQuality, l: LayerQuality): string[] {
+export function missedTargets(scene: SceneQuality, l: LayerQuality, cloth: boolean): string[] {
   const T = QUALITY_TARGETS;
   const out: string[] = [];
-  if (l.shape) {
+  if (cloth && l.shape) {
     const s = l.shape;
     if (s.areaMin < T.area[0] || s.areaMax > T.area[1])
       out.push(`area ${pctRange(s.areaMin, s.areaMax)}`);
@@ -660,7 +665,7 @@ export function missedTargets(scene: SceneQuality, l: LayerQuality): string[] {
     if (s.crossingFrames > 0 && !s.drawnCrossing)
       out.push(`outline crosses itself in ${s.crossingFrames} frames`);
   }
-  if (l.mesh) {
+  if (cloth && l.mesh) {
     const m = l.mesh;
     if (m.topologyChange !== null) out.push(`mesh re-triangulated at frame ${m.topologyChange}`);
     if (m.flips > 0) out.push(`${m.flips} triangle flips`);

@@ -129,13 +129,13 @@ export function waterSplitScene(): Scene {
   return { ...emptyScene(), layers: [layer] };
 }
 
-/** The three test scenes, by name, built fresh on each call. */
+/** The three test scenes, by name, built fresh on each call; `cloth`: the shape targets apply. */
 export function qualityScenes(
   material: MaterialSettings = CLOTH,
-): { name: string; scene: Scene }[] {
+): { name: string; scene: Scene; cloth: boolean }[] {
   return [
-    { name: 'flag (a)', scene: flagScene(material) },
-    { name: 'textured flag (b)', scene: texturedFlagScene(material) },
-    { name: 'water split (c)', scene: waterSplitScene() },
+    { name: 'flag (a)', scene: flagScene(material), cloth: true },
+    { name: 'textured flag (b)', scene: texturedFlagScene(material), cloth: true },
+    { name: 'water split (c)', scene: waterSplitScene(), cloth: false },
   ];
 }

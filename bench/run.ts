@@ -1,7 +1,7 @@
 /**
  * The benchmarks (STYLE habit 8): `npm run bench` (about two minutes), or
  * `npm run bench -- --quick` for a smoke test (few steps, particles short of steady
- * state; its figures are not comparable). `--only=paper-size,medium,stress,scaling,render,raster,editor,player`
+ * state; its figures are not comparable). `--only=paper-size,medium,stress,scaling,render,raster,quality,editor,player`
  * runs a part. Run before and after any change that claims to be faster.
  *
  * 1. The standard scenes of bench/scenes/: each is loaded (it must still validate),
@@ -10,6 +10,8 @@
  * 2. Scaling, from the medium scene, at equal density (see SCALING_NOTE).
  * 3. The time to draw a 1280×720 frame of each scene with the renderer in Node.
  * 3b. What painting the medium scene's lines costs, by Skia and by WebGL2 (bench/rasterFloor.ts).
+ * 3c. Motion quality of every example and the issue-11 test scenes over 30 s: shape,
+ *     life, kinks, growth (bench/quality.ts; about 10 s; --quick runs 10 s of each).
  * 4. The editor in headless Chromium: frame times and a stroke's input-to-paint
  *    latency (bench/editorFrames.ts).
  * 5. The embeddable player on each bundled example, in headless Chromium (bench/playerFrames.ts).
@@ -44,6 +46,7 @@ import { timeRender, type RenderTimes } from './renderTime.ts';
 import { editorFrames } from './editorFrames.ts';
 import { skiaFloor, webglFloor } from './rasterFloor.ts';
 import { playerFrames } from './playerFrames.ts';
+import { qualityReport } from './quality.ts';
 
 const args = process.argv.slice(2);
 const QUICK = args.includes('--quick');
@@ -134,6 +137,8 @@ async function main(): Promise<void> {
     );
     summary.push(...rows.map((r) => `raster medium ${r.way}: ${ms(r.time.median)}`));
   }
+
+  if (wanted('quality')) summary.push(...qualityReport(QUICK, { heading, printTable }));
 
   // Last: the editor in headless Chromium (a build, a preview server, a browser).
   if (wanted('editor')) summary.push(...(await editorFrames(QUICK, { heading, printTable, ms })));
