@@ -76,7 +76,7 @@ export const STILL_MOTION = 1e-3;
 export const KINK_TURN_DEGREES = 60;
 /** …between two segments each shorter than this (px): a sample-level zig, not a drawn corner. */
 export const KINK_SEGMENT = 10;
-/** A kink within this arc (px) of a drawn kink is the drawn one (one sample at 6 px spacing). */
+/** A kink within this arc (px) of a drawn kink, from either end, is the drawn one (a sample at 6 px spacing). */
 export const KINK_MATCH_PX = 6;
 
 // ---- per-frame geometry -------------------------------------------------------------
@@ -119,19 +119,27 @@ export function triangleArea(
 
 const KINK_COS = Math.cos((KINK_TURN_DEGREES * Math.PI) / 180);
 
+/** A polyline's kinks: where they are along it, and its length. */
+export interface Kinks {
+  /** Arc length (px) from sample 0 to each kink, increasing. */
+  at: number[];
+  /** Length of the polyline (a loop with its closing segment). */
+  length: number;
+  /** One sample's share of the length (1 / segments). */
+  sample: number;
+}
+
 /**
- * The kinks of a polyline, as the relative arc-length positions (0..1, increasing)
- * of the samples where it turns by more than 60° between segments both shorter than
- * 10 px. A loop's samples all have two neighbours (its closing segment counts); an
- * open line's ends have none. Zero-length segments have no direction: no kink.
+ * The kinks of a polyline: the samples where it turns by more than 60° between
+ * segments both shorter than 10 px. A loop's samples all have two neighbours (its
+ * closing segment counts); an open line's ends have none. Zero-length segments
+ * have no direction: no kink.
  */
-export function kinkPositions(xy: ArrayLike<number>, n: number, closed: boolean): number[] {
-  const out: number[] = [];
-  if (n < 3) return out;
-  let total = 0;
-  for (let i = 1; i < n; i++) total += dist(xy, i - 1, i);
-  if (closed) total += dist(xy, n - 1, 0);
-  if (!(total > 0)) return out;
+export function findKinks(xy: ArrayLike<number>, n: number, closed: boolean): Kinks {
+  const at: number[] = [];
+  const segments = closed ? n : n - 1;
+  const kinks = { at, length: 0, sample: segments > 0 ? 1 / segments : 1 };
+  if (n < 3) return kinks;
   let along = 0;
   for (let i = 0; i < n; i++) {
     if (i > 0) along += dist(xy, i - 1, i);
@@ -145,54 +153,37 @@ export function kinkPositions(xy: ArrayLike<number>, n: number, closed: boolean)
     const la = Math.hypot(ax, ay);
     const lb = Math.hypot(bx, by);
     if (!(la > 0 && lb > 0 && la < KINK_SEGMENT && lb < KINK_SEGMENT)) continue;
-    if ((ax * bx + ay * by) / (la * lb) < KINK_COS) out.push(along / total);
+    if ((ax * bx + ay * by) / (la * lb) < KINK_COS) at.push(along);
   }
-  return out;
-}
-
-/** Length of the polyline (a loop with its closing segment). */
-export function polylineLength(xy: ArrayLike<number>, n: number, closed: boolean): number {
-  let total = 0;
-  for (let i = 1; i < n; i++) total += dist(xy, i - 1, i);
-  if (closed && n > 2) total += dist(xy, n - 1, 0);
-  return total;
+  kinks.length = along + (closed ? dist(xy, n - 1, 0) : 0);
+  return kinks;
 }
 
 /**
- * How many of `kinks` (positions 0..1, see kinkPositions) the drawn shape does not
- * have: a kink counts unless a drawn one lies within `tolerance` of it (a fraction
- * of the length; around the seam for a loop). `drawn` must be sorted.
+ * How many of a frame's kinks the drawn shape (`drawn`, frame 0's) does not have.
+ * A kink is the drawn one when a drawn kink is at about the same place along the
+ * stroke: within one drawn sample by relative arc length, or within 6 px of arc
+ * from either end (a loop: either way from sample 0, which resampling keeps in
+ * place). The ends matter when the stroke stretches unevenly: a corner by an anchor
+ * stays at its arc length from the anchored end while its relative position drifts.
  */
-export function countNewKinks(
-  kinks: readonly number[],
-  drawn: readonly number[],
-  tolerance: number,
-  closed: boolean,
-): number {
+export function countNewKinks(now: Kinks, drawn: Kinks, closed: boolean): number {
   let count = 0;
-  for (const k of kinks) {
-    if (!nearAny(k, drawn, tolerance, closed)) count++;
+  for (const s of now.at) {
+    const f = now.length > 0 ? s / now.length : 0;
+    const fromEnd = now.length - s;
+    const known = drawn.at.some((g) => {
+      let df = Math.abs(f - (drawn.length > 0 ? g / drawn.length : 0));
+      if (closed) df = Math.min(df, 1 - df);
+      return (
+        df <= drawn.sample + 1e-12 ||
+        Math.abs(s - g) <= KINK_MATCH_PX ||
+        Math.abs(fromEnd - (drawn.length - g)) <= KINK_MATCH_PX
+      );
+    });
+    if (!known) count++;
   }
   return count;
-}
-
-function nearAny(k: number, sorted: readonly number[], tol: number, closed: boolean): boolean {
-  if (sorted.length === 0) return false;
-  // The first drawn kink at or after k, and the one before it; a loop wraps both.
-  let lo = 0;
-  let hi = sorted.length;
-  while (lo < hi) {
-    const mid = (lo + hi) >> 1;
-    if (sorted[mid] < k) lo = mid + 1;
-    else hi = mid;
-  }
-  const candidates = [sorted[lo % sorted.length], sorted[(lo + sorted.length - 1) % sorted.length]];
-  for (const g of candidates) {
-    let d = Math.abs(k - g);
-    if (closed) d = Math.min(d, 1 - d);
-    if (d <= tol) return true;
-  }
-  return false;
 }
 
 function dist(p: ArrayLike<number>, i: number, j: number): number {
@@ -271,9 +262,8 @@ interface StrokeTrack {
   closed: boolean;
   area0: number;
   height0: number;
-  /** Drawn kinks (positions, sorted) and one drawn sample's share of the length. */
-  kinks0: number[];
-  sample0: number;
+  /** The drawn kinks (frame 0's). */
+  kinks0: Kinks;
   /** Frame 0's triangles and their signed areas, for meshed strokes. */
   restTriangles: Uint32Array | null;
   restAreas: Float64Array | null;
@@ -319,13 +309,11 @@ export function createQualityMeter(
         const areas = tris ? new Float64Array(tris.length / 3) : null;
         if (tris && areas)
           for (let t = 0; t < areas.length; t++) areas[t] = triangleArea(verts, tris, t);
-        const segments = closed ? n : n - 1;
         return {
           closed,
           area0: Math.abs(polygonArea(s.xy, n)),
           height0: boundsHeight(s.xy, n),
-          kinks0: kinkPositions(s.xy, n, closed),
-          sample0: segments > 0 ? 1 / segments : 1,
+          kinks0: findKinks(s.xy, n, closed),
           restTriangles: tris,
           restAreas: areas,
           retriangulated: false,
@@ -428,12 +416,7 @@ export function createQualityMeter(
         if (shapeFrame && q.mesh && !st.retriangulated) measureMesh(q.mesh, st, s, f);
 
         if (f > 0) {
-          const kinks = kinkPositions(xy, n, st.closed);
-          if (kinks.length > 0) {
-            const length = polylineLength(xy, n, st.closed);
-            const tolerance = Math.max(st.sample0, length > 0 ? KINK_MATCH_PX / length : 1);
-            newKinks += countNewKinks(kinks, st.kinks0, tolerance, st.closed);
-          }
+          newKinks += countNewKinks(findKinks(xy, n, st.closed), st.kinks0, st.closed);
           // Visible motion: each previous sample's distance to this frame's line, near
           // its arc-length match (the export dialog's loop meter measures the same).
           motion += polylineDistanceSum(st.prev, st.prevCount, xy, n, st.closed);
@@ -626,8 +609,8 @@ export function qualityReport(quick: boolean, tools: ReportTools = defaultTools)
       'crossings',
       'flips',
       'tri area',
-      'life 2–5',
-      '20–30',
+      `life ${options.early.join('–')}`,
+      options.late.join('–'),
       'ratio',
       'kinks max @f',
       'mean',
