@@ -303,8 +303,7 @@ export function createQualityMeter(
       const strokes = layer.strokes.map((s): StrokeTrack => {
         const n = s.count;
         const closed = s.closed;
-        const meshed = s.triangles !== null;
-        const tris = meshed ? s.triangles!.slice() : null;
+        const tris = s.triangles?.slice() ?? null;
         const verts = verticesOf(s);
         const areas = tris ? new Float64Array(tris.length / 3) : null;
         if (tris && areas)
