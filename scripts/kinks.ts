@@ -5,8 +5,10 @@
  * A kink is a sample whose polyline turns by more than 60° between two segments both
  * shorter than 10 px (a sawtooth tooth or a single-sample cusp). A kink is *new* unless
  * the drawn shape already turns by more than 60° there (a rectangle's corners): drawn
- * corners are found on the frame-0 samples and followed by arc-length fraction, so a
- * current sample within 1.5 drawn spacings of a drawn corner is not counted.
+ * corners are found on the frame-0 samples. Anchored and rigid samples keep their
+ * identity (their `home` is where they were drawn), so they are matched exactly; free
+ * samples are renewed by resampling, so a free sample within 1.5 drawn spacings (by
+ * arc-length fraction) of a drawn corner is not counted.
  *
  * Per example and layer it prints the max and the mean over frames of the new-kink
  * fraction (new kinks / the layer's dynamic samples), and the frame of the max. With
@@ -32,7 +34,8 @@ const motion = flag('--motion');
 const frames = option('--frames', 1200);
 const files = args.filter((a) => a.endsWith('.json'));
 if (files.length === 0)
-  for (const f of readdirSync('examples').sort()) if (f.endsWith('.json')) files.push(`examples/${f}`);
+  for (const f of readdirSync('examples').sort())
+    if (f.endsWith('.json')) files.push(`examples/${f}`);
 
 /** Whether sample i turns by more than 60°; `short` also asks both segments be < 10 px. */
 function turns(xy: Float64Array, n: number, closed: boolean, i: number, short: boolean): boolean {
@@ -69,6 +72,8 @@ function arcFractions(st: StrokeState): Float64Array {
 interface DrawnCorners {
   /** Arc fractions of the drawn samples that turn by more than 60°. */
   at: number[];
+  /** Their drawn positions, as "x,y" keys, to match constrained samples by `home`. */
+  home: Set<string>;
   /** 1.5 drawn spacings as a fraction of the drawn length. */
   tolerance: number;
 }
@@ -76,9 +81,14 @@ interface DrawnCorners {
 function drawnCorners(st: StrokeState): DrawnCorners {
   const u = arcFractions(st);
   const at: number[] = [];
-  for (let i = 0; i < st.count; i++) if (turns(st.s.xy, st.count, st.closed, i, false)) at.push(u[i]);
+  const home = new Set<string>();
+  for (let i = 0; i < st.count; i++) {
+    if (!turns(st.s.xy, st.count, st.closed, i, false)) continue;
+    at.push(u[i]);
+    home.add(`${st.s.home[i * 2]},${st.s.home[i * 2 + 1]}`);
+  }
   const pairs = st.closed ? st.count : st.count - 1;
-  return { at, tolerance: 1.5 / Math.max(1, pairs) };
+  return { at, home, tolerance: 1.5 / Math.max(1, pairs) };
 }
 
 function nearCorner(c: DrawnCorners, u: number, closed: boolean): boolean {
@@ -101,7 +111,10 @@ function countKinks(w: World, corners: DrawnCorners[][]): { kinks: number; sampl
       const u = arcFractions(st);
       for (let i = 0; i < st.count; i++) {
         if (!turns(st.s.xy, st.count, st.closed, i, true)) continue;
-        if (nearCorner(corners[li][si], u[i], st.closed)) continue;
+        const c = corners[li][si];
+        if (st.s.anchored[i] || st.s.rigid[i]) {
+          if (c.home.has(`${st.s.home[i * 2]},${st.s.home[i * 2 + 1]}`)) continue;
+        } else if (nearCorner(c, u[i], st.closed)) continue;
         kinks++;
       }
     });
