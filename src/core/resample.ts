@@ -162,6 +162,7 @@ function copySample(s: Samples, i: number, out: Samples, w: number): void {
   out.home[w * 2] = s.home[i * 2];
   out.home[w * 2 + 1] = s.home[i * 2 + 1];
   out.rest[w] = s.rest[i];
+  out.bend[w] = s.bend[i];
   out.width[w] = s.width[i];
   out.anchored[w] = s.anchored[i];
   out.rigid[w] = s.rigid[i];
@@ -197,6 +198,7 @@ function emitRun(
   let q = curveIndex(run, 1, wholeLoop);
   let segStart = 0;
   let segLen = length(xy[q * 2] - xy[p * 2], xy[q * 2 + 1] - xy[p * 2 + 1]);
+  const w0 = w - jStart; // out index of the run's new sample j
   for (let j = jStart; j <= jEnd; j++) {
     const at = j === k ? run.length : j * step;
     while (c < m - 2 && segStart + segLen < at) {
@@ -212,6 +214,7 @@ function emitRun(
     out.xy[w * 2] = out.home[w * 2] = x;
     out.xy[w * 2 + 1] = out.home[w * 2 + 1] = y;
     out.rest[w] = j === 0 ? 0 : target;
+    out.bend[w] = 0;
     out.width[w] = s.width[p] + (s.width[q] - s.width[p]) * t;
     out.anchored[w] = 0;
     out.rigid[w] = 0;
@@ -223,5 +226,36 @@ function emitRun(
     if (s.tint) blendTint(s, p, q, t, out, w);
     w++;
   }
+  moveBends(st, run, step, jStart, jEnd, w0, out, wholeLoop);
   return w;
+}
+
+/**
+ * Give each old sample's drawn bend (bend.ts) to the one new sample nearest it along
+ * the curve, the others 0. Interpolating it instead spreads a drawn corner over its
+ * neighbours a little at every resampling, and the bending term then rounds the
+ * corner off (a drawn zig-zag lost all its corners in 40 frames at rest).
+ */
+function moveBends(
+  st: StrokeState,
+  run: FreeRun,
+  step: number,
+  jStart: number,
+  jEnd: number,
+  w0: number,
+  out: Samples,
+  wholeLoop: boolean,
+): void {
+  const { xy, bend } = st.s;
+  const m = curvePoints(run, wholeLoop);
+  let at = 0;
+  let p = curveIndex(run, 0, wholeLoop);
+  for (let c = 0; c < m; c++) {
+    const q = curveIndex(run, c, wholeLoop);
+    at += length(xy[q * 2] - xy[p * 2], xy[q * 2 + 1] - xy[p * 2 + 1]);
+    p = q;
+    const j = Math.round(at / step);
+    if (j < jStart || j > jEnd || bend[q] <= out.bend[w0 + j]) continue;
+    out.bend[w0 + j] = bend[q];
+  }
 }

@@ -1,4 +1,5 @@
 import type { StrokeState } from './strokeState.ts';
+import { applyBend } from './bend.ts';
 
 /**
  * The stretch constraint (paper, Figure 21): for each pair of adjacent samples whose
@@ -9,7 +10,8 @@ import type { StrokeState } from './strokeState.ts';
  * even pairs, then the odd ones. (Pairs of one parity share no sample, so their
  * corrections do not wait on each other; in stroke order each pair would need the
  * sample the previous pair just moved, which made the loop three times slower with
- * no better result.)
+ * no better result.) Each iteration ends with the bending term (bend.ts), which keeps
+ * the pushes of compressed pairs from buckling the stroke into a sample-level sawtooth.
  */
 export function applyStretch(st: StrokeState, iterations: number): void {
   const { xy, rest, anchored } = st.s;
@@ -19,6 +21,7 @@ export function applyStretch(st: StrokeState, iterations: number): void {
   for (let it = 0; it < iterations; it++) {
     for (let k = 0; k < pairs; k += 2) correctPair(xy, rest, anchored, n, k);
     for (let k = 1; k < pairs; k += 2) correctPair(xy, rest, anchored, n, k);
+    applyBend(st);
   }
 }
 

@@ -1,6 +1,7 @@
 import type { Stroke } from './scene.ts';
 import { inRanges, sampleStroke } from './sampleStroke.ts';
 import { createRigidSegment, type RigidSegment } from './rigidity.ts';
+import { restBend } from './bend.ts';
 
 /**
  * How far a stroke may grow. Chaotic flows stretch free lines exponentially and
@@ -21,6 +22,8 @@ export interface Samples {
   home: Float64Array;
   /** rest[i]: the stretch target length between samples i − 1 and i (rest[0]: the closing pair of a loop). */
   rest: Float64Array;
+  /** bend[i]: sample i's distance from its triple's centroid in the drawn shape (see bend.ts). */
+  bend: Float64Array;
   width: Float64Array;
   anchored: Uint8Array;
   rigid: Uint8Array;
@@ -65,6 +68,7 @@ function allocSamples(capacity: number, textured: boolean): Samples {
     xy: new Float64Array(capacity * 2),
     home: new Float64Array(capacity * 2),
     rest: new Float64Array(capacity),
+    bend: new Float64Array(capacity),
     width: new Float64Array(capacity),
     anchored: new Uint8Array(capacity),
     rigid: new Uint8Array(capacity),
@@ -126,6 +130,7 @@ export function compileStroke(doc: Stroke): StrokeState {
     }
   }
   if (!smp.closed) s.rest[0] = 0;
+  restBend(s.xy, n0, smp.closed, s.bend);
   const state: StrokeState = {
     id: doc.id,
     doc,
