@@ -23,6 +23,8 @@ export interface EnvelopeMatrix {
   /** Offset of row r's first stored entry in values; rowStart[n] = values.length. */
   rowStart: Int32Array;
   values: Float64Array;
+  /** 1 / L_rr after factorization: the solves multiply (a division per row is slow). */
+  inverseDiagonal: Float64Array;
 }
 
 /** An all-zero matrix with the given envelope (first[r] ≤ r), real or complex. */
@@ -30,7 +32,8 @@ export function createEnvelopeMatrix(first: Int32Array, complex = false): Envelo
   const n = first.length;
   const rowStart = new Int32Array(n + 1);
   for (let r = 0; r < n; r++) rowStart[r + 1] = rowStart[r] + (r - first[r] + 1);
-  return { n, complex, first, rowStart, values: new Float64Array(rowStart[n] * (complex ? 2 : 1)) };
+  const values = new Float64Array(rowStart[n] * (complex ? 2 : 1));
+  return { n, complex, first, rowStart, values, inverseDiagonal: new Float64Array(n) };
 }
 
 /**
@@ -65,6 +68,7 @@ export function factorEnvelope(m: EnvelopeMatrix): boolean {
     for (let k = fr; k < r; k++) sum -= values[or + k] * values[or + k];
     if (!(sum > 0)) return false;
     values[or + r] = Math.sqrt(sum);
+    m.inverseDiagonal[r] = 1 / values[or + r];
   }
   return true;
 }
@@ -104,6 +108,7 @@ function factorHermitian(m: EnvelopeMatrix): boolean {
     if (!(sum > 0)) return false;
     values[or + r * 2] = Math.sqrt(sum);
     values[or + r * 2 + 1] = 0;
+    m.inverseDiagonal[r] = 1 / values[or + r * 2];
   }
   return true;
 }
@@ -114,7 +119,7 @@ function factorHermitian(m: EnvelopeMatrix): boolean {
  * (one pass over L for both).
  */
 export function solveEnvelopePairs(m: EnvelopeMatrix, b: Float64Array): void {
-  const { n, first, rowStart, values, complex } = m;
+  const { n, first, rowStart, values, complex, inverseDiagonal } = m;
   // j walks row r's stored entries, k the matching pairs of b; the diagonal is last.
   if (complex) {
     for (let r = 0; r < n; r++) {
@@ -127,14 +132,13 @@ export function solveEnvelopePairs(m: EnvelopeMatrix, b: Float64Array): void {
         re -= lr * b[k] - li * b[k + 1];
         im -= lr * b[k + 1] + li * b[k];
       }
-      b[r * 2] = re / values[j];
-      b[r * 2 + 1] = im / values[j];
+      b[r * 2] = re * inverseDiagonal[r];
+      b[r * 2 + 1] = im * inverseDiagonal[r];
     }
     for (let r = n - 1; r >= 0; r--) {
       let j = rowStart[r] * 2;
-      const d = values[(rowStart[r + 1] - 1) * 2];
-      const xr = b[r * 2] / d;
-      const xi = b[r * 2 + 1] / d;
+      const xr = b[r * 2] * inverseDiagonal[r];
+      const xi = b[r * 2 + 1] * inverseDiagonal[r];
       b[r * 2] = xr;
       b[r * 2 + 1] = xi;
       for (let k = first[r] * 2; k < r * 2; k += 2, j += 2) {
@@ -156,14 +160,13 @@ export function solveEnvelopePairs(m: EnvelopeMatrix, b: Float64Array): void {
       sx -= l * b[k];
       sy -= l * b[k + 1];
     }
-    b[r * 2] = sx / values[j];
-    b[r * 2 + 1] = sy / values[j];
+    b[r * 2] = sx * inverseDiagonal[r];
+    b[r * 2 + 1] = sy * inverseDiagonal[r];
   }
   for (let r = n - 1; r >= 0; r--) {
     let j = rowStart[r];
-    const d = values[rowStart[r + 1] - 1];
-    const x = b[r * 2] / d;
-    const y = b[r * 2 + 1] / d;
+    const x = b[r * 2] * inverseDiagonal[r];
+    const y = b[r * 2 + 1] * inverseDiagonal[r];
     b[r * 2] = x;
     b[r * 2 + 1] = y;
     for (let k = first[r] * 2; k < r * 2; k += 2, j++) {
