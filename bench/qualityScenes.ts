@@ -15,6 +15,7 @@ import {
   defaultLayer,
   defaultStroke,
   emptyScene,
+  MATERIALS,
   type Layer,
   type Scene,
   type Texture,
@@ -26,8 +27,8 @@ import {
  */
 export type MaterialSettings = Pick<Layer, 'stretch' | 'rigidity'> & { elasticity?: number };
 
-/** The cloth material. TODO(integrate): MATERIALS.cloth from src/core/materials.ts. */
-export const CLOTH: MaterialSettings = { stretch: 4, rigidity: 0.6 };
+/** The cloth material, as the Energy bar's Material choice sets it. */
+export const CLOTH: MaterialSettings = MATERIALS.cloth;
 
 /** The flag's place on the default 1280×720 canvas: its pole corner (top left) and size. */
 export const FLAG = { x: 400, y: 220, width: 300, height: 180 } as const;

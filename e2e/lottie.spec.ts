@@ -278,6 +278,7 @@ test('lottie-web turns and scales an image layer as the mesh does', async ({ pag
       color: '#ffffff',
       opacity: 1,
       fill: null,
+      vertices: xy,
       texture: { image, uv },
       triangles: Uint32Array.from([0, 1, 2, 0, 2, 3]),
       tint: null,

@@ -416,6 +416,7 @@ function handMadeFrame(
     color: '#000000',
     opacity: 1,
     fill: null,
+    vertices: mesh.xy,
     texture: { image: mesh.image, uv: mesh.uv },
     triangles: Uint32Array.from([0, 1, 2, 0, 2, 3]),
     tint: null,

@@ -46,6 +46,7 @@ function makeStroke(spec: StrokeSpec, id = 's'): StrokeView {
     color: spec.color ?? '#000000',
     opacity: spec.opacity ?? 1,
     fill: spec.fill ?? null,
+    vertices: spec.triangles ? Float64Array.from(spec.points.flat()) : null,
     texture: spec.texture
       ? { image: spec.texture.image, uv: Float64Array.from(spec.texture.uv.flat()) }
       : null,

@@ -116,6 +116,7 @@ describe('draw with a tolerance', () => {
       color: '#000000',
       opacity: 1,
       fill: null,
+      vertices: null,
       texture: null,
       triangles: null,
       tint: null,

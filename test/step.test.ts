@@ -348,7 +348,7 @@ describe('the step', () => {
     expect(f.layers[0].particles.at(-1)!.x).toBeGreaterThan(340);
   });
 
-  it('fills are triangulated and re-triangulated as the outline moves', () => {
+  it('fills are meshed once, with interior vertices, and keep their triangles as they move', () => {
     const sc = smokeScene();
     sc.layers[0].strokes = [
       stroke({
@@ -365,11 +365,21 @@ describe('the step', () => {
     ];
     const w = compile(sc);
     const f0 = frameOf(w).layers[0].strokes[0];
-    expect(f0.triangles!.length / 3).toBe(f0.count - 2);
+    const vertices = f0.vertices!.length / 2;
+    expect(vertices).toBeGreaterThan(f0.count + 50); // a 100 px square holds a lattice
+    expect(Array.from(f0.vertices!.subarray(0, f0.count * 2))).toEqual(Array.from(f0.xy));
+    // Euler: a triangulated disk of V vertices, B of them on its boundary, has 2V − B − 2 triangles.
+    expect(f0.triangles!.length / 3).toBe(2 * vertices - f0.count - 2);
+    const triangles = f0.triangles!.slice();
+    const before = f0.vertices!.slice();
     run(w, 60);
     const f1 = frameOf(w).layers[0].strokes[0];
-    expect(f1.triangles!.length / 3).toBeGreaterThan(0);
-    for (const i of f1.triangles!) expect(i).toBeLessThan(f1.count);
+    expect(f1.count).toBe(f0.count);
+    expect(Array.from(f1.triangles!)).toEqual(Array.from(triangles));
+    let moved = 0;
+    for (let i = f1.count; i < vertices; i++)
+      moved = Math.max(moved, Math.abs(f1.vertices![2 * i + 1] - before[2 * i + 1]));
+    expect(moved).toBeGreaterThan(1); // the flow moves interior vertices too
   });
 
   it('a self-intersecting filled outline does not crash', () => {
@@ -418,7 +428,7 @@ describe('the step', () => {
 });
 
 describe('textured strokes', () => {
-  it('get texture coordinates from the placement, carried through resampling', () => {
+  it('get texture coordinates from the placement, pinned to the mesh’s vertices', () => {
     const texture = {
       image: 'data:image/png;base64,iVBORw0KGgo=',
       x: 100,
@@ -430,6 +440,7 @@ describe('textured strokes', () => {
       layers: [
         layer({
           stretch: 0,
+          rigidity: 0,
           strokes: [
             stroke({
               points: [
@@ -459,26 +470,23 @@ describe('textured strokes', () => {
     });
     const w = compile(sc);
     const f0 = frameOf(w).layers[0].strokes[0];
-    expect(f0.texture).not.toBeNull();
-    for (let i = 0; i < f0.count; i++) {
-      expect(f0.texture!.uv[i * 2]).toBeCloseTo((f0.xy[i * 2] - 100) / 200);
-      expect(f0.texture!.uv[i * 2 + 1]).toBeCloseTo((f0.xy[i * 2 + 1] - 100) / 100);
+    const v0 = f0.vertices!;
+    const n = v0.length / 2;
+    expect(f0.texture!.uv.length).toBe(2 * n);
+    for (let i = 0; i < n; i++) {
+      expect(f0.texture!.uv[i * 2]).toBeCloseTo((v0[i * 2] - 100) / 200);
+      expect(f0.texture!.uv[i * 2 + 1]).toBeCloseTo((v0[i * 2 + 1] - 100) / 100);
     }
+    const uv0 = f0.texture!.uv.slice();
     expect(f0.triangles!.length).toBeGreaterThan(0);
     run(w, 60);
     const f1 = frameOf(w).layers[0].strokes[0];
-    expect(f1.count).not.toBe(f0.count); // resampled
-    // Texture coordinates stay those of the lassoed region (interpolated, never extrapolated).
-    for (let i = 0; i < f1.count; i++) {
-      expect(f1.texture!.uv[i * 2]).toBeGreaterThanOrEqual(0.1 - 1e-9);
-      expect(f1.texture!.uv[i * 2]).toBeLessThanOrEqual(0.9 + 1e-9);
-      expect(f1.texture!.uv[i * 2 + 1]).toBeGreaterThanOrEqual(0.1 - 1e-9);
-      expect(f1.texture!.uv[i * 2 + 1]).toBeLessThanOrEqual(0.9 + 1e-9);
-    }
-    // The shape moved, so positions no longer follow the placement mapping everywhere.
+    // The picture stays pinned: the same coordinates on the same vertices, wherever they went.
+    expect(f1.count).toBe(f0.count);
+    expect(Array.from(f1.texture!.uv)).toEqual(Array.from(uv0));
     let off = 0;
-    for (let i = 0; i < f1.count; i++)
-      off = Math.max(off, Math.abs(f1.texture!.uv[i * 2] - (f1.xy[i * 2] - 100) / 200));
-    expect(off).toBeGreaterThan(0.01);
+    for (let i = 0; i < n; i++)
+      off = Math.max(off, Math.abs(uv0[i * 2] - (f1.vertices![i * 2] - 100) / 200));
+    expect(off).toBeGreaterThan(0.01); // the shape moved
   });
 });

@@ -24,7 +24,13 @@ export interface StrokeView {
   color: string;
   opacity: number;
   fill: string | null;
-  /** Texture image (a data URL) and per-sample coordinates in 0..1, length 2·count. */
+  /**
+   * A filled or textured stroke's mesh vertices [x, y, …]: the outline's samples first
+   * (the first 2·count numbers are xy), then its interior vertices; the triangles and
+   * the texture coordinates index it. Null for a stroke without a mesh.
+   */
+  vertices: Float64Array | null;
+  /** Texture image (a data URL) and coordinates in 0..1 per mesh vertex (2 per vertex). */
   texture: { image: string; uv: Float64Array } | null;
   /**
    * Colour state per sample, once a tinting particle's layer has touched the stroke
@@ -33,7 +39,7 @@ export interface StrokeView {
    * colour); shown opacity = opacity·o.
    */
   tint: Float64Array | null;
-  /** Triangles of the filled or textured region, indices into the samples; null otherwise. */
+  /** Triangles of the filled or textured region, indices into `vertices`; null otherwise. */
   triangles: Uint32Array | null;
 }
 

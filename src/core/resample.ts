@@ -68,6 +68,7 @@ export function resampleStroke(st: StrokeState): void {
   st.spare = st.s;
   st.s = out;
   st.count = w;
+  st.vertexCount = w;
 }
 
 interface FreeRun {

@@ -3,6 +3,8 @@ import { inRanges, sampleStroke } from './sampleStroke.ts';
 import { createRigidSegment, type RigidSegment } from './rigidity.ts';
 import { length } from './length.ts';
 import { restBend } from './bend.ts';
+import { meshInterior } from './meshInterior.ts';
+import type { StrokeMesh } from './strokeMesh.ts';
 
 /**
  * How far a stroke may grow. Chaotic flows stretch free lines exponentially and
@@ -14,6 +16,8 @@ import { restBend } from './bend.ts';
 export const STROKE_GROWTH = 8;
 export const MIN_STROKE_CAPACITY = 256;
 export const MAX_STROKE_CAPACITY = 8192;
+/** Most vertices of a filled stroke's mesh: the interior lattice coarsens to fit. */
+export const MAX_MESH_VERTICES = 4096;
 
 /** One buffer of per-sample attributes; a stroke holds two and swaps them on resampling. */
 export interface Samples {
@@ -46,7 +50,7 @@ export interface StrokeState {
   doc: Stroke;
   dynamic: boolean;
   closed: boolean;
-  /** Filled or textured: triangulated after every resampling. */
+  /** Filled or textured: a mesh of fixed topology, never resampled (strokeMesh.ts). */
   meshed: boolean;
   capacity: number;
   count: number;
@@ -58,10 +62,15 @@ export interface StrokeState {
   segments: RigidSegment[];
   triangles: Uint32Array;
   triangleCount: number;
-  /** The samples moved since the triangles were made (fill-only strokes triangulate on demand). */
-  trianglesStale: boolean;
   /** Anchored samples; none means the anchor stage can skip the stroke. */
   anchoredCount: number;
+  /**
+   * Samples and, for a meshed stroke, its interior vertices after them: the outline
+   * is xy[0 .. 2·count), the mesh xy[0 .. 2·vertexCount). Equal to count for a line.
+   */
+  vertexCount: number;
+  /** A meshed stroke's edges and rigidity solver (set up by compileStrokeAt). */
+  mesh: StrokeMesh | null;
   /**
    * The drawn shape, for the elastic pull: the compiled samples' positions (before
    * the layer's offset), and the arc length at each (one more for a loop's closing
@@ -95,17 +104,15 @@ function allocSamples(capacity: number, textured: boolean): Samples {
 export function compileStroke(doc: Stroke): StrokeState {
   const smp = sampleStroke(doc.points, doc.closed);
   const n0 = smp.u.length;
-  const capacity = Math.max(
-    n0,
-    Math.min(MAX_STROKE_CAPACITY, Math.max(MIN_STROKE_CAPACITY, n0 * STROKE_GROWTH)),
-  );
   const textured = doc.texture !== null;
-  const s = allocSamples(capacity, textured);
+  const meshed = (doc.fill !== null || textured) && n0 >= 3;
+  const anchored0 = new Uint8Array(n0);
+  const rigid0 = new Uint8Array(n0);
   const cls = new Uint8Array(n0);
   for (let i = 0; i < n0; i++) {
-    s.anchored[i] = inRanges(smp.u[i], doc.anchors) ? 1 : 0;
-    s.rigid[i] = inRanges(smp.u[i], doc.rigid) ? 1 : 0;
-    cls[i] = s.anchored[i] ? 2 : s.rigid[i];
+    anchored0[i] = inRanges(smp.u[i], doc.anchors) ? 1 : 0;
+    rigid0[i] = inRanges(smp.u[i], doc.rigid) ? 1 : 0;
+    cls[i] = anchored0[i] ? 2 : rigid0[i];
   }
   // A loop starts at the start of a run of like samples, so no constrained run wraps
   // past index 0; resampling keeps index 0 where it is.
@@ -118,18 +125,36 @@ export function compileStroke(doc: Stroke): StrokeState {
       }
     }
   }
+  const outline = new Float64Array(n0 * 2);
+  for (let k = 0; k < n0; k++) {
+    const i = (k + start) % n0;
+    outline[k * 2] = smp.xy[i * 2];
+    outline[k * 2 + 1] = smp.xy[i * 2 + 1];
+  }
+  // A meshed stroke keeps its vertices (no resampling): room for the outline and the
+  // interior. A line may grow by resampling (STROKE_GROWTH).
+  const interior = meshed
+    ? meshInterior(outline, n0, smp.spacing, Math.max(0, MAX_MESH_VERTICES - n0))
+    : new Float64Array(0);
+  const vertexCount = n0 + interior.length / 2;
+  const capacity = meshed
+    ? vertexCount
+    : Math.max(n0, Math.min(MAX_STROKE_CAPACITY, Math.max(MIN_STROKE_CAPACITY, n0 * STROKE_GROWTH)));
+  const s = allocSamples(capacity, textured);
+  s.anchored.set(anchored0);
+  s.rigid.set(rigid0);
   const flagsA = s.anchored.slice(0, n0);
   const flagsR = s.rigid.slice(0, n0);
   const tex = doc.texture;
-  for (let k = 0; k < n0; k++) {
+  for (let k = 0; k < vertexCount; k++) {
     const i = (k + start) % n0;
-    const x = smp.xy[i * 2];
-    const y = smp.xy[i * 2 + 1];
+    const x = k < n0 ? outline[k * 2] : interior[(k - n0) * 2];
+    const y = k < n0 ? outline[k * 2 + 1] : interior[(k - n0) * 2 + 1];
     s.xy[k * 2] = s.home[k * 2] = x;
     s.xy[k * 2 + 1] = s.home[k * 2 + 1] = y;
-    s.anchored[k] = flagsA[i];
-    s.rigid[k] = flagsR[i];
-    s.width[k] = doc.width * Math.max(0.1, smp.pressure[i]);
+    s.anchored[k] = k < n0 ? flagsA[i] : 0;
+    s.rigid[k] = k < n0 ? flagsR[i] : 0;
+    s.width[k] = k < n0 ? doc.width * Math.max(0.1, smp.pressure[i]) : doc.width;
     s.rest[k] = smp.spacing;
     s.group[k] = -1;
     if (s.uv && tex) {
@@ -144,16 +169,17 @@ export function compileStroke(doc: Stroke): StrokeState {
     doc,
     dynamic: doc.dynamic,
     closed: smp.closed,
-    meshed: (doc.fill !== null || textured) && n0 >= 3,
+    meshed,
     capacity,
     count: n0,
+    vertexCount,
+    mesh: null,
     spacing: smp.spacing,
     s,
     spare: allocSamples(capacity, textured),
     segments: [],
-    triangles: new Uint32Array(Math.max(0, capacity - 2) * 3),
+    triangles: new Uint32Array(Math.max(0, meshed ? 2 * capacity : capacity - 2) * 3),
     triangleCount: 0,
-    trianglesStale: false,
     anchoredCount: s.anchored.reduce((a, b) => a + b, 0),
     drawn: s.xy.slice(0, n0 * 2),
     drawnArc: arcLengths(s.xy, n0, smp.closed),

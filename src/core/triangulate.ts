@@ -4,8 +4,9 @@ import earcut from 'earcut';
 import { isSimplePolygon } from './isSimplePolygon.ts';
 
 /**
- * Triangulate the region inside a stroke's outline (its samples, in order, closed
- * implicitly): a constrained Delaunay triangulation of the samples (Delaunator, then
+ * Triangulate the region inside a stroke's outline (its first n samples, in order,
+ * closed implicitly, then `interior` vertices inside it): a constrained Delaunay
+ * triangulation of the samples (Delaunator, then
  * Constrainautor forces every outline edge in), keeping the triangles an odd number
  * of outline edges away from the outside (even–odd rule, by a flood fill across the
  * triangle graph). Constrainautor needs outline edges that do not cross (a fold or
@@ -13,14 +14,19 @@ import { isSimplePolygon } from './isSimplePolygon.ts';
  * outline goes to earcut instead, which tolerates such input.
  * Writes triangles to `out`; returns their count.
  */
-export function triangulateOutline(xy: Float64Array, n: number, out: Uint32Array): number {
+export function triangulateOutline(
+  xy: Float64Array,
+  n: number,
+  out: Uint32Array,
+  interior = 0,
+): number {
   if (n < 3) return 0;
-  const coords = snapped(xy, n);
-  if (!isSimplePolygon(coords, n)) return earcutFallback(coords, n, out);
+  const coords = snapped(xy, n + interior);
+  if (!isSimplePolygon(coords, n)) return earcutFallback(coords.subarray(0, n * 2), n, out);
   try {
     return constrainedDelaunay(coords, n, out);
   } catch {
-    return earcutFallback(coords, n, out);
+    return earcutFallback(coords.subarray(0, n * 2), n, out);
   }
 }
 

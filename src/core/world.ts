@@ -16,6 +16,8 @@ import { applyStretch } from './stretch.ts';
 import { solveRigidSegment } from './rigidity.ts';
 import { resampleStroke } from './resample.ts';
 import { triangulateOutline } from './triangulate.ts';
+import { createStrokeMesh, stiffenMesh, stretchMesh } from './strokeMesh.ts';
+import { applyBend } from './bend.ts';
 import { motionOffset } from './motion.ts';
 import { addForceVelocity, compileForces, type CompiledForce } from './staticForces.ts';
 import type { Vec } from './fields.ts';
@@ -91,11 +93,19 @@ export function compileLayer(
   };
 }
 
-/** A stroke as drawn, its anchored (or, if static, all) samples at the layer's offset, triangulated. */
+/**
+ * A stroke as drawn, its anchored (or, if static, all) samples at the layer's offset;
+ * a filled or textured one meshed, once, from its drawn shape.
+ */
 export function compileStrokeAt(doc: Stroke, offset: Vec): StrokeState {
   const st = compileStroke(doc);
+  if (st.meshed) {
+    const interior = st.vertexCount - st.count;
+    const { home, anchored } = st.s;
+    st.triangleCount = triangulateOutline(home, st.count, st.triangles, interior);
+    st.mesh = createStrokeMesh(home, st.vertexCount, st.triangles, st.triangleCount, anchored);
+  }
   placeAnchored(st, offset);
-  if (st.meshed) st.triangleCount = triangulateOutline(st.s.xy, st.count, st.triangles);
   return st;
 }
 
@@ -138,9 +148,10 @@ function stepLayer(layer: LayerState, t: number, probe?: (stage: Stage) => void)
     for (const st of strokes) {
       if (!st.dynamic) continue;
       const { xy, anchored } = st.s;
-      const vel = velocityScratch(st.count);
-      addVelocities(brushes, particles, grid, xy, anchored, st.count, vel);
-      for (let i = 0; i < st.count; i++) {
+      const n = st.vertexCount;
+      const vel = velocityScratch(n);
+      addVelocities(brushes, particles, grid, xy, anchored, n, vel);
+      for (let i = 0; i < n; i++) {
         if (anchored[i]) continue;
         v.x = vel[i * 2];
         v.y = vel[i * 2 + 1];
@@ -175,27 +186,34 @@ function stepLayer(layer: LayerState, t: number, probe?: (stage: Stage) => void)
   for (const st of strokes) placeAnchored(st, offset);
   probe?.('anchor');
 
-  // 6. Stretch.
-  if (doc.stretch > 0) for (const st of strokes) if (st.dynamic) applyStretch(st, doc.stretch);
+  // 6. Stretch: along a line's pairs, or over a mesh's edges (then the outline's bend).
+  if (doc.stretch > 0) {
+    for (const st of strokes) {
+      if (!st.dynamic) continue;
+      if (st.mesh) {
+        stretchMesh(st.mesh, st.s.xy, st.s.anchored, doc.stretch);
+        applyBend(st);
+      } else applyStretch(st, doc.stretch);
+    }
+  }
   probe?.('stretch');
 
-  // 7. Rigidity, per rigid segment.
-  if (doc.rigidity > 0)
-    for (const st of strokes) if (st.segments.length > 0) applyRigidity(st, doc.rigidity);
+  // 7. Rigidity: per rigid segment of a line; over a mesh's triangles.
+  if (doc.rigidity > 0) {
+    for (const st of strokes) {
+      if (!st.dynamic) continue;
+      if (st.segments.length > 0) applyRigidity(st, doc.rigidity);
+      if (st.mesh) stiffenMesh(st.mesh, st.s.xy, doc.rigidity);
+    }
+  }
   probe?.('rigidity');
 
-  // 8. Resample free segments back to the drawn spacing.
-  for (const st of strokes) if (st.dynamic) resampleStroke(st);
+  // 8. Resample free segments of lines back to the drawn spacing; meshes keep their
+  // vertices (their topology and texture coordinates are fixed).
+  for (const st of strokes) if (st.dynamic && !st.meshed) resampleStroke(st);
   probe?.('resample');
 
-  // 9. Re-triangulate filled and textured dynamic strokes. A textured mesh is needed
-  // to draw the frame; a plain fill is drawn from its outline, so its triangles are
-  // made when a frame's `triangles` is first read (see trianglesOf).
-  for (const st of strokes) {
-    if (!st.meshed || !st.dynamic) continue;
-    if (st.doc.texture) st.triangleCount = triangulateOutline(st.s.xy, st.count, st.triangles);
-    else st.trianglesStale = true;
-  }
+  // 9. Triangulate: nothing to do, meshes keep the triangles they were made with.
   probe?.('triangulate');
 }
 
@@ -224,6 +242,7 @@ function velocityScratch(count: number): Float64Array {
  * which agree with the stretch constraint instead of fighting it.
  */
 function pullElastic(st: StrokeState, e: number, offset: Vec): void {
+  if (st.meshed) return pullMeshElastic(st, e, offset);
   const { xy, anchored } = st.s;
   const { drawn, drawnArc } = st;
   const n = st.count;
@@ -256,6 +275,16 @@ function pullElastic(st: StrokeState, e: number, offset: Vec): void {
   }
 }
 
+/** A mesh's vertices are points of the material: each is pulled toward its own rest place. */
+function pullMeshElastic(st: StrokeState, e: number, offset: Vec): void {
+  const { xy, home, anchored } = st.s;
+  for (let i = 0; i < st.vertexCount; i++) {
+    if (anchored[i]) continue;
+    xy[i * 2] += e * (home[i * 2] + offset.x - xy[i * 2]);
+    xy[i * 2 + 1] += e * (home[i * 2 + 1] + offset.y - xy[i * 2 + 1]);
+  }
+}
+
 let arcBuffer = new Float64Array(1024);
 
 function arcScratch(count: number): Float64Array {
@@ -269,7 +298,7 @@ function placeAnchored(st: StrokeState, offset: Vec): void {
   const all = !st.dynamic;
   if (!all && st.anchoredCount === 0) return;
   const { xy, home, anchored } = st.s;
-  for (let i = 0; i < st.count; i++) {
+  for (let i = 0; i < st.vertexCount; i++) {
     if (!all && !anchored[i]) continue;
     xy[i * 2] = home[i * 2] + offset.x;
     xy[i * 2 + 1] = home[i * 2 + 1] + offset.y;
@@ -307,12 +336,13 @@ export function frameOf(world: World): Frame {
         color: d.color,
         opacity: d.opacity,
         fill: d.fill,
+        vertices: st.meshed ? st.s.xy.subarray(0, st.vertexCount * 2) : null,
         texture:
-          d.texture && st.s.uv ? { image: d.texture.image, uv: st.s.uv.subarray(0, n * 2) } : null,
+          d.texture && st.s.uv
+            ? { image: d.texture.image, uv: st.s.uv.subarray(0, st.vertexCount * 2) }
+            : null,
         tint: st.s.tint ? st.s.tint.subarray(0, n * TINT_STRIDE) : null,
-        get triangles() {
-          return trianglesOf(st);
-        },
+        triangles: st.meshed ? st.triangles.subarray(0, st.triangleCount * 3) : null,
       };
     });
     const p = layer.particles;
@@ -392,15 +422,7 @@ export function frameOf(world: World): Frame {
   };
 }
 
-/** A meshed stroke's triangles, made now if its samples moved since; null if it has none. */
-function trianglesOf(st: StrokeState): Uint32Array | null {
-  if (!st.meshed) return null;
-  if (st.trianglesStale) {
-    st.triangleCount = triangulateOutline(st.s.xy, st.count, st.triangles);
-    st.trianglesStale = false;
-  }
-  return st.triangles.subarray(0, st.triangleCount * 3);
-}
+
 
 /** Total samples in the world, for statistics and benchmarks. */
 export function sampleCount(world: World): number {

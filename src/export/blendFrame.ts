@@ -6,8 +6,10 @@ import { matchByArcLength } from './matchByArcLength.ts';
  * A frame whose strokes are moved a fraction `weight` (0..1) of the way from their
  * own positions to `target`'s, matched by relative arc length: the blend of a
  * loop's final frames into the frames before its first. Blending positions, not
- * pixels, keeps one crisp stroke instead of two faded ones. Everything else (widths,
- * colours, colour states, texture coordinates, triangles, particles) is the frame's own.
+ * pixels, keeps one crisp stroke instead of two faded ones. A mesh's vertices are
+ * points of the material, the same in both frames: they are blended vertex by vertex
+ * (and its outline with them). Everything else (widths, colours, colour states,
+ * texture coordinates, triangles, particles) is the frame's own.
  */
 export function blendFrame(frame: Frame, target: FrameShape, weight: number): Frame {
   if (weight <= 0) return frame;
@@ -18,15 +20,25 @@ export function blendFrame(frame: Frame, target: FrameShape, weight: number): Fr
       const goal = target.layers[l]?.strokes[s];
       if (!goal) return stroke;
       const n = stroke.count;
-      const xy = matchByArcLength(
-        stroke.xy,
-        n,
-        goal.xy,
-        goal.xy.length / 2,
-        stroke.closed,
-        new Float64Array(n * 2),
-      );
-      for (let i = 0; i < n * 2; i++) xy[i] = stroke.xy[i] + (xy[i] - stroke.xy[i]) * w;
+      let vertices = stroke.vertices;
+      let xy: Float64Array;
+      if (vertices && goal.vertices && goal.vertices.length === vertices.length) {
+        const from = vertices;
+        vertices = new Float64Array(from.length);
+        for (let i = 0; i < from.length; i++)
+          vertices[i] = from[i] + (goal.vertices[i] - from[i]) * w;
+        xy = vertices.subarray(0, n * 2);
+      } else {
+        xy = matchByArcLength(
+          stroke.xy,
+          n,
+          goal.xy,
+          goal.xy.length / 2,
+          stroke.closed,
+          new Float64Array(n * 2),
+        );
+        for (let i = 0; i < n * 2; i++) xy[i] = stroke.xy[i] + (xy[i] - stroke.xy[i]) * w;
+      }
       return {
         id: stroke.id,
         layer: stroke.layer,
@@ -40,12 +52,10 @@ export function blendFrame(frame: Frame, target: FrameShape, weight: number): Fr
         color: stroke.color,
         opacity: stroke.opacity,
         fill: stroke.fill,
+        vertices,
         texture: stroke.texture,
         tint: stroke.tint,
-        // Read through: a fill-only stroke's triangles are made only when asked for.
-        get triangles() {
-          return stroke.triangles;
-        },
+        triangles: stroke.triangles,
       };
     }),
   }));

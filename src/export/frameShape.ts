@@ -3,8 +3,14 @@ import { polylineDistanceSum } from './polylineDistance.ts';
 
 /** The stroke positions of a frame, copied (a frame's arrays change with the next step). */
 export interface FrameShape {
-  /** Per layer, per stroke: sample positions [x, y, …] and whether the stroke is a loop. */
-  layers: { visible: boolean; strokes: { xy: Float64Array; closed: boolean }[] }[];
+  /**
+   * Per layer, per stroke: sample positions [x, y, …], whether the stroke is a loop,
+   * and a meshed stroke's vertex positions (outline first), or null.
+   */
+  layers: {
+    visible: boolean;
+    strokes: { xy: Float64Array; closed: boolean; vertices: Float64Array | null }[];
+  }[];
 }
 
 /** Copies a frame's stroke positions. */
@@ -12,7 +18,11 @@ export function captureShape(frame: Frame): FrameShape {
   return {
     layers: frame.layers.map((layer) => ({
       visible: layer.visible,
-      strokes: layer.strokes.map((s) => ({ xy: s.xy.slice(0, s.count * 2), closed: s.closed })),
+      strokes: layer.strokes.map((s) => ({
+        xy: s.xy.slice(0, s.count * 2),
+        closed: s.closed,
+        vertices: s.vertices ? s.vertices.slice() : null,
+      })),
     })),
   };
 }

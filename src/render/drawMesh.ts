@@ -19,7 +19,8 @@ export function drawMesh<Image>(
   ox = 0,
   oy = 0,
 ): void {
-  const { xy, triangles, texture } = stroke;
+  const { triangles, texture } = stroke;
+  const xy = stroke.vertices ?? stroke.xy;
   if (!texture || !triangles || !(image.width > 0) || !(image.height > 0)) return;
   const uv = texture.uv;
   const iw = image.width;

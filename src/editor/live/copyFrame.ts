@@ -28,6 +28,7 @@ export function frameBuffers(frame: FrameSnapshot): ArrayBufferLike[] {
   for (const l of frame.layers) {
     for (const s of l.strokes) {
       out.push(s.xy.buffer, s.width.buffer, s.anchored.buffer, s.rigid.buffer);
+      if (s.vertices) out.push(s.vertices.buffer);
       if (s.texture) out.push(s.texture.uv.buffer);
       if (s.tint) out.push(s.tint.buffer);
       if (s.triangles) out.push(s.triangles.buffer);
@@ -68,7 +69,8 @@ export function copyFrame(frame: Frame, strokes = true): FrameSnapshot {
         color: s.color,
         opacity: s.opacity,
         fill: s.fill,
-        texture: s.texture && { image: s.texture.image, uv: s.texture.uv.slice(0, 2 * s.count) },
+        vertices: s.vertices && s.vertices.slice(),
+        texture: s.texture && { image: s.texture.image, uv: s.texture.uv.slice() },
         tint: s.tint && s.tint.slice(),
         triangles: s.triangles && s.triangles.slice(),
       })),

@@ -124,6 +124,7 @@ export function strokePreview(
     color,
     opacity,
     fill: null,
+    vertices: null,
     texture: null,
     triangles: null,
     tint: null,
