@@ -94,6 +94,7 @@ const smoke = scene(
     seed: 13,
     layers: [
       layer('smoke', 'Smoke', {
+        material: 'smoke',
         stretch: 1,
         rigidity: 0,
         strokes: [
@@ -179,8 +180,11 @@ const flag = scene(
         ],
       }),
       layer('flag', 'Flag', {
-        stretch: 40,
-        rigidity: 0.3,
+        material: 'cloth',
+        // A mesh: stretch over its edges keeps its area, a light rigidity its form.
+        stretch: 14,
+        rigidity: 0.02,
+        elasticity: 0.005,
         strokes: [
           // Drawn from the top at the pole, along the top, down the fly end, back along the bottom, up the pole.
           stroke(
@@ -267,6 +271,7 @@ const water = scene(
     seed: 7,
     layers: [
       layer('water', 'Water', {
+        material: 'water',
         stretch: 6,
         rigidity: 0,
         strokes: strands,
@@ -359,6 +364,7 @@ const fire = scene(
     particles: [explosion],
     layers: [
       layer('fire', 'Fire', {
+        material: 'fire',
         stretch: 8,
         rigidity: 0,
         strokes: [
@@ -523,6 +529,7 @@ const hair = scene(
     seed: 1,
     layers: [
       layer('back', 'Back hair', {
+        material: 'strand',
         stretch: 8,
         rigidity: 0.6,
         strokes: hairStrands('back', 10, 260, 540, '#78350f', 3),
@@ -545,6 +552,7 @@ const hair = scene(
         ],
       }),
       layer('front', 'Front hair', {
+        material: 'strand',
         stretch: 8,
         rigidity: 0.6,
         strokes: hairStrands('front', 8, 290, 510, '#b45309', 11),
@@ -586,6 +594,7 @@ const torch = scene('Figure 18: a torch moved by a motion script; its flame trai
   seed: 18,
   layers: [
     layer('torch', 'Torch', {
+      material: 'fire',
       stretch: 6,
       rigidity: 0,
       motion: { points: torchMotion, speed: 1 },
@@ -653,6 +662,7 @@ const banner = scene(
         ],
       }),
       layer('banner', 'Banner', {
+        material: 'cloth',
         stretch: 30,
         rigidity: 0,
         strokes: [

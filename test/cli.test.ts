@@ -302,7 +302,13 @@ describe('energy-brushes render', () => {
     const canvas = createCanvas(png.width, png.height);
     canvas.getContext('2d').drawImage(png, 0, 0);
     const [red, green, blue] = canvas.getContext('2d').getImageData(40, 35, 1, 1).data;
-    expect([red, green, blue]).toEqual([0x7c, 0x3a, 0xed]);
+    // Within 2 of the texture's colour: the mesh's triangles each map the image anew.
+    for (const [got, want] of [
+      [red, 0x7c],
+      [green, 0x3a],
+      [blue, 0xed],
+    ])
+      expect(Math.abs(got - want)).toBeLessThanOrEqual(2);
 
     flag.texture.image = 'data:image/png;base64,bm90IGFuIGltYWdl';
     await writeFile(join(dir, 'badtexture.json'), JSON.stringify(scene));

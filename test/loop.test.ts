@@ -143,7 +143,7 @@ describe('matching strokes between frames', () => {
   });
 
   it('blends a frame fully into a target shape at weight 1, and not at all at 0', () => {
-    const scene = example('flag.json');
+    const scene = example('torch.json');
     const frames = animationFrames(scene, null, 40);
     let target = null;
     let frame = null;

@@ -28,7 +28,10 @@ describe('the step under random documents', () => {
               expect(Number.isFinite(st.xy[i])).toBe(true);
               expect(Math.abs(st.xy[i])).toBeLessThan(1e5);
             }
-            if (st.triangles) for (const t of st.triangles) expect(t).toBeLessThan(st.count);
+            const vertices = st.vertices ? st.vertices.length / 2 : st.count;
+            if (st.vertices)
+              for (const v of st.vertices) expect(Number.isFinite(v)).toBe(true);
+            if (st.triangles) for (const t of st.triangles) expect(t).toBeLessThan(vertices);
           }
           for (const p of l.particles)
             expect(Number.isFinite(p.x + p.y + p.size + p.strength)).toBe(true);

@@ -46,5 +46,5 @@ export { PARTICLE_PRESETS, presetSketch, presetParticle, roundField } from './pa
 export type { ParticlePreset } from './particlePresets.ts';
 export { depositSegment, eraseSegment, depositStroke } from './sketchField.ts';
 export { motionOffset } from './motion.ts';
-export { MATERIALS, MATERIAL_NAMES, materialOf } from './materials.ts';
+export { MATERIALS, MATERIAL_NAMES, meshesFills } from './materials.ts';
 export type { MaterialName, MaterialSettings } from './materials.ts';

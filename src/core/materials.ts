@@ -12,17 +12,18 @@ export type MaterialName = 'cloth' | 'strand' | 'smoke' | 'water' | 'fire';
 /**
  * Recipes for a layer's material, so that a new user makes a waving flag without
  * knowing which numbers do it. Each sets the three constraint settings of the layer
- * in one edit; the values stay editable (a layer whose values match no recipe is
- * "Custom").
- * - Cloth: many stretch iterations keep the mesh's edges (and so its area) and a
- *   moderate rigidity keeps its form, while the free edge and sides ripple.
+ * in one edit and is remembered on the layer (`material`); the values stay editable.
+ * - Cloth: many stretch iterations keep the mesh's edges (and so its area) and a light
+ *   rigidity its form, while the free edge and sides ripple. (Rigidity pulls a mesh
+ *   toward its drawn form, as its anchors place it, by this much every frame: 0.3
+ *   already freezes a flag.)
  * - Strand (hair, rope): lines that keep their length and swing back.
  * - Smoke: little stretch, so it thins and curls; a weak pull.
  * - Water: keeps its length loosely; springs back into the stream.
  * - Fire: short-lived tongues that snap back to the flame's base shape.
  */
 export const MATERIALS: Record<MaterialName, { label: string } & MaterialSettings> = {
-  cloth: { label: 'Cloth', stretch: 12, rigidity: 0.3, elasticity: 0.03 },
+  cloth: { label: 'Cloth', stretch: 14, rigidity: 0.02, elasticity: 0.005 },
   strand: { label: 'Strand', stretch: 20, rigidity: 0, elasticity: 0.02 },
   smoke: { label: 'Smoke', stretch: 2, rigidity: 0, elasticity: 0.01 },
   water: { label: 'Water', stretch: 4, rigidity: 0, elasticity: 0.02 },
@@ -31,18 +32,14 @@ export const MATERIALS: Record<MaterialName, { label: string } & MaterialSetting
 
 export const MATERIAL_NAMES = Object.keys(MATERIALS) as MaterialName[];
 
-/** The material whose recipe a layer's settings match, or null (custom). */
-export function materialOf(
-  layer: Pick<Layer, 'stretch' | 'rigidity' | 'elasticity'>,
-): MaterialName | null {
-  for (const name of MATERIAL_NAMES) {
-    const m = MATERIALS[name];
-    if (
-      m.stretch === layer.stretch &&
-      m.rigidity === layer.rigidity &&
-      m.elasticity === (layer.elasticity ?? 0)
-    )
-      return name;
-  }
-  return null;
+/** Materials whose filled strokes are fluid: outlines that flow and are resampled, not meshes. */
+const FLUID: readonly string[] = ['smoke', 'water', 'fire'];
+
+/**
+ * Whether a layer's filled strokes are meshes (cloth, a banner: they keep their form)
+ * rather than fluid outlines (a flame, a puff: they flow). Textured strokes are always
+ * meshes, so that the picture stays pinned to them.
+ */
+export function meshesFills(layer: Pick<Layer, 'material'>): boolean {
+  return !FLUID.includes(layer.material ?? 'custom');
 }

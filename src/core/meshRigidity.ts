@@ -146,10 +146,6 @@ interface MeshRigidityState extends MeshRigidity {
  * Build the solver for a mesh at rest. rest: [x0, y0, …] of n vertices; triangles: 3
  * indices each (triangleCount of them); control[i] = 1 for a control (anchored) vertex.
  * Never throws; degenerate triangles and unused vertices are handled as above.
- * `pull` weighs the flow-moved positions against the two energies (both systems get
- * pull·|v − f|²): ε by default, Igarashi's solve; larger, a compromise that keeps the
- * flow's smooth deformations and irons out the distortions of single triangles (the
- * systems stay fixed, so they are still factorized once).
  */
 export function createMeshRigidity(
   rest: Float64Array,
@@ -157,7 +153,6 @@ export function createMeshRigidity(
   triangles: Uint32Array,
   triangleCount: number,
   control: Uint8Array,
-  pull = EPSILON,
 ): MeshRigidity {
   n = n > 0 ? Math.floor(n) : 0;
   triangleCount = triangleCount > 0 ? Math.floor(triangleCount) : 0;
@@ -345,8 +340,8 @@ export function createMeshRigidity(
 
   let step1: EnvelopeMatrix | null = null;
   let step2: EnvelopeMatrix | null = null;
-  let epsilon1 = pull > EPSILON ? pull : EPSILON;
-  let epsilon2 = epsilon1;
+  let epsilon1 = EPSILON;
+  let epsilon2 = EPSILON;
   if (freeCount > 0) {
     for (let attempt = 0; attempt <= EPSILON_RETRIES && !step1; attempt++) {
       step1 = buildStep1(n, start, neighbors, unknown, gRe, gIm, gDiag, first, epsilon1);

@@ -5,7 +5,7 @@ import { compactParticles } from './flowParticles.ts';
 import { packParticleItems } from './influence.ts';
 import { buildParticleGrid } from './particleGrid.ts';
 import { compileForces } from './staticForces.ts';
-import { triangulateOutline } from './triangulate.ts';
+import { meshesFills } from './materials.ts';
 import { compileLayer, compileStrokeAt, type LayerState, type World } from './world.ts';
 
 /**
@@ -59,11 +59,15 @@ function patchLayer(
     return layer;
   }
   const oldStrokes = new Map(layer.strokes.map((s) => [s.id, s]));
+  const meshFills = meshesFills(doc);
   layer.strokes = doc.strokes.map((sdoc) => {
     const old = oldStrokes.get(sdoc.id);
-    if (old && old.doc === sdoc) return old;
-    if (old && GEOMETRY.every((k) => sameValue(old.doc[k], sdoc[k]))) return restyle(old, sdoc);
-    return compileStrokeAt(sdoc, layer.offset);
+    // A fill that turns from a mesh into a fluid outline (or back) starts from its drawn shape.
+    const sameKind = old !== undefined && old.meshed === willMesh(sdoc, meshFills, old.count);
+    if (old && sameKind && old.doc === sdoc) return old;
+    if (old && sameKind && GEOMETRY.every((k) => sameValue(old.doc[k], sdoc[k])))
+      return restyle(old, sdoc);
+    return compileStrokeAt(sdoc, layer.offset, meshFills);
   });
 
   // Brushes: keep state by id; remap live particles to the new brush indices.
@@ -107,11 +111,16 @@ function sameValue(a: unknown, b: unknown): boolean {
   return a === b || JSON.stringify(a) === JSON.stringify(b);
 }
 
+/** Whether a stroke would compile to a mesh (a line's sample count stands in for its own). */
+function willMesh(doc: Stroke, meshFills: boolean, count: number): boolean {
+  return (doc.texture !== null || (doc.fill !== null && meshFills)) && count >= 3;
+}
+
 /** A stroke whose style changed: same samples, the new document for colour, fill and the like. */
 function restyle(st: StrokeState, doc: Stroke): StrokeState {
   st.doc = doc;
-  const meshed = (doc.fill !== null || doc.texture !== null) && st.count >= 3;
-  if (meshed && !st.meshed) st.triangleCount = triangulateOutline(st.s.xy, st.count, st.triangles);
-  st.meshed = meshed;
+  // A line that gains a fill on a fluid layer (or loses it) keeps its shape: only how it is drawn changes.
+  st.fluidFill = !st.meshed && doc.fill !== null && st.count >= 3;
+  st.trianglesStale = true;
   return st;
 }

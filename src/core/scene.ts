@@ -148,6 +148,13 @@ export interface Layer extends Extra {
    * frame, 0..1. The loader fills it in (see sceneSchema); code may omit it (0).
    */
   elasticity?: number;
+  /**
+   * The material the layer was set to (an extension of v1): 'smoke', 'water' and
+   * 'fire' make its filled strokes flow as outlines; any other ('cloth', 'strand',
+   * 'custom') makes them meshes that keep their form. The loader fills it in
+   * ('custom'); code may omit it.
+   */
+  material?: string;
   motion: Motion | null;
   strokes: Stroke[];
   brushes: EnergyBrush[];

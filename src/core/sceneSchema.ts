@@ -261,6 +261,12 @@ export const LayerSchema = z.looseObject({
     .describe(
       'Elastic pull toward the drawn shape: the fraction of a free sample’s offset from its drawn place taken back per frame (an extension of v1).',
     ),
+  material: z
+    .enum(['cloth', 'strand', 'smoke', 'water', 'fire', 'custom'])
+    .default('custom')
+    .describe(
+      'The layer’s material (an extension of v1): smoke, water and fire make filled strokes flow as outlines; the others make them meshes that keep their form.',
+    ),
   motion: MotionSchema.nullable().default(null),
   strokes: z
     .array(StrokeSchema)

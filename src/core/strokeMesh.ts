@@ -20,9 +20,6 @@ export interface StrokeMesh {
   rigidity: MeshRigidity | null;
 }
 
-/** The flow's weight in the mesh's rigidity solve (see createMeshRigidity). Tuned below. */
-export let MESH_PULL = Number(globalThis.process?.env?.MESH_PULL ?? 1);
-
 /**
  * Edges and solver for `vertexCount` vertices at rest positions `rest`, with
  * `triangleCount` triangles; `anchored` vertices are the rigidity's controls.
@@ -59,7 +56,7 @@ export function createStrokeMesh(
   for (let i = 0; i < vertexCount; i++) if (!anchored[i]) free++;
   const rigidity =
     free > 0 && triangleCount > 0
-      ? createMeshRigidity(rest, vertexCount, triangles, triangleCount, anchored, MESH_PULL)
+      ? createMeshRigidity(rest, vertexCount, triangles, triangleCount, anchored)
       : null;
   return { edges: edgeArr, edgeRest, rigidity };
 }

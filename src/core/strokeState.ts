@@ -50,8 +50,18 @@ export interface StrokeState {
   doc: Stroke;
   dynamic: boolean;
   closed: boolean;
-  /** Filled or textured: a mesh of fixed topology, never resampled (strokeMesh.ts). */
+  /**
+   * Textured, or filled on a layer whose fills keep their form (materials.ts): a mesh
+   * of fixed topology, never resampled (strokeMesh.ts).
+   */
   meshed: boolean;
+  /**
+   * Filled on a layer of a fluid material: an outline that flows and is resampled like a
+   * line; its triangles (the outline's, no interior) are made when a frame asks for them.
+   */
+  fluidFill: boolean;
+  /** A fluid fill's samples moved since its triangles were made. */
+  trianglesStale: boolean;
   capacity: number;
   count: number;
   /** The sampling distance the stroke was drawn at; resampling restores it. */
@@ -99,13 +109,14 @@ function allocSamples(capacity: number, textured: boolean): Samples {
 /**
  * Sample a drawn stroke at 6 px, turn its pressure into widths and its constraint
  * ranges into per-sample flags, give texture coordinates from the texture's
- * placement, and set up one as-rigid-as-possible solver per rigid segment.
+ * placement, and set up one as-rigid-as-possible solver per rigid segment. With
+ * `meshFills` false (a fluid layer), a filled stroke stays an outline.
  */
-export function compileStroke(doc: Stroke): StrokeState {
+export function compileStroke(doc: Stroke, meshFills = true): StrokeState {
   const smp = sampleStroke(doc.points, doc.closed);
   const n0 = smp.u.length;
   const textured = doc.texture !== null;
-  const meshed = (doc.fill !== null || textured) && n0 >= 3;
+  const meshed = (textured || (doc.fill !== null && meshFills)) && n0 >= 3;
   const anchored0 = new Uint8Array(n0);
   const rigid0 = new Uint8Array(n0);
   const cls = new Uint8Array(n0);
@@ -139,7 +150,10 @@ export function compileStroke(doc: Stroke): StrokeState {
   const vertexCount = n0 + interior.length / 2;
   const capacity = meshed
     ? vertexCount
-    : Math.max(n0, Math.min(MAX_STROKE_CAPACITY, Math.max(MIN_STROKE_CAPACITY, n0 * STROKE_GROWTH)));
+    : Math.max(
+        n0,
+        Math.min(MAX_STROKE_CAPACITY, Math.max(MIN_STROKE_CAPACITY, n0 * STROKE_GROWTH)),
+      );
   const s = allocSamples(capacity, textured);
   s.anchored.set(anchored0);
   s.rigid.set(rigid0);
@@ -170,6 +184,8 @@ export function compileStroke(doc: Stroke): StrokeState {
     dynamic: doc.dynamic,
     closed: smp.closed,
     meshed,
+    fluidFill: !meshed && doc.fill !== null && n0 >= 3,
+    trianglesStale: true,
     capacity,
     count: n0,
     vertexCount,

@@ -18,6 +18,7 @@ import { resampleStroke } from './resample.ts';
 import { triangulateOutline } from './triangulate.ts';
 import { createStrokeMesh, stiffenMesh, stretchMesh } from './strokeMesh.ts';
 import { applyBend } from './bend.ts';
+import { meshesFills } from './materials.ts';
 import { motionOffset } from './motion.ts';
 import { addForceVelocity, compileForces, type CompiledForce } from './staticForces.ts';
 import type { Vec } from './fields.ts';
@@ -84,7 +85,7 @@ export function compileLayer(
   for (const b of brushes) b.nextEmit = frame;
   return {
     doc,
-    strokes: doc.strokes.map((s) => compileStrokeAt(s, offset)),
+    strokes: doc.strokes.map((s) => compileStrokeAt(s, offset, meshesFills(doc))),
     brushes,
     particles: createFlowParticles(),
     grid: createParticleGrid(),
@@ -97,8 +98,8 @@ export function compileLayer(
  * A stroke as drawn, its anchored (or, if static, all) samples at the layer's offset;
  * a filled or textured one meshed, once, from its drawn shape.
  */
-export function compileStrokeAt(doc: Stroke, offset: Vec): StrokeState {
-  const st = compileStroke(doc);
+export function compileStrokeAt(doc: Stroke, offset: Vec, meshFills = true): StrokeState {
+  const st = compileStroke(doc, meshFills);
   if (st.meshed) {
     const interior = st.vertexCount - st.count;
     const { home, anchored } = st.s;
@@ -213,7 +214,9 @@ function stepLayer(layer: LayerState, t: number, probe?: (stage: Stage) => void)
   for (const st of strokes) if (st.dynamic && !st.meshed) resampleStroke(st);
   probe?.('resample');
 
-  // 9. Triangulate: nothing to do, meshes keep the triangles they were made with.
+  // 9. Triangulate: meshes keep the triangles they were made with; a fluid fill is
+  // drawn from its outline, so its triangles are made when a frame asks (trianglesOf).
+  for (const st of strokes) if (st.fluidFill && st.dynamic) st.trianglesStale = true;
   probe?.('triangulate');
 }
 
@@ -342,7 +345,9 @@ export function frameOf(world: World): Frame {
             ? { image: d.texture.image, uv: st.s.uv.subarray(0, st.vertexCount * 2) }
             : null,
         tint: st.s.tint ? st.s.tint.subarray(0, n * TINT_STRIDE) : null,
-        triangles: st.meshed ? st.triangles.subarray(0, st.triangleCount * 3) : null,
+        get triangles() {
+          return trianglesOf(st);
+        },
       };
     });
     const p = layer.particles;
@@ -422,7 +427,14 @@ export function frameOf(world: World): Frame {
   };
 }
 
-
+/** A stroke's triangles: a mesh's own, a fluid fill's made now if its outline moved; else null. */
+function trianglesOf(st: StrokeState): Uint32Array | null {
+  if (st.fluidFill && st.trianglesStale) {
+    st.triangleCount = triangulateOutline(st.s.xy, st.count, st.triangles);
+    st.trianglesStale = false;
+  }
+  return st.meshed || st.fluidFill ? st.triangles.subarray(0, st.triangleCount * 3) : null;
+}
 
 /** Total samples in the world, for statistics and benchmarks. */
 export function sampleCount(world: World): number {

@@ -92,12 +92,17 @@ export const setLayer =
     if (l) (l as Layer)[key] = value;
   };
 
-/** A material's recipe: the layer's stretch, rigidity and elastic pull in one edit. */
+/**
+ * A layer's material, and with a recipe (null for Custom) its stretch, rigidity and
+ * elastic pull, in one edit.
+ */
 export const setMaterial =
-  (id: string, settings: MaterialSettings) =>
+  (id: string, material: string, settings: MaterialSettings | null) =>
   (d: D): void => {
     const l = findLayer(d, id);
     if (!l) return;
+    l.material = material;
+    if (!settings) return;
     l.stretch = settings.stretch;
     l.rigidity = settings.rigidity;
     l.elasticity = settings.elasticity;

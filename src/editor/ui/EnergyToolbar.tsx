@@ -5,7 +5,6 @@ import {
   BUILTIN_PARTICLES,
   MATERIALS,
   MATERIAL_NAMES,
-  materialOf,
   type MaterialName,
   type EnergyBrush,
   type FadedParameter,
@@ -409,15 +408,18 @@ function LayerConstraints({ store }: { store: EditorStore }) {
     store.getState().edit(label, setLayer(id, key, value), dragKey(`layer:${id}:${key}`));
     if (committing) endDrag();
   };
-  const material = layer ? (materialOf(layer) ?? 'custom') : 'custom';
+  const material = layer?.material ?? 'custom';
   const chooseMaterial = (name: string) => {
-    if (id === null || !(name in MATERIALS)) return;
-    const m = MATERIALS[name as MaterialName];
-    store.getState().edit(`Material: ${m.label}`, setMaterial(id, m));
+    if (id === null) return;
+    const m = name in MATERIALS ? MATERIALS[name as MaterialName] : null;
+    store.getState().edit(`Material: ${m ? m.label : 'Custom'}`, setMaterial(id, name, m));
   };
   return (
     <Section title={layer ? `Layer · ${layer.name}` : 'Layer'} className="constraints">
-      <label className="material" title="Sets stretch, rigidity and elasticity for this layer">
+      <label
+        className="material"
+        title="Sets stretch, rigidity and elasticity for this layer. Cloth and Custom make filled shapes meshes that keep their form; Smoke, Water and Fire make them flow"
+      >
         <span>Material</span>
         <select
           value={material}
@@ -429,9 +431,7 @@ function LayerConstraints({ store }: { store: EditorStore }) {
               {MATERIALS[name].label}
             </option>
           ))}
-          <option value="custom" disabled={material !== 'custom'}>
-            Custom
-          </option>
+          <option value="custom">Custom</option>
         </select>
       </label>
       <Slider
