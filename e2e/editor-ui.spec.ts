@@ -205,9 +205,10 @@ test('the global tools switch the contextual toolbar', async ({ page }) => {
   }
   // Interval is when particles are emitted: no per-particle fade.
   await expect(page.getByRole('slider', { name: 'Interval fade in', exact: true })).toHaveCount(0);
-  for (const name of ['Stretch', 'Rigidity strength']) {
+  for (const name of ['Stretch', 'Rigidity strength', 'Elasticity']) {
     await expect(page.getByRole('slider', { name, exact: true })).toBeVisible();
   }
+  await expect(page.getByRole('combobox', { name: 'Material' })).toBeVisible();
   for (const name of ['Show flow particles', 'Show velocity field', 'Show fill']) {
     await expect(page.getByRole('checkbox', { name, exact: true })).toBeVisible();
   }
@@ -232,6 +233,43 @@ test('the global tools switch the contextual toolbar', async ({ page }) => {
   const design = page.getByRole('region', { name: 'Flow particle design' });
   await expect(design.getByRole('application', { name: 'Velocity field canvas' })).toBeVisible();
   await expect(design.getByRole('button', { name: 'Save particle' })).toBeVisible();
+});
+
+test('Material sets the layer’s stretch, rigidity and elasticity in one undoable edit', async ({
+  page,
+}) => {
+  await button(page, 'Energy brush').click();
+  const material = page.getByRole('combobox', { name: 'Material' });
+  const value = (name: string) =>
+    page.getByRole('slider', { name, exact: true }).evaluate((e) => (e as HTMLInputElement).value);
+  // The smoke example's layer names its material, with values of its own.
+  await expect(material).toHaveValue('smoke');
+  const before = [
+    await value('Stretch'),
+    await value('Rigidity strength'),
+    await value('Elasticity'),
+  ];
+  await material.selectOption({ label: 'Cloth' });
+  await expect(material).toHaveValue('cloth');
+  await expect.poll(() => value('Stretch')).toBe('14');
+  expect(await value('Rigidity strength')).toBe('0.02');
+  expect(await value('Elasticity')).toBe('0.005');
+  // The values stay editable; the material stays chosen.
+  const stretch = page.getByRole('slider', { name: 'Stretch', exact: true });
+  await stretch.focus();
+  await page.keyboard.press('ArrowRight');
+  await expect.poll(() => value('Stretch')).toBe('15');
+  await expect(material).toHaveValue('cloth');
+  // Two undos: the stretch step, then the whole material change.
+  await button(page, 'Undo').click();
+  await expect.poll(() => value('Stretch')).toBe('14');
+  await button(page, 'Undo').click();
+  await expect(material).toHaveValue('smoke');
+  expect([
+    await value('Stretch'),
+    await value('Rigidity strength'),
+    await value('Elasticity'),
+  ]).toEqual(before);
 });
 
 test('Pause stops the frame counter and Play starts it again', async ({ page }) => {
