@@ -123,6 +123,8 @@ const KINK_COS = Math.cos((KINK_TURN_DEGREES * Math.PI) / 180);
 export interface Kinks {
   /** Arc length (px) from sample 0 to each kink, increasing. */
   at: number[];
+  /** The sample index of each kink. */
+  index: number[];
   /** Length of the polyline (a loop with its closing segment). */
   length: number;
   /** One sample's share of the length (1 / segments). */
@@ -137,8 +139,9 @@ export interface Kinks {
  */
 export function findKinks(xy: ArrayLike<number>, n: number, closed: boolean): Kinks {
   const at: number[] = [];
+  const index: number[] = [];
   const segments = closed ? n : n - 1;
-  const kinks = { at, length: 0, sample: segments > 0 ? 1 / segments : 1 };
+  const kinks = { at, index, length: 0, sample: segments > 0 ? 1 / segments : 1 };
   if (n < 3) return kinks;
   let along = 0;
   for (let i = 0; i < n; i++) {
@@ -153,7 +156,10 @@ export function findKinks(xy: ArrayLike<number>, n: number, closed: boolean): Ki
     const la = Math.hypot(ax, ay);
     const lb = Math.hypot(bx, by);
     if (!(la > 0 && lb > 0 && la < KINK_SEGMENT && lb < KINK_SEGMENT)) continue;
-    if ((ax * bx + ay * by) / (la * lb) < KINK_COS) at.push(along);
+    if ((ax * bx + ay * by) / (la * lb) < KINK_COS) {
+      at.push(along);
+      index.push(i);
+    }
   }
   kinks.length = along + (closed ? dist(xy, n - 1, 0) : 0);
   return kinks;
@@ -166,8 +172,20 @@ export function findKinks(xy: ArrayLike<number>, n: number, closed: boolean): Ki
  * from either end (a loop: either way from sample 0, which resampling keeps in
  * place). The ends matter when the stroke stretches unevenly: a corner by an anchor
  * stays at its arc length from the anchored end while its relative position drifts.
+ * With `sameSamples` (a mesh's outline, never resampled: sample i is the drawn sample
+ * i) a kink is the drawn one when a drawn kink is at its sample or a neighbour.
  */
-export function countNewKinks(now: Kinks, drawn: Kinks, closed: boolean): number {
+export function countNewKinks(
+  now: Kinks,
+  drawn: Kinks,
+  closed: boolean,
+  sameSamples = false,
+): number {
+  if (sameSamples) {
+    let fresh = 0;
+    for (const i of now.index) if (!drawn.index.some((g) => Math.abs(g - i) <= 1)) fresh++;
+    return fresh;
+  }
   let count = 0;
   for (const s of now.at) {
     const f = now.length > 0 ? s / now.length : 0;
@@ -264,6 +282,9 @@ interface StrokeTrack {
   height0: number;
   /** The drawn kinks (frame 0's). */
   kinks0: Kinks;
+  /** Frame 0's sample count, and whether the stroke is a mesh (its outline keeps its samples). */
+  count0: number;
+  meshed: boolean;
   /** Frame 0's triangles and their signed areas, for meshed strokes. */
   restTriangles: Uint32Array | null;
   restAreas: Float64Array | null;
@@ -313,6 +334,8 @@ export function createQualityMeter(
           area0: Math.abs(polygonArea(s.xy, n)),
           height0: boundsHeight(s.xy, n),
           kinks0: findKinks(s.xy, n, closed),
+          count0: n,
+          meshed: s.vertices !== null,
           restTriangles: tris,
           restAreas: areas,
           retriangulated: false,
@@ -415,7 +438,9 @@ export function createQualityMeter(
         if (shapeFrame && q.mesh && !st.retriangulated) measureMesh(q.mesh, st, s, f);
 
         if (f > 0) {
-          newKinks += countNewKinks(findKinks(xy, n, st.closed), st.kinks0, st.closed);
+          // A mesh's outline keeps its samples: its kinks are matched sample by sample.
+          const same = st.meshed && n === st.count0;
+          newKinks += countNewKinks(findKinks(xy, n, st.closed), st.kinks0, st.closed, same);
           // Visible motion: each previous sample's distance to this frame's line, near
           // its arc-length match (the export dialog's loop meter measures the same).
           motion += polylineDistanceSum(st.prev, st.prevCount, xy, n, st.closed);

@@ -252,7 +252,7 @@ test('Material sets the layer’s stretch, rigidity and elasticity in one undoab
   await material.selectOption({ label: 'Cloth' });
   await expect(material).toHaveValue('cloth');
   await expect.poll(() => value('Stretch')).toBe('14');
-  expect(await value('Rigidity strength')).toBe('0.02');
+  expect(await value('Rigidity strength')).toBe('0.1');
   expect(await value('Elasticity')).toBe('0.005');
   // The values stay editable; the material stays chosen.
   const stretch = page.getByRole('slider', { name: 'Stretch', exact: true });

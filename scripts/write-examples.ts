@@ -183,7 +183,7 @@ const flag = scene(
         material: 'cloth',
         // A mesh: stretch over its edges keeps its area, a light rigidity its form.
         stretch: 14,
-        rigidity: 0.02,
+        rigidity: 0.1,
         elasticity: 0.005,
         strokes: [
           // Drawn from the top at the pole, along the top, down the fly end, back along the bottom, up the pole.

@@ -127,10 +127,30 @@ describe('the quality yardstick', () => {
     const corners = findKinks(square, square.length / 2, true);
     expect(corners).toMatchObject({ at: [0, 60, 120, 180], length: 240 });
     // A kink 2 px before the end of the loop is the corner at its start.
-    const nearSeam = { at: [238], length: 240, sample: corners.sample };
+    const nearSeam = { at: [238], index: [39], length: 240, sample: corners.sample };
     expect(countNewKinks(nearSeam, corners, true)).toBe(0);
     // Halfway between two corners it is new.
     expect(countNewKinks({ ...nearSeam, at: [30] }, corners, true)).toBe(1);
+  });
+
+  it('matches a mesh outline’s kinks sample by sample', () => {
+    // A mesh's outline keeps its samples: a corner that slid along the edge is still
+    // the drawn corner at its own sample, and a kink two samples away is new.
+    const square = sampled(
+      [
+        [0, 0],
+        [60, 0],
+        [60, 60],
+        [0, 60],
+      ],
+      true,
+    );
+    const corners = findKinks(square, square.length / 2, true);
+    expect(corners.index).toEqual([0, 10, 20, 30]);
+    const slid = { at: [75], index: [11], length: 240, sample: corners.sample };
+    expect(countNewKinks(slid, corners, true)).toBe(1); // by arc length: 15 px off
+    expect(countNewKinks(slid, corners, true, true)).toBe(0);
+    expect(countNewKinks({ ...slid, index: [12] }, corners, true, true)).toBe(1);
   });
 
   it('gives a triangle a signed area that changes sign when it flips', () => {
@@ -278,15 +298,14 @@ type Target = 'life' | 'growth' | 'smooth' | 'shape' | 'crossing' | 'mesh';
  * the list can only shrink, and says at every commit what is left.
  */
 const OPEN: Record<string, Target[]> = {
-  // Drawn corners of the fly end slide along the edge past the kink matcher's window.
-  flag: ['smooth'],
   // Hairpins narrower than the 6 px spacing, and the hinge at the torch's anchored base.
   smoke: ['smooth'],
   torch: ['smooth'],
-  // One wind brush along the flag: a steady billow that settles (no flutter), its
-  // middle band's triangles squeezed to 0.22× and stretched to 2×.
-  'flag (a)': ['life', 'smooth', 'mesh'],
-  'textured flag (b)': ['life', 'smooth', 'mesh'],
+  // One wind brush along the flag: its particles overlap, so the push hardly varies
+  // and the flag billows once and then holds (0.010 → 0.002 px per frame). It keeps
+  // its shape and mesh; what it lacks is flutter, which the flag example gets from swirls.
+  'flag (a)': ['life'],
+  'textured flag (b)': ['life'],
 };
 
 function expectMet(scene: string, target: Target, found: string[]): void {

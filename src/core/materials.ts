@@ -16,14 +16,14 @@ export type MaterialName = 'cloth' | 'strand' | 'smoke' | 'water' | 'fire';
  * - Cloth: many stretch iterations keep the mesh's edges (and so its area) and a light
  *   rigidity its form, while the free edge and sides ripple. (Rigidity pulls a mesh
  *   toward its drawn form, as its anchors place it, by this much every frame: 0.3
- *   already freezes a flag.)
+ *   already stills a flag.)
  * - Strand (hair, rope): lines that keep their length and swing back.
  * - Smoke: little stretch, so it thins and curls; a weak pull.
  * - Water: keeps its length loosely; springs back into the stream.
  * - Fire: short-lived tongues that snap back to the flame's base shape.
  */
 export const MATERIALS: Record<MaterialName, { label: string } & MaterialSettings> = {
-  cloth: { label: 'Cloth', stretch: 14, rigidity: 0.02, elasticity: 0.005 },
+  cloth: { label: 'Cloth', stretch: 14, rigidity: 0.1, elasticity: 0.005 },
   strand: { label: 'Strand', stretch: 20, rigidity: 0, elasticity: 0.02 },
   smoke: { label: 'Smoke', stretch: 2, rigidity: 0, elasticity: 0.01 },
   water: { label: 'Water', stretch: 4, rigidity: 0, elasticity: 0.02 },
