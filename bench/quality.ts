@@ -135,9 +135,15 @@ export interface Kinks {
  * The kinks of a polyline: the samples where it turns by more than 60° between
  * segments both shorter than 10 px. A loop's samples all have two neighbours (its
  * closing segment counts); an open line's ends have none. Zero-length segments
- * have no direction: no kink.
+ * have no direction: no kink. With `anchored`, a sample anchored with both its
+ * neighbours is not looked at: none of the three moves, so its turn is the drawn one.
  */
-export function findKinks(xy: ArrayLike<number>, n: number, closed: boolean): Kinks {
+export function findKinks(
+  xy: ArrayLike<number>,
+  n: number,
+  closed: boolean,
+  anchored?: ArrayLike<number>,
+): Kinks {
   const at: number[] = [];
   const index: number[] = [];
   const segments = closed ? n : n - 1;
@@ -149,6 +155,7 @@ export function findKinks(xy: ArrayLike<number>, n: number, closed: boolean): Ki
     if (!closed && (i === 0 || i === n - 1)) continue;
     const p = (i + n - 1) % n;
     const q = (i + 1) % n;
+    if (anchored && anchored[p] && anchored[i] && anchored[q]) continue;
     const ax = xy[i * 2] - xy[p * 2];
     const ay = xy[i * 2 + 1] - xy[p * 2 + 1];
     const bx = xy[q * 2] - xy[i * 2];
@@ -440,7 +447,8 @@ export function createQualityMeter(
         if (f > 0) {
           // A mesh's outline keeps its samples: its kinks are matched sample by sample.
           const same = st.meshed && n === st.count0;
-          newKinks += countNewKinks(findKinks(xy, n, st.closed), st.kinks0, st.closed, same);
+          const kinks = findKinks(xy, n, st.closed, s.anchored);
+          newKinks += countNewKinks(kinks, st.kinks0, st.closed, same);
           // Visible motion: each previous sample's distance to this frame's line, near
           // its arc-length match (the export dialog's loop meter measures the same).
           motion += polylineDistanceSum(st.prev, st.prevCount, xy, n, st.closed);

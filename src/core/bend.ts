@@ -107,3 +107,63 @@ export function restBend(xy: Float64Array, n: number, closed: boolean, out: Floa
     out[i] = Math.sqrt(dx * dx + dy * dy);
   }
 }
+
+/** The largest turn a sample may take that its drawn shape does not have: cos 60°. */
+const MAX_TURN_COS = 0.5;
+/**
+ * A drawn bend above this (px, for 6 px segments: a drawn turn of about 45°) marks a
+ * corner the artist drew, which keeps its turn. For equal segments s turning by θ the
+ * bend is (2/3)·s·sin(θ/2).
+ */
+const DRAWN_CORNER = 1.5;
+const TURN_PASSES = 8;
+
+/**
+ * Limit each sample's turn to 60° where the drawn shape has no corner: a sample that
+ * turns more moves halfway to its neighbours' midpoint (an anchored one cannot, so its
+ * free neighbour moves halfway onto the straight continuation past it), for up to
+ * eight passes over the samples still turning too much.
+ *
+ * Why: a flow that folds a line into a hairpin narrower than the sampling distance
+ * leaves its tip at one sample, and resampling a fold puts a sample on each arm, so
+ * the tip turns by 135° or more: a cusp that the bending term, which works by small
+ * steps, cannot open within the frame. Sampled at 6 px a line cannot show a fold
+ * tighter than that anyway; the limit makes its tip round, about a spacing wide.
+ * Runs after resampling, so what is drawn is what was limited.
+ */
+export function limitTurns(st: StrokeState): void {
+  const n = st.count;
+  if (n < 3) return;
+  const { xy, bend, anchored } = st.s;
+  const first = st.closed ? 0 : 1;
+  const last = st.closed ? n - 1 : n - 2;
+  for (let pass = 0; pass < TURN_PASSES; pass++) {
+    let limited = 0;
+    for (let i = first; i <= last; i++) {
+      if (bend[i] > DRAWN_CORNER) continue;
+      const a = i === 0 ? n - 1 : i - 1;
+      const b = i === n - 1 ? 0 : i + 1;
+      const ax = xy[i * 2] - xy[a * 2];
+      const ay = xy[i * 2 + 1] - xy[a * 2 + 1];
+      const bx = xy[b * 2] - xy[i * 2];
+      const by = xy[b * 2 + 1] - xy[i * 2 + 1];
+      const la = Math.sqrt(ax * ax + ay * ay);
+      const lb = Math.sqrt(bx * bx + by * by);
+      if (!(la > 1e-9 && lb > 1e-9)) continue;
+      if ((ax * bx + ay * by) / (la * lb) >= MAX_TURN_COS) continue;
+      limited++;
+      if (!anchored[i]) {
+        xy[i * 2] += 0.5 * ((xy[a * 2] + xy[b * 2]) / 2 - xy[i * 2]);
+        xy[i * 2 + 1] += 0.5 * ((xy[a * 2 + 1] + xy[b * 2 + 1]) / 2 - xy[i * 2 + 1]);
+      } else if (!anchored[b]) {
+        // b toward i + (i − a)·lb/la, the line through a and i carried on.
+        xy[b * 2] += 0.5 * (xy[i * 2] + (ax * lb) / la - xy[b * 2]);
+        xy[b * 2 + 1] += 0.5 * (xy[i * 2 + 1] + (ay * lb) / la - xy[b * 2 + 1]);
+      } else if (!anchored[a]) {
+        xy[a * 2] += 0.5 * (xy[i * 2] - (bx * la) / lb - xy[a * 2]);
+        xy[a * 2 + 1] += 0.5 * (xy[i * 2 + 1] - (by * la) / lb - xy[a * 2 + 1]);
+      }
+    }
+    if (limited === 0) break;
+  }
+}

@@ -63,7 +63,7 @@ function patchLayer(
   layer.strokes = doc.strokes.map((sdoc) => {
     const old = oldStrokes.get(sdoc.id);
     // A fill that turns from a mesh into a fluid outline (or back) starts from its drawn shape.
-    const sameKind = old !== undefined && old.meshed === willMesh(sdoc, meshFills, old.count);
+    const sameKind = old !== undefined && old.meshed === willMesh(sdoc, meshFills, old.drawn.length / 2);
     if (old && sameKind && old.doc === sdoc) return old;
     if (old && sameKind && GEOMETRY.every((k) => sameValue(old.doc[k], sdoc[k])))
       return restyle(old, sdoc);
@@ -111,7 +111,7 @@ function sameValue(a: unknown, b: unknown): boolean {
   return a === b || JSON.stringify(a) === JSON.stringify(b);
 }
 
-/** Whether a stroke would compile to a mesh (a line's sample count stands in for its own). */
+/** Whether a stroke of `count` drawn samples compiles to a mesh (as compileStroke decides). */
 function willMesh(doc: Stroke, meshFills: boolean, count: number): boolean {
   return (doc.texture !== null || (doc.fill !== null && meshFills)) && count >= 3;
 }
@@ -120,7 +120,7 @@ function willMesh(doc: Stroke, meshFills: boolean, count: number): boolean {
 function restyle(st: StrokeState, doc: Stroke): StrokeState {
   st.doc = doc;
   // A line that gains a fill on a fluid layer (or loses it) keeps its shape: only how it is drawn changes.
-  st.fluidFill = !st.meshed && doc.fill !== null && st.count >= 3;
+  st.fluidFill = !st.meshed && doc.fill !== null && st.drawn.length / 2 >= 3;
   st.trianglesStale = true;
   return st;
 }

@@ -17,7 +17,7 @@ import { solveRigidSegment } from './rigidity.ts';
 import { resampleStroke } from './resample.ts';
 import { triangulateOutline } from './triangulate.ts';
 import { createStrokeMesh, stiffenMesh, stretchMesh } from './strokeMesh.ts';
-import { applyBend } from './bend.ts';
+import { applyBend, limitTurns } from './bend.ts';
 import { meshesFills } from './materials.ts';
 import { motionOffset } from './motion.ts';
 import { addForceVelocity, compileForces, type CompiledForce } from './staticForces.ts';
@@ -211,7 +211,12 @@ function stepLayer(layer: LayerState, t: number, probe?: (stage: Stage) => void)
 
   // 8. Resample free segments of lines back to the drawn spacing; meshes keep their
   // vertices (their topology and texture coordinates are fixed).
-  for (const st of strokes) if (st.dynamic && !st.meshed) resampleStroke(st);
+  // Then no turn sharper than 60° that the drawing does not have (limitTurns).
+  for (const st of strokes) {
+    if (!st.dynamic || st.meshed) continue;
+    resampleStroke(st);
+    limitTurns(st);
+  }
   probe?.('resample');
 
   // 9. Triangulate: meshes keep the triangles they were made with; a fluid fill is

@@ -26,7 +26,7 @@ export function blendFrame(frame: Frame, target: FrameShape, weight: number): Fr
         const from = vertices;
         vertices = new Float64Array(from.length);
         for (let i = 0; i < from.length; i++)
-          vertices[i] = from[i] + (goal.vertices[i] - from[i]) * w;
+          vertices[i] = (1 - w) * from[i] + w * goal.vertices[i];
         xy = vertices.subarray(0, n * 2);
       } else {
         xy = matchByArcLength(
@@ -37,7 +37,7 @@ export function blendFrame(frame: Frame, target: FrameShape, weight: number): Fr
           stroke.closed,
           new Float64Array(n * 2),
         );
-        for (let i = 0; i < n * 2; i++) xy[i] = stroke.xy[i] + (xy[i] - stroke.xy[i]) * w;
+        for (let i = 0; i < n * 2; i++) xy[i] = (1 - w) * stroke.xy[i] + w * xy[i];
       }
       return {
         id: stroke.id,
