@@ -5,6 +5,7 @@
  * easy to adjust; the JSON files are what ships and what tests read.
  */
 import { writeFileSync } from 'node:fs';
+import { createCanvas } from '@napi-rs/canvas';
 import {
   defaultBrush,
   defaultLayer,
@@ -724,7 +725,178 @@ const banner = scene(
   },
 );
 
-const examples = { smoke, flag, water, fire, hair, torch, banner };
+/**
+ * A cloth's picture, drawn here so the repository carries no binary: teal and cream
+ * stripes with an orange corner of cream dots, sharp-edged, so any sliding or smearing
+ * of the texture shows at once. Geometry only (no text: fonts differ between machines).
+ */
+function clothTexture(w: number, h: number): string {
+  const canvas = createCanvas(w, h);
+  const ctx = canvas.getContext('2d');
+  const stripe = h / 7;
+  for (let k = 0; k < 7; k++) {
+    ctx.fillStyle = k % 2 ? '#fef3c7' : '#0f766e';
+    ctx.fillRect(0, k * stripe, w, stripe + 1);
+  }
+  const cw = Math.round(w * 0.42);
+  const ch = Math.round(stripe * 4);
+  ctx.fillStyle = '#ea580c';
+  ctx.fillRect(0, 0, cw, ch);
+  ctx.fillStyle = '#fef3c7';
+  for (let r = 0; r < 4; r++)
+    for (let c = 0; c < 5; c++) {
+      ctx.beginPath();
+      ctx.arc(((c + 0.5 + (r % 2) * 0.25) * cw) / 5.3, ((r + 0.5) * ch) / 4, 4, 0, 2 * Math.PI);
+      ctx.fill();
+    }
+  return `data:image/png;base64,${canvas.toBuffer('image/png').toString('base64')}`;
+}
+
+/**
+ * A textured cloth on its pole: the lassoed picture is the stroke's texture, the
+ * outline drawn around it, anchored along the pole; wind along it and two rows of
+ * swirls make it wave. Returns the pole's and the cloth's layers.
+ */
+function texturedFlag(id: string, x: number, top: number, w: number, h: number): Layer[] {
+  return [
+    layer(`${id}-pole`, 'Pole', {
+      strokes: [
+        stroke(
+          `${id}-pole`,
+          [
+            [x - 4, top - 20],
+            [x - 4, top + h + 240],
+          ],
+          { dynamic: false, color: '#57534e', width: 8 },
+        ),
+      ],
+    }),
+    layer(id, 'Cloth', {
+      material: 'cloth',
+      stretch: 14,
+      rigidity: 0.1,
+      elasticity: 0.005,
+      strokes: [
+        stroke(
+          id,
+          [
+            [x, top],
+            [x + w, top],
+            [x + w, top + h],
+            [x, top + h],
+          ],
+          {
+            closed: true,
+            color: '#134e4a',
+            width: 1.5,
+            texture: { image: clothTexture(w, h), x, y: top, width: w, height: h },
+            anchors: [
+              [0, 0.01],
+              [0.76, 1],
+            ],
+          },
+        ),
+      ],
+      brushes: [
+        brush(
+          `${id}-gust`,
+          'wind',
+          [
+            [x - 80, top + h / 2],
+            [x + w + 260, top + h / 2],
+          ],
+          {
+            interval: 14,
+            speed: 4,
+            strength: 0.05,
+            size: 130,
+            randomness: { interval: 0.2, speed: 0, strength: 0.2, size: 0.1 },
+          },
+        ),
+        brush(
+          `${id}-ripple`,
+          'swirl',
+          [
+            [x - 20, top + 10],
+            [x + w + 260, top + 10],
+          ],
+          { interval: 30, speed: 4, strength: 0.5, size: 70, clockwise: true },
+        ),
+        brush(
+          `${id}-ripple2`,
+          'swirl',
+          [
+            [x - 20, top + h - 10],
+            [x + w + 260, top + h - 10],
+          ],
+          { interval: 30, speed: 4, strength: 0.5, size: 70, clockwise: false },
+        ),
+      ],
+    }),
+  ];
+}
+
+// Figure 24's cloth: a textured flag whose picture stays pinned to it while it waves.
+const cloth = scene(
+  'Figure 24 (the cloth): a textured flag on its pole; the picture stays on the cloth as it waves.',
+  { width: 800, height: 600, seed: 24, layers: texturedFlag('cloth', 200, 140, 300, 180) },
+);
+
+// Figure 24, the exercise task: a falling stream split in the middle, beside a textured cloth.
+const exerciseStrands: Stroke[] = [];
+for (let k = 0; k < 6; k++) {
+  const x = 175 + k * 10;
+  exerciseStrands.push(
+    stroke(
+      `water${k}`,
+      polyline(12, (t) => [x, 70 + 400 * t]),
+      { color: k % 2 ? '#0284c7' : '#38bdf8', width: 3, anchors: [[0, 0.04]] },
+    ),
+  );
+}
+const split = (id: string, side: number) =>
+  brush(
+    id,
+    'wind',
+    [
+      [200, 270],
+      [200 + 40 * side, 390],
+      [200 + 150 * side, 530],
+    ],
+    { interval: 12, speed: 4, strength: 0.3, size: 70 },
+  );
+const exercise = scene(
+  'Figure 24, the exercise task: water split in the middle, and a cloth made from a given texture.',
+  {
+    width: 960,
+    height: 600,
+    seed: 2424,
+    layers: [
+      layer('water', 'Water', {
+        material: 'water',
+        stretch: 6,
+        rigidity: 0,
+        strokes: exerciseStrands,
+        brushes: [
+          brush(
+            'fall',
+            'wind',
+            [
+              [200, 50],
+              [200, 300],
+            ],
+            { interval: 10, speed: 4, strength: 0.15, size: 80 },
+          ),
+          split('left', -1),
+          split('right', 1),
+        ],
+      }),
+      ...texturedFlag('cloth', 520, 150, 260, 160),
+    ],
+  },
+);
+
+const examples = { smoke, flag, water, fire, hair, torch, banner, cloth, exercise };
 for (const [name, doc] of Object.entries(examples)) {
   const check = loadScene(doc);
   if (!check.ok) {
