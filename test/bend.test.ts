@@ -3,7 +3,7 @@ import { readFileSync } from 'node:fs';
 import { compileStroke, type StrokeState } from '../src/core/strokeState.ts';
 import { resampleStroke } from '../src/core/resample.ts';
 import { applyStretch } from '../src/core/stretch.ts';
-import { applyBend } from '../src/core/bend.ts';
+import { applyBend, limitTurns } from '../src/core/bend.ts';
 import { compile, parseSceneText, step, type Point } from '../src/core/index.ts';
 import { stroke } from './support/makeScene.ts';
 
@@ -145,5 +145,69 @@ describe('bending (no sample-level sawtooth)', () => {
       step(w);
       expect(kinks(cloth()).length, `frame ${f}`).toBeLessThanOrEqual(drawn);
     }
+  });
+});
+
+describe('the turn limit', () => {
+  it('opens a sharp fold into a rounder tip, and keeps drawn corners', () => {
+    // A straight line whose second half a flow has folded back at 140°: a sharp V
+    // whose tip is one sample (the cusps the smoke example showed).
+    const st = compileStroke(
+      stroke({
+        points: [
+          [0, 0],
+          [120, 0],
+        ],
+      }),
+    );
+    const { xy } = st.s;
+    const mid = Math.floor(st.count / 2);
+    const turn = (140 * Math.PI) / 180;
+    for (let i = mid + 1; i < st.count; i++) {
+      const d = (i - mid) * 6;
+      xy[i * 2] = xy[mid * 2] + d * Math.cos(turn);
+      xy[i * 2 + 1] = d * Math.sin(turn);
+    }
+    expect(kinks(st).length).toBeGreaterThan(0);
+    limitTurns(st);
+    expect(kinks(st)).toEqual([]);
+    for (const v of xy.subarray(0, st.count * 2)) expect(Number.isFinite(v)).toBe(true);
+
+    // A drawn zig-zag of sharp corners keeps every one of them.
+    const zig = compileStroke(
+      stroke({
+        points: [
+          [0, 0],
+          [6, 6],
+          [12, 0],
+          [18, 6],
+          [24, 0],
+        ],
+      }),
+    );
+    const before = Array.from(zig.s.xy.subarray(0, zig.count * 2));
+    limitTurns(zig);
+    expect(Array.from(zig.s.xy.subarray(0, zig.count * 2))).toEqual(before);
+  });
+
+  it('moves no anchored sample', () => {
+    const st = compileStroke(
+      stroke({
+        points: [
+          [0, 0],
+          [60, 0],
+        ],
+        anchors: [[0, 0.5]],
+      }),
+    );
+    const { xy, anchored } = st.s;
+    // The first free sample folded back beside the anchored run: a hinge.
+    const j = anchored.indexOf(0);
+    xy[j * 2] = xy[(j - 2) * 2];
+    xy[j * 2 + 1] = 2;
+    const fixed = Array.from(xy.subarray(0, j * 2));
+    limitTurns(st);
+    expect(Array.from(xy.subarray(0, j * 2))).toEqual(fixed);
+    expect(kinks(st).filter((i) => i >= j - 1)).toEqual([]);
   });
 });

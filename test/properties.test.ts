@@ -29,8 +29,7 @@ describe('the step under random documents', () => {
               expect(Math.abs(st.xy[i])).toBeLessThan(1e5);
             }
             const vertices = st.vertices ? st.vertices.length / 2 : st.count;
-            if (st.vertices)
-              for (const v of st.vertices) expect(Number.isFinite(v)).toBe(true);
+            if (st.vertices) for (const v of st.vertices) expect(Number.isFinite(v)).toBe(true);
             if (st.triangles) for (const t of st.triangles) expect(t).toBeLessThan(vertices);
           }
           for (const p of l.particles)

@@ -120,7 +120,7 @@ const TURN_PASSES = 8;
 
 /**
  * Limit each sample's turn to 60° where the drawn shape has no corner: a sample that
- * turns more moves halfway to its neighbours' midpoint (an anchored one cannot, so its
+ * turns more moves halfway to its neighbours' chord (an anchored one cannot, so its
  * free neighbour moves halfway onto the straight continuation past it), for up to
  * eight passes over the samples still turning too much.
  *
@@ -153,8 +153,15 @@ export function limitTurns(st: StrokeState): void {
       if ((ax * bx + ay * by) / (la * lb) >= MAX_TURN_COS) continue;
       limited++;
       if (!anchored[i]) {
-        xy[i * 2] += 0.5 * ((xy[a * 2] + xy[b * 2]) / 2 - xy[i * 2]);
-        xy[i * 2 + 1] += 0.5 * ((xy[a * 2 + 1] + xy[b * 2 + 1]) / 2 - xy[i * 2 + 1]);
+        // Halfway to the chord a–b, across it: the turn opens, the sample keeps its
+        // place along the stroke (a pull to the chord's midpoint would bunch samples).
+        const cx = xy[b * 2] - xy[a * 2];
+        const cy = xy[b * 2 + 1] - xy[a * 2 + 1];
+        const c2 = cx * cx + cy * cy;
+        const along = ((xy[i * 2] - xy[a * 2]) * cx + (xy[i * 2 + 1] - xy[a * 2 + 1]) * cy) / c2;
+        const u = c2 > 0 ? Math.min(1, Math.max(0, along)) : 0.5;
+        xy[i * 2] += 0.5 * (xy[a * 2] + u * cx - xy[i * 2]);
+        xy[i * 2 + 1] += 0.5 * (xy[a * 2 + 1] + u * cy - xy[i * 2 + 1]);
       } else if (!anchored[b]) {
         // b toward i + (i − a)·lb/la, the line through a and i carried on.
         xy[b * 2] += 0.5 * (xy[i * 2] + (ax * lb) / la - xy[b * 2]);

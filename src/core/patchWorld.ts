@@ -63,7 +63,8 @@ function patchLayer(
   layer.strokes = doc.strokes.map((sdoc) => {
     const old = oldStrokes.get(sdoc.id);
     // A fill that turns from a mesh into a fluid outline (or back) starts from its drawn shape.
-    const sameKind = old !== undefined && old.meshed === willMesh(sdoc, meshFills, old.drawn.length / 2);
+    const sameKind =
+      old !== undefined && old.meshed === willMesh(sdoc, meshFills, old.drawn.length / 2);
     if (old && sameKind && old.doc === sdoc) return old;
     if (old && sameKind && GEOMETRY.every((k) => sameValue(old.doc[k], sdoc[k])))
       return restyle(old, sdoc);
