@@ -171,8 +171,8 @@ for (const [example, frame] of [
     // difference under 1 of 255 per channel, under 0.5% of pixels off by more than 64
     // (measured here: flag 0.34 and 0.13%, smoke 0.10 and 0.015%).
     const d = difference(ours, lottie);
-    // The frame has something in it to compare.
-    expect(d.ink).toBeGreaterThan(0.01);
+    // The frame has something in it to compare (smoke's one line covers 0.9% of it).
+    expect(d.ink).toBeGreaterThan(0.004);
     expect(d.mean).toBeLessThan(1);
     expect(d.off).toBeLessThan(0.005);
   });
