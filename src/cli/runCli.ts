@@ -15,6 +15,7 @@ const OPTIONS = {
   fps: { type: 'string' },
   scale: { type: 'string' },
   loop: { type: 'boolean' },
+  force: { type: 'boolean' },
 } as const;
 
 type OptionName = keyof typeof OPTIONS;
@@ -22,8 +23,8 @@ type OptionName = keyof typeof OPTIONS;
 /** The options each command takes, beyond help/version/debug. */
 const COMMAND_OPTIONS: Record<CommandName, readonly OptionName[]> = {
   validate: [],
-  simulate: ['frames', 'every', 'out'],
-  render: ['out', 'frames', 'fps', 'scale', 'loop'],
+  simulate: ['frames', 'every', 'out', 'force'],
+  render: ['out', 'frames', 'fps', 'scale', 'loop', 'force'],
   examples: [],
 };
 
@@ -139,6 +140,7 @@ async function dispatch(argv: readonly string[], io: Io): Promise<void> {
         frames: parseIntegerFlag('frames', values.frames, 0),
         every: values.every === undefined ? 1 : parseIntegerFlag('every', values.every, 1),
         out: values.out ?? null,
+        force: values.force === true,
       });
     }
     case 'render': {
@@ -155,6 +157,7 @@ async function dispatch(argv: readonly string[], io: Io): Promise<void> {
         fps: values.fps === undefined ? null : parsePositiveFlag('fps', values.fps, 240),
         scale: values.scale === undefined ? 1 : parsePositiveFlag('scale', values.scale, 16),
         loop: values.loop === true,
+        force: values.force === true,
       });
     }
     case 'examples': {

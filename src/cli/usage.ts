@@ -1,12 +1,19 @@
 /** One usage line per command, shown by --help and in argument errors. */
 export const COMMAND_USAGE = {
   validate: 'validate FILE',
-  simulate: 'simulate FILE --frames N [--every K] [--out trace.json]',
-  render: 'render FILE --out OUT [--frames N] [--fps F] [--scale S] [--loop]',
+  simulate: 'simulate FILE --frames N [--every K] [--out trace.json] [--force]',
+  render: 'render FILE --out OUT [--frames N] [--fps F] [--scale S] [--loop] [--force]',
   examples: 'examples [NAME]',
 } as const;
 
 export type CommandName = keyof typeof COMMAND_USAGE;
+
+/** How --out treats the file it replaces (both commands that write one). */
+const OUTPUT_SAFETY = [
+  'OUT replaces an existing file only once complete (an interrupted or failed',
+  'run leaves the old one). OUT may not be FILE itself; over any other scene',
+  'file it is refused unless --force is given.',
+];
 
 const DETAILS: Record<CommandName, string[]> = {
   validate: ['Checks a scene file; prints ok, or each error with its JSON path.'],
@@ -14,6 +21,7 @@ const DETAILS: Record<CommandName, string[]> = {
     'Runs N frames and writes a JSON trace (stdout unless --out): frame 0 is the',
     'state before the first step, then every K-th frame (K defaults to 1). A',
     "stroke whose colour particles change also lists its samples' colors.",
+    ...OUTPUT_SAFETY,
   ],
   render: [
     'Renders N frames (default: 2 s at the scene fps) to OUT: a .gif, .webm or',
@@ -24,6 +32,7 @@ const DETAILS: Record<CommandName, string[]> = {
     '--loop makes a seamless loop: after a warm-up, whole periods of the brushes',
     '(N rounded up to them), the last frames blended into the first; prints the',
     'jump at the seam beside the typical frame-to-frame step.',
+    ...OUTPUT_SAFETY,
   ],
   examples: ['Lists the bundled example scenes, or prints the one called NAME.'],
 };

@@ -1,18 +1,19 @@
-import { mkdir, stat, writeFile } from 'node:fs/promises';
-import { dirname, resolve } from 'node:path';
+import { mkdir, stat } from 'node:fs/promises';
+import { dirname, join, resolve } from 'node:path';
 import { createCanvas, type Canvas } from '@napi-rs/canvas';
 import { animationFrames } from '../../export/animationFrames.ts';
 import { createGifEncoder } from '../../export/createGifEncoder.ts';
 import { createLottieBuilder } from '../../export/lottie.ts';
 import { createLoopMeter, describeLoopJump } from '../../export/loopMeter.ts';
 import { describeLoop, planLoop } from '../../export/planLoop.ts';
-import { writePngSequence } from '../../export/node/writePngSequence.ts';
+import { pngSequenceName } from '../../export/node/writePngSequence.ts';
 import { draw } from '../../render/draw.ts';
 import type { Io } from '../Io.ts';
 import { loadTextures } from '../loadTextures.ts';
 import { outputKind, type OutputKind } from '../outputKind.ts';
 import { progressBar } from '../progressBar.ts';
 import { readScene } from '../readScene.ts';
+import { refuseDestructiveOutput, writeFileSafely } from '../safeOutput.ts';
 import { fileErrorMessage, UserError } from '../UserError.ts';
 
 export interface RenderOptions {
@@ -24,12 +25,23 @@ export interface RenderOptions {
   scale: number;
   /** A seamless loop: after a warm-up, whole periods of the brushes, the end blended into the start. */
   loop: boolean;
+  /** Overwrite a scene file given as --out. */
+  force: boolean;
 }
 
 /** Larger pictures are refused: encoders and memory give out long before. */
 const MAX_SIDE = 8192;
 /** GIF delays are whole hundredths and browsers stretch anything under 2, so 50 fps at most. */
 const GIF_MAX_FPS = 50;
+
+const KIND_NAMES: Record<OutputKind, string> = {
+  gif: 'a GIF',
+  webm: 'a WebM video',
+  mp4: 'an MP4 video',
+  png: 'a PNG',
+  'png-sequence': 'a PNG frame',
+  lottie: 'a Lottie animation',
+};
 
 /** Takes the canvas after a frame is drawn; `finish` writes the file. */
 interface Sink {
@@ -69,6 +81,16 @@ export async function render(io: Io, file: string, options: RenderOptions): Prom
     );
   }
   await checkWritable(options.out, kind);
+  await refuseDestructiveOutput({
+    input: file,
+    out: options.out,
+    targets:
+      kind === 'png-sequence'
+        ? Array.from({ length: frames }, (_, i) => join(options.out, pngSequenceName(i)))
+        : [options.out],
+    what: KIND_NAMES[kind],
+    force: options.force,
+  });
   const images = await loadTextures(scene, file);
 
   if (kind === 'lottie') {
@@ -181,7 +203,7 @@ async function createSink(
         fps,
         wants: () => true,
         add: async (canvas, i) => {
-          await writePngSequence(out, i, await canvas.encode('png'));
+          await writeOut(join(out, pngSequenceName(i)), await canvas.encode('png'));
         },
         finish: async () => {},
       };
@@ -226,12 +248,9 @@ async function checkWritable(out: string, kind: OutputKind): Promise<void> {
   if (existing?.isDirectory()) throw new UserError(`--out ${out}: is a folder`);
 }
 
-async function writeOut(path: string, bytes: Uint8Array): Promise<void> {
-  try {
-    await writeFile(path, bytes);
-  } catch (e) {
-    throw new UserError(fileErrorMessage(e, path) ?? `${path}: ${(e as Error).message}`);
-  }
+/** Every output goes through a temporary file, so a failed render leaves the old one whole. */
+function writeOut(path: string, bytes: Uint8Array): Promise<void> {
+  return writeFileSafely(path, bytes);
 }
 
 function round2(v: number): number {
