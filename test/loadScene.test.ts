@@ -935,7 +935,7 @@ describe('parseSceneText', () => {
       if (!r.ok) {
         expect(r.errors).toHaveLength(1);
         expect(r.errors[0].path).toBe('');
-        expect(r.errors[0].message).toMatch(/^not valid JSON: /);
+        expect(r.errors[0].message).toMatch(/^not valid JSON at line 1, column \d+: /);
       }
     }
     expect(parseSceneText(42 as unknown as string)).toEqual({

@@ -1,3 +1,4 @@
+import { printable } from './printable.ts';
 import { BUILTIN_PARTICLES } from './scene.ts';
 import { SCENE_LIMITS as L } from './sceneLimits.ts';
 import { formatPath, type SceneError } from './sceneError.ts';
@@ -161,5 +162,5 @@ function each(
 
 /** An id in a message, cut short if a hostile one is long. */
 function quote(id: string): string {
-  return JSON.stringify(id.length > 80 ? id.slice(0, 80) + '…' : id);
+  return printable(JSON.stringify(id.length > 80 ? id.slice(0, 80) + '…' : id));
 }

@@ -26,6 +26,8 @@ import { isPlainObject, preflightScene } from './preflightScene.ts';
 import { SceneSchema, type ParsedScene } from './sceneSchema.ts';
 import { zodIssueMessage } from './numberRule.ts';
 import { checkSceneConsistency } from './checkSceneConsistency.ts';
+import { describeJsonError } from './jsonSyntaxError.ts';
+import { printable } from './printable.ts';
 
 export type { SceneError } from './sceneError.ts';
 
@@ -59,7 +61,7 @@ export function parseSceneText(text: string): LoadResult {
     // Editors on Windows may save a byte-order mark, which JSON.parse rejects.
     value = JSON.parse(text.charCodeAt(0) === 0xfeff ? text.slice(1) : text);
   } catch (e) {
-    return refuse([{ path: '', message: `not valid JSON: ${errorText(e)}` }]);
+    return refuse([{ path: '', message: describeJsonError(text, e) }]);
   }
   return loadScene(value);
 }
@@ -192,7 +194,9 @@ function refuse(errors: SceneError[]): LoadResult {
 
 /** A found value for a message: a string quoted and cut short, else its kind. */
 function show(v: unknown): string {
-  if (typeof v === 'string') return JSON.stringify(v.length > 80 ? v.slice(0, 80) + '…' : v);
+  // JSON.stringify escapes C0 controls but not DEL, C1 or bidi controls.
+  if (typeof v === 'string')
+    return printable(JSON.stringify(v.length > 80 ? v.slice(0, 80) + '…' : v));
   if (typeof v === 'number') return String(v);
   return describeValue(v);
 }

@@ -14,6 +14,7 @@
  * such as `particles[0].keyframes[1].lifetime`. Nothing throws, whatever the input.
  * Unknown fields of the file's head are not kept: the head is only an envelope.
  */
+import { describeJsonError } from './jsonSyntaxError.ts';
 import { SCENE_FORMAT, SCENE_VERSION, type CustomParticle, type Scene } from './scene.ts';
 import { describeValue, type SceneError } from './sceneError.ts';
 import { isPlainObject } from './preflightScene.ts';
@@ -44,7 +45,7 @@ export function parseParticleFileText(text: string): ParticleLoadResult {
   try {
     value = JSON.parse(text.charCodeAt(0) === 0xfeff ? text.slice(1) : text);
   } catch (e) {
-    return refuse('', `not valid JSON: ${e instanceof Error ? e.message : 'syntax error'}`);
+    return refuse('', describeJsonError(text, e));
   }
   return loadParticleFile(value);
 }

@@ -1,3 +1,4 @@
+import { printable } from './printable.ts';
 import { SCENE_LIMITS } from './sceneLimits.ts';
 
 /** One thing wrong with a document, at a JSON path such as `layers[0].strokes[2].width`. */
@@ -17,7 +18,7 @@ export function formatPath(path: readonly PropertyKey[]): string {
       const key = String(seg);
       if (IDENTIFIER.test(key)) out += out ? `.${key}` : key;
       // A hostile key could be megabytes long; the path only has to point at it.
-      else out += `[${JSON.stringify(key.length > 80 ? key.slice(0, 80) + '…' : key)}]`;
+      else out += `[${printable(JSON.stringify(key.length > 80 ? key.slice(0, 80) + '…' : key))}]`;
     }
   }
   return out;
