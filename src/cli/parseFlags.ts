@@ -19,6 +19,15 @@ export function parsePositiveFlag(name: string, value: string, max: number): num
   return n;
 }
 
+/** A number flag within [min, max]: `--fps 12.5`. */
+export function parseRangeFlag(name: string, value: string, min: number, max: number): number {
+  const n = Number(value);
+  if (value.trim() === '' || !Number.isFinite(n) || n < min || n > max) {
+    throw new UserError(`--${name} must be a number from ${min} to ${max}, got '${value}'`);
+  }
+  return n;
+}
+
 /**
  * util.parseArgs refuses `--frames -3` as "ambiguous" (is -3 a flag?). Joining a
  * value-taking flag with a following negative number lets the flag's own check

@@ -1,5 +1,11 @@
 import { readFile } from 'node:fs/promises';
-import { formatSceneError, parseSceneText, type Scene, type SceneError } from '../core/index.ts';
+import {
+  formatSceneError,
+  parseSceneText,
+  printable,
+  type Scene,
+  type SceneError,
+} from '../core/index.ts';
 import { fileErrorMessage, UserError } from './UserError.ts';
 
 /**
@@ -20,6 +26,7 @@ export async function readScene(file: string): Promise<{ scene: Scene; warnings:
   return { scene: result.scene, warnings: result.warnings.map((e) => located(file, e)) };
 }
 
+/** One printable line: messages quote the file's strings, which may hold any character. */
 function located(file: string, e: SceneError): string {
-  return `${file}: ${formatSceneError(e)}`;
+  return printable(`${file}: ${formatSceneError(e)}`);
 }

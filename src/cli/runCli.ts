@@ -1,7 +1,14 @@
 import { readFileSync } from 'node:fs';
 import { parseArgs } from 'node:util';
+import { printable } from '../core/printable.ts';
 import type { Io } from './Io.ts';
-import { joinNegativeValues, parseIntegerFlag, parsePositiveFlag } from './parseFlags.ts';
+import { SCENE_LIMITS } from '../core/sceneLimits.ts';
+import {
+  joinNegativeValues,
+  parseIntegerFlag,
+  parsePositiveFlag,
+  parseRangeFlag,
+} from './parseFlags.ts';
 import { COMMAND_USAGE, usage, type CommandName } from './usage.ts';
 import { UserError } from './UserError.ts';
 
@@ -48,7 +55,8 @@ export async function runCli(argv: readonly string[], io: Io): Promise<number> {
     // The reader went away (`… | head`): not an error, there is just no one to tell.
     if ((e as { code?: unknown } | null)?.code === 'EPIPE') return 0;
     if (e instanceof UserError) {
-      for (const line of e.lines) io.stderr.write(`${line}\n`);
+      // Messages quote the user's file and arguments: never raw control characters.
+      for (const line of e.lines) io.stderr.write(`${printable(line)}\n`);
       return 1;
     }
     if (debug) {
@@ -56,7 +64,7 @@ export async function runCli(argv: readonly string[], io: Io): Promise<number> {
     } else {
       const message = e instanceof Error ? e.message : String(e);
       io.stderr.write(
-        `energy-brushes: internal error: ${message.split('\n')[0]} (run with --debug for details)\n`,
+        `energy-brushes: internal error: ${printable(message.split('\n')[0])} (run with --debug for details)\n`,
       );
     }
     return 2;
@@ -154,7 +162,10 @@ async function dispatch(argv: readonly string[], io: Io): Promise<void> {
       return render(io, path, {
         out: values.out,
         frames: values.frames === undefined ? null : parseIntegerFlag('frames', values.frames, 1),
-        fps: values.fps === undefined ? null : parsePositiveFlag('fps', values.fps, 240),
+        fps:
+          values.fps === undefined
+            ? null
+            : parseRangeFlag('fps', values.fps, SCENE_LIMITS.minFps, SCENE_LIMITS.maxFps),
         scale: values.scale === undefined ? 1 : parsePositiveFlag('scale', values.scale, 16),
         loop: values.loop === true,
         force: values.force === true,

@@ -7,6 +7,7 @@ import { createLottieBuilder } from '../../export/lottie.ts';
 import { createLoopMeter, describeLoopJump } from '../../export/loopMeter.ts';
 import { describeLoop, planLoop } from '../../export/planLoop.ts';
 import { pngSequenceName } from '../../export/node/writePngSequence.ts';
+import { printable } from '../../core/index.ts';
 import { draw } from '../../render/draw.ts';
 import type { Io } from '../Io.ts';
 import { loadTextures } from '../loadTextures.ts';
@@ -159,7 +160,7 @@ async function renderLottie(
     progress.end();
   }
   const { json, warnings } = lottie.finish();
-  for (const w of warnings) io.stderr.write(`warning: ${w}\n`);
+  for (const w of warnings) io.stderr.write(`warning: ${printable(w)}\n`);
   const bytes = new TextEncoder().encode(JSON.stringify(json));
   await writeOut(options.out, bytes);
   const seconds = frames / fps;
