@@ -314,6 +314,11 @@ describe('energy-brushes render', () => {
     await writeFile(join(dir, 'badtexture.json'), JSON.stringify(scene));
     const bad = await run(['render', 'badtexture.json', '--out', 'bad.png', '--frames', '1']);
     expectUserError(bad, /^badtexture\.json: layers\[0\]\.strokes\[1\]\.texture\.image: /m);
+    // The loader reads the image's header, so validate refuses it too, before any render.
+    expectUserError(
+      await run(['validate', 'badtexture.json']),
+      /^badtexture\.json: layers\[0\]\.strokes\[1\]\.texture\.image: is not a PNG, JPEG, GIF or WebP image/,
+    );
   });
 
   it('refuses bad outputs and flag values in one line', async () => {

@@ -681,7 +681,14 @@ describe('errors name their path', () => {
         message: `must have at most 16777216 characters (has ${big.length})`,
       },
     ]);
-    const image = 'data:image/png;base64,' + 'A'.repeat(14 * 1024 * 1024);
+    // A PNG header (1×1, so the decoded-size limits pass) and IEND around zeros:
+    // 14 MiB of base64, what the limit on all image data together counts.
+    const png = Buffer.alloc((14 * 1024 * 1024 * 3) / 4);
+    Buffer.from('89504e470d0a1a0a0000000d494844520000000100000001080600000000000000', 'hex').copy(
+      png,
+    );
+    Buffer.from('0000000049454e44ae426082', 'hex').copy(png, png.length - 12);
+    const image = 'data:image/png;base64,' + png.toString('base64');
     const stroke = (id: string) => ({
       id,
       points: [[0, 0]],

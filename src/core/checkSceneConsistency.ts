@@ -1,4 +1,6 @@
+import { readImageHeader } from './imageHeader.ts';
 import { printable } from './printable.ts';
+import { DATA_URL } from './sceneSchema.ts';
 import { BUILTIN_PARTICLES } from './scene.ts';
 import { SCENE_LIMITS as L } from './sceneLimits.ts';
 import { formatPath, type SceneError } from './sceneError.ts';
@@ -58,6 +60,18 @@ export function checkSceneConsistency(doc: Record<string, unknown>): SceneError[
 
   let samples = 0;
   let imageChars = 0;
+  /** Pixels of the distinct images (strokes sharing an image share its decoding). */
+  let imagePixels = 0;
+  const imagesSeen = new Set<string>();
+  /** The header of a texture's image: refused if it is not one, or too large to decode. */
+  const checkImage = (url: string, path: Path) => {
+    // A malformed data URL is the schema's to report.
+    if (url.length > L.maxImageChars || !DATA_URL.test(url) || imagesSeen.has(url)) return;
+    imagesSeen.add(url);
+    const checked = checkTextureImage(url);
+    if (!checked.ok) error(path, checked.message);
+    else imagePixels += checked.pixels;
+  };
   let overSamples = false;
   each(doc.layers, ['layers'], (layer, lpath) => {
     unique('layer', layer, lpath);
@@ -73,7 +87,10 @@ export function checkSceneConsistency(doc: Record<string, unknown>): SceneError[
       }
       samples += n;
       const t = s.texture;
-      if (isRecord(t) && typeof t.image === 'string') imageChars += t.image.length;
+      if (isRecord(t) && typeof t.image === 'string') {
+        imageChars += t.image.length;
+        checkImage(t.image, [...spath, 'texture', 'image']);
+      }
     });
     each(layer.forces, [...lpath, 'forces'], (f, fpath) => {
       unique('force', f, fpath);
@@ -100,6 +117,12 @@ export function checkSceneConsistency(doc: Record<string, unknown>): SceneError[
     error(
       ['layers'],
       `the strokes need about ${samples} samples at ${L.sampleSpacing} px in all; at most ${L.maxSamples} are allowed`,
+    );
+  }
+  if (imagePixels > L.maxTotalImagePixels) {
+    error(
+      ['layers'],
+      `the textures' images hold ${megapixels(imagePixels)} Mpx in all, decoded; at most ${megapixels(L.maxTotalImagePixels)} Mpx are allowed`,
     );
   }
   if (imageChars > L.maxTotalImageChars) {
@@ -158,6 +181,31 @@ function each(
     const el: unknown = list[i];
     if (isRecord(el)) fn(el, [...path, i]);
   }
+}
+
+/**
+ * Whether a texture's image (a data URL) can be decoded within the limits, by its
+ * header alone: not an image, cut short, or too many pixels is a message saying so
+ * (`is a 30000×30000 PNG (900 Mpx decoded); …`); otherwise its decoded pixel count.
+ */
+export function checkTextureImage(
+  url: string,
+): { ok: true; pixels: number } | { ok: false; message: string } {
+  const header = readImageHeader(url);
+  if (!header.ok) return header;
+  const { kind, width, height } = header;
+  const pixels = width * height;
+  if (width > L.maxImageSide || height > L.maxImageSide || pixels > L.maxImagePixels) {
+    return {
+      ok: false,
+      message: `is a ${width}×${height} ${kind} (${megapixels(pixels)} Mpx decoded); an image may have at most ${megapixels(L.maxImagePixels)} Mpx and ${L.maxImageSide} px on a side`,
+    };
+  }
+  return { ok: true, pixels };
+}
+
+function megapixels(pixels: number): string {
+  return String(Math.round(pixels / 1e5) / 10);
 }
 
 /** An id in a message, cut short if a hostile one is long. */

@@ -92,6 +92,15 @@ export const SCENE_LIMITS = {
   maxMotionSpeed: 1_000,
   /** Texture placement width and height, px (> 0). */
   maxTextureSize: 1e6,
+  /**
+   * Decoded size of a texture image, read from its header before anything decodes
+   * it: a 1 MB PNG can hold 30000×30000 pixels (3.6 GB decoded). Per image 4096×4096
+   * (64 MiB as RGBA), at most 16384 on a side (what canvases take), and all the
+   * scene's distinct images together 64 Mpx (256 MiB).
+   */
+  maxImagePixels: 4096 * 4096,
+  maxImageSide: 16_384,
+  maxTotalImagePixels: 64 * 1024 * 1024,
 
   /** Nesting depth of the values of unknown fields (kept and written back). */
   maxExtraDepth: 64,

@@ -56,7 +56,7 @@ const color = () =>
     .refine(isCssColor, { message: COLOR_MESSAGE })
     .meta({ pattern: COLOR_PATTERN, description: 'A CSS colour: hex, rgb(), hsl() or a name.' });
 
-const DATA_URL = /^data:image\/(?:png|jpeg|webp|gif);base64,[A-Za-z0-9+/]*={0,2}$/;
+export const DATA_URL = /^data:image\/(?:png|jpeg|webp|gif);base64,[A-Za-z0-9+/]*={0,2}$/;
 
 // ---- number lists (fast path, see numberList.ts) -------------------------------------
 

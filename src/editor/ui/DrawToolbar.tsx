@@ -1,6 +1,6 @@
 import { useRef, useState, type ChangeEvent } from 'react';
 import { useStore } from 'zustand';
-import { SCENE_LIMITS } from '../../core/index.ts';
+import { checkTextureImage, SCENE_LIMITS } from '../../core/index.ts';
 import { ANCHOR_COLOR, RIGID_COLOR } from '../../render/index.ts';
 import type { Stroke } from '../../core/index.ts';
 import { findStroke, removeStroke, setStroke, setStrokeFill } from '../state/commands.ts';
@@ -277,6 +277,10 @@ async function loadTexture(file: File): Promise<{ url: string; width: number; he
   if (!/^data:image\/(png|jpeg|webp|gif);base64,/.test(url)) {
     throw new Error('it is not a PNG, JPEG, WebP or GIF image');
   }
+  // The header says how large the image is before the browser decodes it: a small
+  // file can hold a 30000×30000 picture, gigabytes once decoded.
+  const checked = checkTextureImage(url);
+  if (!checked.ok) throw new Error(`the image ${checked.message}`);
   const image = new Image();
   image.src = url;
   await image.decode().catch(() => {
