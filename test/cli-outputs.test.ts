@@ -4,7 +4,17 @@
  * fails or is interrupted.
  */
 import { execFile, spawn } from 'node:child_process';
-import { link, mkdtemp, readdir, readFile, rm, stat, symlink, writeFile } from 'node:fs/promises';
+import {
+  link,
+  mkdir,
+  mkdtemp,
+  readdir,
+  readFile,
+  rm,
+  stat,
+  symlink,
+  writeFile,
+} from 'node:fs/promises';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
@@ -136,6 +146,21 @@ describe('--out over another scene file', () => {
     const lottie = JSON.parse(await readFile(join(dir, 'other.json'), 'utf8'));
     expect(lottie).toMatchObject({ op: 3, w: 160 });
     expect(lottie.format).toBeUndefined();
+  });
+
+  it('checks the frames a PNG sequence would replace, and only those', async () => {
+    await mkdir(join(dir, 'seq'));
+    await writeFile(join(dir, 'seq', 'frame-0001.png'), SCENE_TEXT);
+    const [scene, input, beyond] = await Promise.all([
+      run(['render', 'scene.json', '--frames', '3', '--out', 'seq/']),
+      run(['render', 'seq/frame-0001.png', '--frames', '3', '--out', 'seq/', '--force']),
+      run(['render', 'scene.json', '--frames', '1', '--out', 'seq/']),
+    ]);
+    expectRefused(scene, /^--out seq\/frame-0001\.png: is an Energy Brushes scene/);
+    expectRefused(input, /^--out seq\/: is the input file seq\/frame-0001\.png/);
+    expect(beyond.code, beyond.stderr).toBe(0);
+    expect(await readFile(join(dir, 'seq', 'frame-0001.png'), 'utf8')).toBe(SCENE_TEXT);
+    expect((await readdir(join(dir, 'seq'))).sort()).toEqual(['frame-0000.png', 'frame-0001.png']);
   });
 
   it('overwrites files that are not scenes without asking, through a symlink too', async () => {

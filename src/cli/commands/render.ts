@@ -1,4 +1,4 @@
-import { mkdir, stat } from 'node:fs/promises';
+import { mkdir, readdir, stat } from 'node:fs/promises';
 import { dirname, join, resolve } from 'node:path';
 import { createCanvas, type Canvas } from '@napi-rs/canvas';
 import { animationFrames } from '../../export/animationFrames.ts';
@@ -85,10 +85,7 @@ export async function render(io: Io, file: string, options: RenderOptions): Prom
   await refuseDestructiveOutput({
     input: file,
     out: options.out,
-    targets:
-      kind === 'png-sequence'
-        ? Array.from({ length: frames }, (_, i) => join(options.out, pngSequenceName(i)))
-        : [options.out],
+    targets: kind === 'png-sequence' ? await sequenceTargets(options.out, frames) : [options.out],
     what: KIND_NAMES[kind],
     force: options.force,
   });
@@ -236,6 +233,16 @@ async function createSink(
     case 'lottie':
       throw new Error('a Lottie file is written by renderLottie, not by a frame sink');
   }
+}
+
+/** The files of the folder that a sequence of `frames` PNGs will replace (one listing, not a stat per frame). */
+async function sequenceTargets(folder: string, frames: number): Promise<string[]> {
+  const targets: string[] = [];
+  for (const name of await readdir(folder).catch(() => [])) {
+    const index = Number(/^frame-(\d+)\.png$/.exec(name)?.[1] ?? NaN);
+    if (index < frames && pngSequenceName(index) === name) targets.push(join(folder, name));
+  }
+  return targets;
 }
 
 /** Fails before the rendering, not after it, when the output cannot be written. */
