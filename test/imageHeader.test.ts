@@ -146,7 +146,8 @@ describe('readImageHeader', () => {
     const bomb = url(pngHeader(30_000, 30_000, randomBytes(1 << 20, 1)));
     const t0 = performance.now();
     expect(readImageHeader(bomb)).toEqual({ ok: true, kind: 'PNG', width: 30_000, height: 30_000 });
-    expect(performance.now() - t0).toBeLessThan(50);
+    // Decoding 900 Mpx would take seconds; the header takes microseconds (slack for a busy machine).
+    expect(performance.now() - t0).toBeLessThan(250);
   });
 });
 
