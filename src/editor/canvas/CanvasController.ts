@@ -363,6 +363,7 @@ export class CanvasController {
       // touch screens a constant too, which would thin every stroke to half its width.
       pressure: e.pointerType === 'pen' && e.pressure > 0 ? e.pressure : undefined,
       inCanvas: sx >= 0 && sy >= 0 && sx <= rect.width && sy <= rect.height,
+      alt: e.altKey,
     };
   }
 
@@ -551,6 +552,7 @@ export class CanvasController {
   // ——— Keys ———
 
   private readonly onKeyDown = (e: KeyboardEvent): void => {
+    if (e.key === 'Alt') this.setAlt(true);
     if (isTyping(e.target) || modalOpen()) return;
     if (e.code === 'Space') {
       // A new press: no pan has happened with it yet (the shortcuts read this on keyup).
@@ -580,7 +582,17 @@ export class CanvasController {
 
   private readonly onKeyUp = (e: KeyboardEvent): void => {
     if (e.code === 'Space') this.setSpace(false);
+    if (e.key === 'Alt') this.setAlt(false);
   };
+
+  /** Alt pressed or released over the canvas: the tool's hover (a handle's ring) follows at once. */
+  private setAlt(held: boolean): void {
+    if (!this.hover || this.hover.alt === held || this.gesture) return;
+    this.hover = { ...this.hover, alt: held };
+    this.currentTool()?.hover?.(this.hover);
+    this.dirty = true;
+    this.updateCursor();
+  }
 
   private setSpace(held: boolean): void {
     if (this.spaceHeld === held) return;

@@ -175,7 +175,7 @@ export function EnergyToolbar({ store, sim }: Props) {
             <ToggleButton
               key={p}
               pressed={!placingForce && particle === p}
-              title={`Paint ${p} brushes`}
+              title={`Paint ${p} brushes (Alt+drag on a handle starts one there)`}
               onClick={() =>
                 store.getState().set({ brushParticle: p, forceKind: null, selectedForceId: null })
               }

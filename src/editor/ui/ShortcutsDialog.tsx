@@ -16,6 +16,13 @@ const SHORTCUTS: { group: string; rows: [keys: string, does: string][] }[] = [
     ],
   },
   {
+    group: 'Energy brush',
+    rows: [
+      ['Drag a handle', 'Move the brush or force (drop it off the canvas: delete it)'],
+      ['Alt+drag on a handle', 'A new brush starting there (Option on a Mac)'],
+    ],
+  },
+  {
     group: 'Animation',
     rows: [
       ['Space', 'Play / Pause'],

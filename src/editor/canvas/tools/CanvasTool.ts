@@ -10,6 +10,8 @@ export interface ToolPointer {
   pressure: number | undefined;
   /** Whether the pointer is over the canvas element (false while captured outside it). */
   inCanvas: boolean;
+  /** Alt (Option on a Mac) is held: a tool's "do the other thing" (a new brush on a handle). */
+  alt?: boolean;
 }
 
 /** What tools may use: the document (through the store), the live frame, the zoom. */

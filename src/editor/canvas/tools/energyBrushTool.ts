@@ -15,7 +15,7 @@ import {
   translateForce,
 } from '../../state/commands.ts';
 import { brushDefaults, newBrushSettings } from '../../ui/brushDefaults.ts';
-import { hitBrushHandle, hitForceHandle } from '../hitBrushHandle.ts';
+import { handlePosition, hitBrushHandle, hitForceHandle } from '../hitBrushHandle.ts';
 import { polylineLength, simplifyPoints } from '../simplifyPoints.ts';
 import type { Vec } from '../view.ts';
 import type { CanvasTool, ToolContext, ToolPointer } from './CanvasTool.ts';
@@ -30,6 +30,9 @@ const CLICK_LENGTH = 10;
 /** Dropping a brush this far (screen px) outside the scene deletes it, as outside the canvas. */
 export const DELETE_MARGIN = 40;
 const DELETE_COLOR = '#dc2626';
+/** The ring round a handle under the pointer: it says "this point is taken, a drag moves it". */
+const HOVER_RING = 11;
+const HOVER_COLOR = '#111827';
 
 type State =
   | { kind: 'idle' }
@@ -72,10 +75,14 @@ const round3 = (v: number) => Math.round(v * 1000) / 1000;
  * outside the scene, deletes it instead (one undo step that restores it where it
  * was). Pressing elsewhere sketches a new brush of the chosen particle type, added
  * to the active layer and selected on release; a click without a sketch deselects.
+ * A handle under the pointer is ringed and shows the move cursor; with Alt (Option)
+ * held, a press there sketches a new brush instead, so that two brushes can start at
+ * one point (a split).
  */
 export class EnergyBrushTool implements CanvasTool {
   private state: State = { kind: 'idle' };
-  private overHandle = false;
+  /** The brush or force whose handle is under the idle pointer (it is ringed). */
+  private hovered: string | null = null;
 
   constructor(private readonly ctx: ToolContext) {}
 
@@ -83,8 +90,10 @@ export class EnergyBrushTool implements CanvasTool {
     const { store, sim } = this.ctx;
     const frame = sim.frame();
     const grab = HANDLE_GRAB / this.ctx.zoom();
-    const force = hitForceHandle(frame, p, grab);
-    const hit = force === null ? hitBrushHandle(frame, p, grab) : null;
+    // Alt: a new brush here even if a handle is here (a split starts where its trunk does).
+    const force = p.alt ? null : hitForceHandle(frame, p, grab);
+    const hit = force === null && !p.alt ? hitBrushHandle(frame, p, grab) : null;
+    this.hovered = null;
     if (force !== null || hit !== null) {
       const id = (force ?? hit)!;
       store
@@ -237,12 +246,17 @@ export class EnergyBrushTool implements CanvasTool {
   cursor(p: ToolPointer | null): string {
     if (this.state.kind === 'moving') return this.state.outside ? 'no-drop' : 'grabbing';
     if (this.state.kind === 'sketching') return 'crosshair';
-    return this.overHandle && p ? 'grab' : 'crosshair';
+    return this.hovered !== null && p ? 'move' : 'crosshair';
   }
 
   hover(p: ToolPointer | null): void {
-    this.overHandle =
-      p !== null && hitBrushHandle(this.ctx.sim.frame(), p, HANDLE_GRAB / this.ctx.zoom()) !== null;
+    if (p === null || p.alt) {
+      this.hovered = null;
+      return;
+    }
+    const frame = this.ctx.sim.frame();
+    const grab = HANDLE_GRAB / this.ctx.zoom();
+    this.hovered = hitForceHandle(frame, p, grab) ?? hitBrushHandle(frame, p, grab);
   }
 
   private isDropOutside(p: ToolPointer): boolean {
@@ -257,6 +271,22 @@ export class EnergyBrushTool implements CanvasTool {
     if (s.kind === 'sketching') this.drawSketch(ctx, s.points, scale);
     else if (s.kind === 'placing') this.drawPlacing(ctx, s.force, s.points, scale);
     else if (s.kind === 'moving' && s.outside) this.drawDeleteMark(ctx, s.id, scale);
+    else if (s.kind === 'idle' && this.hovered !== null)
+      this.drawHoverRing(ctx, this.hovered, scale);
+  }
+
+  /** A dark ring with a white edge round the hovered handle, readable on any colour. */
+  private drawHoverRing(ctx: CanvasRenderingContext2D, id: string, scale: number): void {
+    const at = handlePosition(this.ctx.sim.frame(), id);
+    if (!at) return;
+    ctx.beginPath();
+    ctx.arc(at.x, at.y, HOVER_RING / scale, 0, 2 * Math.PI);
+    ctx.strokeStyle = '#ffffff';
+    ctx.lineWidth = 4 / scale;
+    ctx.stroke();
+    ctx.strokeStyle = HOVER_COLOR;
+    ctx.lineWidth = 2 / scale;
+    ctx.stroke();
   }
 
   /** The force being placed: the wind's path, gravity's arrow, or the point's reach. */

@@ -1,0 +1,114 @@
+import { expect, test, type Page } from '@playwright/test';
+import type { Scene } from '../src/core/index.ts';
+import {
+  button,
+  canvas,
+  countNear,
+  docOf,
+  drag,
+  line,
+  pixelsOf,
+  toPage,
+  watchProblems,
+  type XY,
+} from './support/canvasPage.ts';
+
+/*
+ * What a newcomer tripped on in the editor's first hour (issue 12), done as they do
+ * it, with the mouse and the keyboard: two brushes from one point, constraints seen
+ * outside the Draw tool, a new blank scene, and the note that says work was restored.
+ */
+
+// Many pointer moves each: a trace's DOM snapshots of every one would slow these down.
+test.use({ trace: { mode: 'retain-on-failure', snapshots: false, screenshots: false } });
+
+let problems: string[] = [];
+
+test.beforeEach(async ({ page }) => {
+  problems = watchProblems(page);
+  await page.goto('/');
+  await expect(button(page, 'Add layer')).toBeVisible();
+});
+
+test.afterEach(() => {
+  expect(problems).toEqual([]);
+});
+
+/** The example's strokes gone: one layer, nothing in it. */
+async function startEmpty(page: Page): Promise<void> {
+  await button(page, 'Clear layer').click();
+  await expect.poll(async () => (await docOf<Scene>(page)).layers[0].strokes.length).toBe(0);
+}
+
+/** The square of half-side r page px round a scene point, in canvas-relative page px. */
+async function boxAround(page: Page, p: XY, r: number): Promise<[number, number, number, number]> {
+  const [px, py] = await toPage(page, p);
+  const box = (await canvas(page).boundingBox())!;
+  return [px - box.x - r, py - box.y - r, px - box.x + r, py - box.y + r];
+}
+
+const cursorOf = (page: Page) => canvas(page).evaluate((el) => el.style.cursor);
+
+test('a second brush starts where the first does with Alt; a hovered handle shows it moves', async ({
+  page,
+}) => {
+  await startEmpty(page);
+  await button(page, 'Energy brush').click();
+  await button(page, 'Smoke').click();
+  const start: XY = [300, 520];
+  await drag(page, line(start, [300, 200], 20));
+  const [first] = (await docOf<Scene>(page)).layers[0].brushes;
+  expect(first.path[0][0]).toBeCloseTo(300, 0);
+
+  // Hovering the handle: the move cursor and a ring round it; off it, the crosshair.
+  const [hx, hy] = await toPage(page, start);
+  const ring = await boxAround(page, start, 16);
+  const HOVER_RING: [number, number, number] = [0x11, 0x18, 0x27];
+  const ringPixels = async () => countNear(await pixelsOf(canvas(page)), HOVER_RING, ring, 20);
+  expect(await ringPixels()).toBe(0);
+  // The handle is found in the live frame, which follows the edit a moment later.
+  let wiggle = 0;
+  await expect
+    .poll(async () => {
+      await page.mouse.move(hx + (wiggle++ % 2), hy);
+      return cursorOf(page);
+    })
+    .toBe('move');
+  await expect.poll(ringPixels).toBeGreaterThan(20);
+  await canvas(page).screenshot({ path: '.tmp/first-hour/handle-hover.png' });
+  await page.mouse.move(hx + 80, hy - 80);
+  await expect.poll(() => cursorOf(page)).toBe('crosshair');
+  await expect.poll(ringPixels).toBe(0);
+
+  // Alt held over the handle: no ring, the crosshair; Alt+drag sketches a second brush.
+  await page.mouse.move(hx, hy);
+  await expect.poll(() => cursorOf(page)).toBe('move');
+  await page.keyboard.down('Alt');
+  await expect.poll(() => cursorOf(page)).toBe('crosshair');
+  await drag(page, line(start, [480, 320], 20));
+  await page.keyboard.up('Alt');
+
+  const brushes = (await docOf<Scene>(page)).layers[0].brushes;
+  expect(brushes).toHaveLength(2);
+  expect(brushes[0].path).toEqual(first.path);
+  expect(brushes[1].path[0][0]).toBeCloseTo(300, 0);
+  expect(brushes[1].path[0][1]).toBeCloseTo(520, 0);
+  expect(brushes[1].path.at(-1)![0]).toBeCloseTo(480, 0);
+  await expect(page.getByRole('complementary', { name: 'Layers' })).toContainText('2 brushes');
+
+  // Without Alt the handle still moves the brush it belongs to (the later one, on top).
+  await drag(page, line(start, [340, 520], 10));
+  const moved = (await docOf<Scene>(page)).layers[0].brushes;
+  expect(moved).toHaveLength(2);
+  expect(moved[1].path[0][0]).toBeCloseTo(340, 0);
+  expect(moved[0].path).toEqual(first.path);
+
+  // The shortcuts dialog tells of it.
+  await page.getByRole('button', { name: 'Keyboard shortcuts' }).click();
+  const dialog = page.getByRole('dialog', { name: 'Keyboard shortcuts' });
+  await expect(dialog.getByRole('region', { name: 'Energy brush' })).toContainText(
+    'Alt+drag on a handle',
+  );
+  await page.screenshot({ path: '.tmp/first-hour/shortcuts.png' });
+  await dialog.getByRole('button', { name: 'Close' }).click();
+});
