@@ -4,12 +4,14 @@ import {
   button,
   canvas,
   countNear,
+  dab,
   docOf,
   drag,
   line,
   pixelsOf,
   toPage,
   watchProblems,
+  type Pixels,
   type XY,
 } from './support/canvasPage.ts';
 
@@ -111,4 +113,60 @@ test('a second brush starts where the first does with Alt; a hovered handle show
   );
   await page.screenshot({ path: '.tmp/first-hour/shortcuts.png' });
   await dialog.getByRole('button', { name: 'Close' }).click();
+});
+
+type Box = [number, number, number, number];
+
+/** How far red leads green and blue, per pixel of the box: an anchor's mark, even faint. */
+function redness(p: Pixels, [x0, y0, x1, y1]: Box): number[] {
+  const out: number[] = [];
+  for (let y = Math.max(0, Math.floor(y0)); y < Math.min(p.height, y1); y++) {
+    for (let x = Math.max(0, Math.floor(x0)); x < Math.min(p.width, x1); x++) {
+      const i = 4 * (y * p.width + x);
+      out.push(p.data[i] - Math.max(p.data[i + 1], p.data[i + 2]));
+    }
+  }
+  return out;
+}
+
+/** Pixels of the box that are clearly red. */
+const countReddish = (p: Pixels, box: Box) => redness(p, box).filter((r) => r > 50).length;
+/** The reddest pixel of the box (the anchor colour #dc2626 on white leads by 182). */
+const reddest = (p: Pixels, box: Box) => Math.max(...redness(p, box));
+
+test('anchors show, faintly, in the Energy brush and Motion tools; undoing one there takes it away', async ({
+  page,
+}) => {
+  await startEmpty(page);
+  await button(page, 'Draw').click();
+  await page.getByLabel('Colour', { exact: true }).fill('#111111');
+  await drag(page, line([200, 320], [600, 320], 40));
+  await expect.poll(async () => (await docOf<Scene>(page)).layers[0].strokes.length).toBe(1);
+  await button(page, 'Anchor').click();
+  await drag(page, dab([600, 320]));
+  await expect
+    .poll(async () => (await docOf<Scene>(page)).layers[0].strokes[0].anchors.length)
+    .toBe(1);
+
+  const end = await boxAround(page, [600, 320], 24);
+  const red = async () => countReddish(await pixelsOf(canvas(page)), end);
+  await expect.poll(red).toBeGreaterThan(30);
+  expect(reddest(await pixelsOf(canvas(page)), end)).toBeGreaterThan(150);
+
+  await button(page, 'Energy brush').click();
+  await expect.poll(red).toBeGreaterThan(10);
+  await canvas(page).screenshot({ path: '.tmp/first-hour/anchor-in-energy.png' });
+  // Faint: the same mark, paler than in Draw.
+  expect(reddest(await pixelsOf(canvas(page)), end)).toBeLessThan(130);
+  await button(page, 'Motion').click();
+  await expect.poll(red).toBeGreaterThan(10);
+
+  // Undo, from the Energy brush tool: the mark goes.
+  await button(page, 'Energy brush').click();
+  await expect(button(page, 'Undo')).toHaveAttribute('title', 'Undo Anchor');
+  await button(page, 'Undo').click();
+  await expect
+    .poll(async () => (await docOf<Scene>(page)).layers[0].strokes[0].anchors)
+    .toEqual([]);
+  await expect.poll(red).toBe(0);
 });

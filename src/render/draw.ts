@@ -20,6 +20,11 @@ export interface DrawOptions<Image = unknown> {
   showField?: boolean;
   /** Anchored samples as red dots, rigid samples as green ones. */
   showConstraints?: boolean;
+  /**
+   * Opacity of the constraint marks, 0..1 (default 1): the editor shows them faintly
+   * outside the Draw tool, where they are seen but not edited.
+   */
+  constraintAlpha?: number;
   /** Brush paths with their direction and a handle at their start, and static forces. */
   showBrushes?: boolean;
   /** Id of the brush to highlight. */
@@ -57,6 +62,7 @@ export const DEFAULT_DRAW_OPTIONS = {
   showParticles: false,
   showField: false,
   showConstraints: false,
+  constraintAlpha: 1,
   showBrushes: false,
   selectedBrush: null,
   selectedForce: null,
@@ -87,6 +93,7 @@ export function draw<Image>(
     showParticles = DEFAULT_DRAW_OPTIONS.showParticles,
     showField = DEFAULT_DRAW_OPTIONS.showField,
     showConstraints = DEFAULT_DRAW_OPTIONS.showConstraints,
+    constraintAlpha = DEFAULT_DRAW_OPTIONS.constraintAlpha,
     showBrushes = DEFAULT_DRAW_OPTIONS.showBrushes,
     selectedBrush = DEFAULT_DRAW_OPTIONS.selectedBrush,
     selectedForce = DEFAULT_DRAW_OPTIONS.selectedForce,
@@ -136,7 +143,7 @@ export function draw<Image>(
     }
   }
   if (showConstraints) {
-    for (const layer of visible) drawConstraints(ctx, layer.strokes, s);
+    for (const layer of visible) drawConstraints(ctx, layer.strokes, s, constraintAlpha);
   }
   if (showParticles) {
     for (const layer of visible) drawParticles(ctx, layer.particles, s, ox, oy);

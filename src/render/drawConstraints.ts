@@ -10,13 +10,17 @@ const DOT_RADIUS = 2.5;
  * Marks constrained samples: rigid ones green, anchored ones red (drawn last, on
  * top). A run of marked samples is one thick line through them, round at its ends,
  * the look of a row of overlapping dots at a fraction of the raster work; a lone
- * sample is a dot.
+ * sample is a dot. `alpha` (0..1) fades them all alike; a run drawn as one path
+ * does not darken where its segments overlap.
  */
 export function drawConstraints(
   ctx: Canvas2D,
   strokes: readonly StrokeView[],
   scale: number,
+  alpha = 1,
 ): void {
+  // NaN or out of range: drawn whole rather than not at all.
+  ctx.globalAlpha = Number.isFinite(alpha) ? Math.min(1, Math.max(0, alpha)) : 1;
   const r = DOT_RADIUS / scale;
   ctx.lineWidth = 2 * r;
   ctx.lineCap = 'round';
@@ -46,6 +50,7 @@ export function drawConstraints(
     ctx.stroke();
     if (lone > 0) drawLoneDots(ctx, strokes, flag, color, r);
   }
+  ctx.globalAlpha = 1;
 }
 
 /** The marked samples with no marked neighbour after them and none before: dots. */

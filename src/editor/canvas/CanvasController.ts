@@ -40,6 +40,12 @@ type Pinch = { ids: [number, number]; last: { centre: Vec; distance: number } };
  * top takes the pointer and shows the tools' marks, drawn here only when they
  * change, so a stroke being drawn appears at once whatever the scene costs.
  */
+/**
+ * Opacity of anchors and rigid runs outside the Draw tool: there they cannot be
+ * brushed, but an Undo of one must still show, and they explain why a stroke stays put.
+ */
+const FAINT_CONSTRAINTS = 0.5;
+
 /** One press of Zoom in: √2, so two presses double the zoom. */
 const ZOOM_STEP = Math.SQRT2;
 
@@ -242,7 +248,9 @@ export class CanvasController {
       showParticles: s.view.showParticles,
       showField: s.view.showField,
       showBrushes: s.tool === 'energy',
-      showConstraints: s.tool === 'draw',
+      // In every tool: in Draw, where they are brushed, at full strength, elsewhere faint.
+      showConstraints: true,
+      constraintAlpha: s.tool === 'draw' ? 1 : FAINT_CONSTRAINTS,
       selectedBrush: s.selectedBrushId,
       selectedForce: s.selectedForceId,
     };

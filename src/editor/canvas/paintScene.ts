@@ -21,6 +21,8 @@ export interface ScenePaint {
   showField: boolean;
   showBrushes: boolean;
   showConstraints: boolean;
+  /** Opacity of the constraint marks (faint outside the Draw tool). */
+  constraintAlpha: number;
   selectedBrush: string | null;
   selectedForce: string | null;
 }
@@ -64,6 +66,7 @@ export function paintScene(
     showField: paint.showField,
     showBrushes: paint.showBrushes,
     showConstraints: paint.showConstraints,
+    constraintAlpha: paint.constraintAlpha,
     selectedBrush: paint.selectedBrush,
     selectedForce: paint.selectedForce,
     images,
