@@ -117,22 +117,26 @@ test('a second brush starts where the first does with Alt; a hovered handle show
 
 type Box = [number, number, number, number];
 
-/** How far red leads green and blue, per pixel of the box: an anchor's mark, even faint. */
-function redness(p: Pixels, [x0, y0, x1, y1]: Box): number[] {
+/** `measure` of each pixel of the box; by default how far red leads green and blue. */
+function pixelMap(
+  p: Pixels,
+  [x0, y0, x1, y1]: Box,
+  measure: (r: number, g: number, b: number) => number = (r, g, b) => r - Math.max(g, b),
+): number[] {
   const out: number[] = [];
   for (let y = Math.max(0, Math.floor(y0)); y < Math.min(p.height, y1); y++) {
     for (let x = Math.max(0, Math.floor(x0)); x < Math.min(p.width, x1); x++) {
       const i = 4 * (y * p.width + x);
-      out.push(p.data[i] - Math.max(p.data[i + 1], p.data[i + 2]));
+      out.push(measure(p.data[i], p.data[i + 1], p.data[i + 2]));
     }
   }
   return out;
 }
 
 /** Pixels of the box that are clearly red. */
-const countReddish = (p: Pixels, box: Box) => redness(p, box).filter((r) => r > 50).length;
+const countReddish = (p: Pixels, box: Box) => pixelMap(p, box).filter((r) => r > 50).length;
 /** The reddest pixel of the box (the anchor colour #dc2626 on white leads by 182). */
-const reddest = (p: Pixels, box: Box) => Math.max(...redness(p, box));
+const reddest = (p: Pixels, box: Box) => Math.max(...pixelMap(p, box));
 
 test('anchors show, faintly, in the Energy brush and Motion tools; undoing one there takes it away', async ({
   page,
@@ -169,4 +173,59 @@ test('anchors show, faintly, in the Energy brush and Motion tools; undoing one t
     .poll(async () => (await docOf<Scene>(page)).layers[0].strokes[0].anchors)
     .toEqual([]);
   await expect.poll(red).toBe(0);
+});
+
+/** Pixels inside the scene (a margin in from its edges) that are not its white background. */
+async function inkInScene(page: Page): Promise<number> {
+  const { width, height } = await docOf<Scene>(page);
+  const box = (await canvas(page).boundingBox())!;
+  const [ax, ay] = await toPage(page, [0, 0]);
+  const [bx, by] = await toPage(page, [width, height]);
+  const rect: Box = [ax - box.x + 4, ay - box.y + 4, bx - box.x - 4, by - box.y - 4];
+  const ink = pixelMap(await pixelsOf(canvas(page)), rect, (r, g, b) =>
+    Math.min(r, g, b) < 247 ? 1 : 0,
+  );
+  return ink.filter((v) => v === 1).length;
+}
+
+const frameCounter = (page: Page) => page.getByRole('status', { name: 'Frame counter' });
+
+test('New gives a blank scene of one empty layer from frame 0; Undo brings the example back', async ({
+  page,
+}) => {
+  const example = await docOf<Scene>(page);
+  await expect.poll(() => inkInScene(page)).toBeGreaterThan(200);
+  await expect(frameCounter(page)).not.toHaveText('Frame 0');
+  await button(page, 'Pause').click();
+
+  await button(page, 'New').click();
+  const layers = page.getByRole('complementary', { name: 'Layers' }).getByRole('listitem');
+  await expect(layers).toHaveCount(1);
+  await expect(layers).toContainText('Layer 1');
+  await expect(layers).toContainText('0 strokes · 0 brushes');
+  const blank = await docOf<Scene>(page);
+  expect(blank.layers).toMatchObject([{ name: 'Layer 1', strokes: [], brushes: [], forces: [] }]);
+  expect(blank.particles).toEqual([]);
+  expect([blank.width, blank.height]).toEqual([1280, 720]);
+  expect(blank.seed).not.toBe(example.seed);
+  expect(JSON.stringify(blank)).not.toContain('Figure');
+  // A new animation: frame 0, and nothing on the canvas.
+  await expect(frameCounter(page)).toHaveText('Frame 0');
+  await expect.poll(() => inkInScene(page)).toBe(0);
+  await page.screenshot({ path: '.tmp/first-hour/new-scene.png' });
+
+  // One undo step brings the example back whole.
+  await expect(button(page, 'Undo')).toHaveAttribute('title', 'Undo New scene');
+  await button(page, 'Undo').click();
+  expect(await docOf<Scene>(page)).toEqual(example);
+  await expect(layers).toHaveCount(example.layers.length);
+  await expect.poll(() => inkInScene(page)).toBeGreaterThan(200);
+
+  // The shortcut does the same.
+  await page.keyboard.press('Control+Alt+KeyN');
+  await expect(layers).toHaveCount(1);
+  await expect(layers).toContainText('Layer 1');
+  await expect.poll(() => inkInScene(page)).toBe(0);
+  await page.keyboard.press('Control+KeyZ');
+  await expect.poll(async () => (await docOf<Scene>(page)).layers).toEqual(example.layers);
 });

@@ -17,6 +17,7 @@ import {
   type History,
 } from '../src/editor/state/history.ts';
 import * as cmd from '../src/editor/state/commands.ts';
+import { blankScene, newSeed } from '../src/editor/state/blankScene.ts';
 import { createEditorStore } from '../src/editor/state/editorStore.ts';
 import { sceneArb } from './support/sceneArb.ts';
 
@@ -374,6 +375,43 @@ describe('history', () => {
     store.getState().redo();
     expect(store.getState().doc.layers.at(-1)!.id).toBe('l9');
     expect(store.getState().doc.layers[0].brushes.map((b) => b.id)).not.toContain('rise');
+  });
+
+  it('New replaces the document in one step: fresh on do, undo and redo, the old one back exactly', () => {
+    const store = createEditorStore(doc);
+    store.getState().edit('Add layer', cmd.addLayer('l9', 'New'));
+    store.getState().set({ selectedBrushId: 'rise', activeLayerId: 'l9' });
+    const before = store.getState().doc;
+    const blank = blankScene(42);
+    store.getState().replace('New scene', blank);
+    let s = store.getState();
+    expect(s.doc).toEqual(blank);
+    expect(s.docSerial).toBe(1);
+    expect(s.activeLayerId).toBe('l1');
+    expect(s.selectedBrushId).toBeNull();
+    expect(s.history.past.at(-1)).toMatchObject({ label: 'New scene', fresh: true });
+    expect(s.history.past).toHaveLength(2);
+    store.getState().undo();
+    s = store.getState();
+    expect(s.doc).toEqual(before);
+    expect(s.docSerial).toBe(2);
+    expect(s.activeLayerId).toBe(before.layers[0].id);
+    store.getState().redo();
+    expect(store.getState().doc).toEqual(blank);
+    expect(store.getState().docSerial).toBe(3);
+    // An ordinary edit's undo does not restart the animation.
+    store.getState().edit('Add layer', cmd.addLayer('l2', 'Layer 2'));
+    store.getState().undo();
+    expect(store.getState().docSerial).toBe(3);
+  });
+
+  it('a blank scene loads as it is: one empty layer, the default size, its seed', () => {
+    const blank = blankScene(newSeed());
+    const r = loadScene(JSON.parse(JSON.stringify(blank)));
+    expect(r.ok && r.scene).toEqual(blank);
+    expect(blank.layers).toMatchObject([{ id: 'l1', name: 'Layer 1', strokes: [], brushes: [] }]);
+    expect(blank.seed).toBeGreaterThan(0);
+    expect(blank.seed).toBeLessThan(2 ** 32);
   });
 
   // Regressions: bugs found while writing these tests, since fixed in commands.ts.

@@ -5,3 +5,4 @@ export { startAutosave, AUTOSAVE_DELAY_MS, OTHER_TAB_MESSAGE } from './startAuto
 export { openSceneFile } from './openSceneFile.ts';
 export { saveSceneFile } from './saveSceneFile.ts';
 export { installShortcuts } from './shortcuts.ts';
+export { startNewScene } from './startNewScene.ts';

@@ -1,6 +1,7 @@
 /**
  * Keyboard shortcuts, after drawing tools' habits: Ctrl/Cmd+Z undo, Ctrl/Cmd+Shift+Z
- * and Ctrl+Y redo, Ctrl/Cmd+S save (Shift: save as), Ctrl/Cmd+O open, Space
+ * and Ctrl+Y redo, Ctrl/Cmd+S save (Shift: save as), Ctrl/Cmd+O open, Ctrl/Cmd+Alt+N
+ * new scene (Ctrl+N alone is the browser's new window, which a page cannot take), Space
  * play/pause, B draw, E energy brush, Delete/Backspace delete the selected brush, Esc
  * deselect, R reset.
  *
@@ -15,6 +16,7 @@ import { panState } from '../canvas/panState.ts';
 import { modalOpen } from '../ui/modalOpen.ts';
 import { openSceneFile } from './openSceneFile.ts';
 import { saveSceneFile } from './saveSceneFile.ts';
+import { startNewScene } from './startNewScene.ts';
 
 /** What the shortcuts need of the live simulation. */
 export interface ResettableSimulation {
@@ -102,6 +104,13 @@ export function installShortcuts(store: EditorStore, sim: ResettableSimulation):
       return;
     }
 
+    // AltGr reports as Ctrl+Alt: AltGr+N types a letter on some layouts, not a shortcut.
+    if (mod && e.altKey && !e.shiftKey && key === 'n' && !e.getModifierState('AltGraph')) {
+      if (typing) return;
+      e.preventDefault();
+      if (!e.repeat) startNewScene(store);
+      return;
+    }
     if (mod && !e.altKey) {
       if (key === 's') {
         e.preventDefault();

@@ -7,7 +7,7 @@
 import { createStore } from 'zustand/vanilla';
 import type { Draft } from 'immer';
 import type { ForceKind, Scene } from '../../core/index.ts';
-import { commit, emptyHistory, redo, undo, type History } from './history.ts';
+import { commit, commitReplace, emptyHistory, redo, undo, type History } from './history.ts';
 
 export type Tool = 'draw' | 'energy' | 'motion' | 'design';
 /** What the pointer does in the Draw tool. */
@@ -31,8 +31,9 @@ export interface ViewOptions {
 export interface EditorState {
   doc: Scene;
   /**
-   * Counts the documents loaded whole (Open): the live animation starts each one at
-   * frame 0, as the command line and the player do, where an edit patches the world.
+   * Counts the documents loaded whole (Open, New, and undoing or redoing New): the
+   * live animation starts each one at frame 0, as the command line and the player
+   * do, where an edit patches the world.
    */
   docSerial: number;
   history: History;
@@ -75,6 +76,11 @@ export interface EditorActions {
   redo(): void;
   /** Replace the document (Open, restore): a fresh history, the first layer active. */
   load(doc: Scene): void;
+  /**
+   * Replace the document as one undoable command (New): the animation starts it at
+   * frame 0, its first layer active, nothing selected; Undo brings the old one back.
+   */
+  replace(label: string, doc: Scene): void;
   set(partial: Partial<Omit<EditorState, 'doc' | 'history'>>): void;
   notify(kind: 'error' | 'info', text: string, details?: string[], action?: MessageAction): void;
   dismiss(id: number): void;
@@ -110,13 +116,20 @@ export function createEditorStore(doc: Scene) {
     },
     undo() {
       const s = get();
+      const fresh = s.history.past.at(-1)?.fresh === true;
       const result = undo(s.doc, s.history);
-      if (result) set(keepSelectionValid(result.doc, result, s));
+      if (result) set(afterReplace(fresh, keepSelectionValid(result.doc, result, s), s));
     },
     redo() {
       const s = get();
+      const fresh = s.history.future.at(-1)?.fresh === true;
       const result = redo(s.doc, s.history);
-      if (result) set(keepSelectionValid(result.doc, result, s));
+      if (result) set(afterReplace(fresh, keepSelectionValid(result.doc, result, s), s));
+    },
+    replace(label, next) {
+      const s = get();
+      const result = commitReplace(s.doc, s.history, label, next);
+      if (result) set(afterReplace(true, result, s));
     },
     load(next) {
       set({
@@ -141,6 +154,26 @@ export function createEditorStore(doc: Scene) {
       set({ messages: get().messages.filter((m) => m.id !== id) });
     },
   }));
+}
+
+/**
+ * After the document was replaced whole (`fresh`): a new animation from frame 0, its
+ * first layer active, no selection (the old ids may name other things in it).
+ */
+function afterReplace<T extends { doc: Scene }>(
+  fresh: boolean,
+  change: T,
+  s: EditorState,
+): T & Partial<EditorState> {
+  if (!fresh) return change;
+  return {
+    ...change,
+    docSerial: s.docSerial + 1,
+    activeLayerId: change.doc.layers[0]?.id ?? null,
+    selectedBrushId: null,
+    selectedForceId: null,
+    selectedStrokeId: null,
+  };
 }
 
 /** After a document change, drop a selection or active layer that no longer exists. */

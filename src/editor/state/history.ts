@@ -12,6 +12,11 @@ export interface HistoryEntry {
   undo: Patch[];
   /** Consecutive edits with the same key (a slider drag) merge into one entry. */
   mergeKey: string | null;
+  /**
+   * The change replaced the whole document (New): doing or undoing it starts the
+   * animation afresh, at frame 0, as opening a file does, instead of patching it.
+   */
+  fresh?: boolean;
 }
 
 export interface History {
@@ -54,6 +59,24 @@ export function commit(
   const past = [...history.past, { label, redo, undo, mergeKey }];
   if (past.length > HISTORY_LIMIT) past.splice(0, past.length - HISTORY_LIMIT);
   return { doc: next, history: { past, future: [] } };
+}
+
+/**
+ * Replace the whole document by `next` as one command (New): one undo step that
+ * brings the old document back whole. Null when `next` is the document already.
+ */
+export function commitReplace(
+  doc: Scene,
+  history: History,
+  label: string,
+  next: Scene,
+): { doc: Scene; history: History } | null {
+  if (next === doc) return null;
+  // A recipe that returns a value replaces the root: one patch each way, path [].
+  const [replaced, redo, undo] = produceWithPatches(doc, () => next);
+  const past = [...history.past, { label, redo, undo, mergeKey: null, fresh: true }];
+  if (past.length > HISTORY_LIMIT) past.splice(0, past.length - HISTORY_LIMIT);
+  return { doc: replaced, history: { past, future: [] } };
 }
 
 export function undo(doc: Scene, history: History): { doc: Scene; history: History } | null {

@@ -89,6 +89,14 @@ export const RedoIcon = () => (
   </Icon>
 );
 
+export const NewIcon = () => (
+  <Icon>
+    <path d="M14 3.5H7A1.5 1.5 0 0 0 5.5 5v14A1.5 1.5 0 0 0 7 20.5h10a1.5 1.5 0 0 0 1.5-1.5V8Z" />
+    <path d="M14 3.5V8h4.5" />
+    <path d="M12 11v6m-3-3h6" />
+  </Icon>
+);
+
 export const OpenIcon = () => (
   <Icon>
     <path d="M3.5 19V6.5a1.5 1.5 0 0 1 1.5-1.5h4l2 2h7.5a1.5 1.5 0 0 1 1.5 1.5V11" />

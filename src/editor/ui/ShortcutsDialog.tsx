@@ -47,6 +47,7 @@ const SHORTCUTS: { group: string; rows: [keys: string, does: string][] }[] = [
       ['Ctrl+Shift+Z (Ctrl+Y on Windows)', 'Redo'],
       ['Ctrl+S', 'Save (Ctrl+Shift+S: save as)'],
       ['Ctrl+O', 'Open'],
+      ['Ctrl+Alt+N', 'New scene (Undo brings the old one back)'],
     ],
   },
   {

@@ -1,6 +1,6 @@
 import { useEffect, useRef, useState } from 'react';
 import { useStore } from 'zustand';
-import { openSceneFile, saveSceneFile } from '../persistence/index.ts';
+import { openSceneFile, saveSceneFile, startNewScene } from '../persistence/index.ts';
 import type { Simulation } from '../live/Simulation.ts';
 import type { EditorStore } from '../state/editorStore.ts';
 import { ExportDialog } from '../export/ExportDialog.tsx';
@@ -8,6 +8,7 @@ import { ExportProgress } from '../export/ExportProgress.tsx';
 import { ShortcutsButton } from './ShortcutsDialog.tsx';
 import {
   ExportIcon,
+  NewIcon,
   OpenIcon,
   PauseIcon,
   PlayIcon,
@@ -90,6 +91,14 @@ export function TopBar({ store, sim }: Props) {
       </div>
 
       <div className="group" role="group" aria-label="File">
+        <button
+          type="button"
+          title="New scene: blank, one layer (Ctrl+Alt+N); Undo brings this one back"
+          onClick={() => startNewScene(store)}
+        >
+          <NewIcon />
+          New
+        </button>
         <button
           type="button"
           title="Open a scene file"
