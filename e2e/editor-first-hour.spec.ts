@@ -229,3 +229,77 @@ test('New gives a blank scene of one empty layer from frame 0; Undo brings the e
   await page.keyboard.press('Control+KeyZ');
   await expect.poll(async () => (await docOf<Scene>(page)).layers).toEqual(example.layers);
 });
+
+/** The autosaved record's scene and play state, read from IndexedDB (null while there is none). */
+async function autosaved(page: Page): Promise<{ scene: Scene; playing?: boolean } | null> {
+  return page.evaluate(
+    () =>
+      new Promise<{ scene: Scene; playing?: boolean } | null>((resolve) => {
+        const open = indexedDB.open('energy-brushes-autosave');
+        // Not created here: a database without the editor's store would break its autosave.
+        open.onupgradeneeded = () => open.transaction?.abort();
+        open.onerror = () => resolve(null);
+        open.onsuccess = () => {
+          const conn = open.result;
+          if (!conn.objectStoreNames.contains('autosave')) {
+            conn.close();
+            resolve(null);
+            return;
+          }
+          const get = conn.transaction('autosave').objectStore('autosave').get('document');
+          get.onsuccess = () => {
+            conn.close();
+            const r = get.result as { text: string; playing?: boolean } | undefined;
+            resolve(r ? { scene: JSON.parse(r.text) as Scene, playing: r.playing } : null);
+          };
+          get.onerror = () => resolve(null);
+        };
+      }),
+  );
+}
+
+test('after a reload the work comes back paused, with a note that offers a new scene', async ({
+  page,
+}) => {
+  await startEmpty(page);
+  await button(page, 'Draw').click();
+  await page.getByLabel('Colour', { exact: true }).fill('#111111');
+  await drag(page, line([200, 300], [600, 300], 30));
+  await button(page, 'Pause').click();
+  const drawn = await docOf<Scene>(page);
+  expect(drawn.layers[0].strokes).toHaveLength(1);
+  // The autosave has the stroke and the pause (what the reload will read).
+  await expect
+    .poll(async () => {
+      const r = await autosaved(page);
+      return r && { strokes: r.scene.layers[0].strokes.length, playing: r.playing };
+    })
+    .toEqual({ strokes: 1, playing: false });
+
+  await page.reload();
+  const note = page.getByRole('status').filter({ hasText: 'Restored your last session' });
+  await expect(note).toBeVisible();
+  expect(await docOf<Scene>(page)).toEqual(drawn);
+  await expect(button(page, 'Play')).toBeVisible();
+  await expect(frameCounter(page)).toHaveText('Frame 0');
+  await expect.poll(() => inkInScene(page)).toBeGreaterThan(100);
+  await page.screenshot({ path: '.tmp/first-hour/restored-note.png' });
+
+  // Its action does what New does, and the note goes.
+  await note.getByRole('button', { name: 'Start a new scene' }).click();
+  await expect(note).toBeHidden();
+  const layers = page.getByRole('complementary', { name: 'Layers' }).getByRole('listitem');
+  await expect(layers).toHaveCount(1);
+  await expect(layers).toContainText('Layer 1');
+  await expect.poll(() => inkInScene(page)).toBe(0);
+  await expect(button(page, 'Undo')).toHaveAttribute('title', 'Undo New scene');
+
+  // Dismissed instead, the note goes and the work stays.
+  await button(page, 'Undo').click();
+  await expect.poll(async () => (await autosaved(page))?.scene.layers[0].strokes.length).toBe(1);
+  await page.reload();
+  await expect(note).toBeVisible();
+  await note.getByRole('button', { name: 'Dismiss' }).click();
+  await expect(note).toBeHidden();
+  expect(await docOf<Scene>(page)).toEqual(drawn);
+});

@@ -206,6 +206,72 @@ describe('the first write', () => {
   });
 });
 
+describe('the restored session', () => {
+  /** A page as main.tsx starts one: the restored play state set before autosave starts. */
+  async function startRestoring(): Promise<EditorStore> {
+    const outcome = await p.restoreOutcome();
+    const store = createEditorStore(outcome.scene ?? example());
+    if (outcome.playing != null) store.getState().set({ playing: outcome.playing });
+    stops.push(p.startAutosave(store, DELAY));
+    return store;
+  }
+
+  it('says so, once, with a way to a new scene that Undo takes back', async () => {
+    const saved = example();
+    saved.layers[0].name = 'Saved work';
+    storeRecord(saved, 2);
+    const store = await startPage();
+    await settle();
+    const notes = store.getState().messages.filter((m) => m.text === p.RESTORED_MESSAGE);
+    expect(notes).toHaveLength(1);
+    expect(notes[0]).toMatchObject({ kind: 'info', action: { label: 'Start a new scene' } });
+    notes[0].action!.run();
+    expect(store.getState().doc.layers.map((l) => l.name)).toEqual(['Layer 1']);
+    expect(texts(store)).not.toContain(p.RESTORED_MESSAGE);
+    store.getState().undo();
+    expect(store.getState().doc.layers[0].name).toBe('Saved work');
+  });
+
+  it('says nothing when there was nothing to restore', async () => {
+    const store = await startPage();
+    await settle();
+    expect(texts(store)).toEqual([]);
+  });
+
+  it('keeps the play state: a pause is written with the work and comes back paused', async () => {
+    const store = await startPage();
+    edit(store);
+    store.getState().set({ playing: false });
+    await settle();
+    expect(stored()).toMatchObject({ revision: 1, playing: false });
+    for (const stop of stops) stop();
+    stops = [];
+    vi.resetModules();
+    p = await import('../src/editor/persistence/index.ts');
+    const again = await startRestoring();
+    expect(again.getState().playing).toBe(false);
+    expect(again.getState().doc).toEqual(store.getState().doc);
+  });
+
+  it('a pause alone is written when there is saved work, but not for the untouched example', async () => {
+    const store = await startPage();
+    store.getState().set({ playing: false });
+    await settle();
+    expect(idb.writes).toBe(0);
+    edit(store);
+    await settle();
+    store.getState().set({ playing: true });
+    await settle();
+    expect(stored()).toMatchObject({ revision: 2, playing: true });
+  });
+
+  it('a record of an older editor, without a play state, plays', async () => {
+    storeRecord(example(), 1);
+    const store = await startRestoring();
+    expect(store.getState().playing).toBe(true);
+  });
+});
+
 describe('closing the page', () => {
   it('keeps the edits of the last moments, written on the next start', async () => {
     const store = await startPage();
@@ -307,7 +373,8 @@ describe('two tabs', () => {
     other.postMessage({ nonsense: true });
     await settle();
     other.close();
-    expect(store.getState().messages).toEqual([]);
+    // Only the note that the work was restored: no word of another tab.
+    expect(texts(store)).toEqual([p.RESTORED_MESSAGE]);
     edit(store);
     await settle();
     expect(stored()!.revision).toBe(6);

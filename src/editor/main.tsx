@@ -9,7 +9,7 @@ import smoke from '../../examples/smoke.json';
 import { LiveSimulation } from './live/LiveSimulation.ts';
 import type { Simulation } from './live/Simulation.ts';
 import { WorkerSimulation } from './live/WorkerSimulation.ts';
-import { installShortcuts, restoreAutosave, startAutosave } from './persistence/index.ts';
+import { installShortcuts, restoreOutcome, startAutosave } from './persistence/index.ts';
 import { createEditorStore } from './state/editorStore.ts';
 import { App } from './ui/App.tsx';
 
@@ -20,14 +20,19 @@ async function start(): Promise<void> {
   // Autosave must not write before the saved copy has been read: if reading fails,
   // the copy may still be there, so autosave stays off and the user is told why.
   let restored: Scene | null = null;
+  let restoredPlaying: boolean | null = null;
   let restoreError: string | null = null;
   try {
-    restored = await restoreAutosave();
+    const outcome = await restoreOutcome();
+    restored = outcome.scene;
+    restoredPlaying = outcome.playing ?? null;
   } catch (e) {
     restoreError = e instanceof Error ? e.message : String(e);
   }
 
   const store = createEditorStore(restored ?? defaultExample());
+  // Paused as it was left: set before the animation starts, so not one frame plays.
+  if (restoredPlaying !== null) store.getState().set({ playing: restoredPlaying });
   // The animation runs in a worker where the browser can paint a canvas from one
   // (?worker=0 keeps it on the main thread, for comparison).
   const inWorker =

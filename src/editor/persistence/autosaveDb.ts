@@ -23,6 +23,11 @@ export interface AutosaveRecord {
   tabId: string;
   /** `Date.now()` of the write, for people reading the store in devtools. */
   savedAt: number;
+  /**
+   * Whether the animation was playing (false: paused), so a reload continues as the
+   * user left it. Absent in records of older editors: then it plays, as it used to.
+   */
+  playing?: boolean;
 }
 
 /** This tab, for telling its own saves from other tabs' (a reload is a new tab). */
@@ -72,9 +77,13 @@ export class AutosaveConflict extends Error {
  * if the stored revision is not `expected` (another tab wrote in between), nothing is
  * written and the promise rejects with AutosaveConflict. `expected === null` means
  * "this tab never read the stored copy": then any existing record is a conflict.
- * Resolves to the revision written.
+ * Resolves to the revision written. `playing` is the play state saved with it.
  */
-export async function writeDocumentRecord(text: string, expected: number | null): Promise<number> {
+export async function writeDocumentRecord(
+  text: string,
+  expected: number | null,
+  playing = true,
+): Promise<number> {
   let written = -1;
   await update<unknown>(
     DOCUMENT_KEY,
@@ -85,7 +94,13 @@ export async function writeDocumentRecord(text: string, expected: number | null)
       if (expected === null ? found !== null : current !== expected)
         throw new AutosaveConflict(found);
       written = current + 1;
-      const next: AutosaveRecord = { text, revision: written, tabId: TAB_ID, savedAt: Date.now() };
+      const next: AutosaveRecord = {
+        text,
+        revision: written,
+        tabId: TAB_ID,
+        savedAt: Date.now(),
+        playing,
+      };
       return next;
     },
     store(),

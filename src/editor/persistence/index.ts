@@ -1,7 +1,12 @@
 /** Document safety: autosave and restore, Open and Save, keyboard shortcuts. */
-export { restoreAutosave, lastRestoreProblem } from './restoreAutosave.ts';
+export { restoreAutosave, restoreOutcome, lastRestoreProblem } from './restoreAutosave.ts';
 export type { RestoreProblem } from './restoreAutosave.ts';
-export { startAutosave, AUTOSAVE_DELAY_MS, OTHER_TAB_MESSAGE } from './startAutosave.ts';
+export {
+  startAutosave,
+  AUTOSAVE_DELAY_MS,
+  OTHER_TAB_MESSAGE,
+  RESTORED_MESSAGE,
+} from './startAutosave.ts';
 export { openSceneFile } from './openSceneFile.ts';
 export { saveSceneFile } from './saveSceneFile.ts';
 export { installShortcuts } from './shortcuts.ts';

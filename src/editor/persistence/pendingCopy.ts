@@ -18,6 +18,8 @@ export interface PendingCopy {
   base: number;
   /** A write of this tab was on its way: if it landed, the base is one more, by this tab. */
   afterOwnWrite: boolean;
+  /** The play state as the page closed (absent in copies of older editors). */
+  playing?: boolean;
 }
 
 function storage(): Storage | null {

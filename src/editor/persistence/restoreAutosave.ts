@@ -26,6 +26,8 @@ export interface RestoreOutcome {
   problem: RestoreProblem | null;
   /** The scene holds edits made after the stored revision (saved as the page closed): write them. */
   unsaved?: boolean;
+  /** Whether the restored scene was playing when it was saved (null: not known, or no scene). */
+  playing?: boolean | null;
 }
 
 /** Set when the last restore had something to say; `startAutosave` shows it. */
@@ -80,7 +82,13 @@ async function readOutcome(): Promise<RestoreOutcome> {
   if (pending) {
     const result = pendingApplies(pending, stored) ? parseSceneText(pending.text) : null;
     if (result?.ok) {
-      return { scene: result.scene, revision: stored?.revision ?? 0, problem: null, unsaved: true };
+      return {
+        scene: result.scene,
+        revision: stored?.revision ?? 0,
+        problem: null,
+        unsaved: true,
+        playing: playState(pending.playing),
+      };
     }
     // Made on a revision another tab has replaced since: not put over its work.
     clearPending();
@@ -112,7 +120,17 @@ async function readOutcome(): Promise<RestoreOutcome> {
       },
     };
   }
-  return { scene: result.scene, revision: value.revision, problem: null };
+  return {
+    scene: result.scene,
+    revision: value.revision,
+    problem: null,
+    playing: playState(value.playing),
+  };
+}
+
+/** A stored play state, if it is one. */
+function playState(v: unknown): boolean | null {
+  return typeof v === 'boolean' ? v : null;
 }
 
 async function keepAside(value: unknown): Promise<void> {

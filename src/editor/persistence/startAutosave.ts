@@ -27,12 +27,14 @@ import {
 import { describeStorageError } from './describeStorageError.ts';
 import { clearPending, writePending } from './pendingCopy.ts';
 import { restoreOutcome } from './restoreAutosave.ts';
+import { startNewScene } from './startNewScene.ts';
 
 export const AUTOSAVE_DELAY_MS = 500;
 export const CHANNEL_NAME = 'energy-brushes';
 
 export const OTHER_TAB_MESSAGE =
   "This work was changed in another tab. Autosave is paused here: Save a copy, or reload to continue with the other tab's version.";
+export const RESTORED_MESSAGE = 'Restored your last session';
 const UNREAD_COPY_MESSAGE =
   'Autosaved work that this tab has not opened is in the browser. Autosave is paused here so it is not replaced: Save a copy, or reload to open the autosaved work.';
 
@@ -93,6 +95,16 @@ export function startAutosave(store: EditorStore, delayMs: number = AUTOSAVE_DEL
       const id = notify('error', outcome.problem.text, outcome.problem.details);
       if (outcome.problem.storageUnavailable) failureMessage = id;
     }
+    // Work that comes back by itself says so, with the way out to a blank page.
+    if (first && outcome.scene !== null && outcome.scene === startDoc) {
+      const id: number | null = notify('info', RESTORED_MESSAGE, undefined, {
+        label: 'Start a new scene',
+        run() {
+          startNewScene(store);
+          if (id !== null) store.getState().dismiss(id);
+        },
+      });
+    }
     // The editor should start from the restored scene; if it started from something
     // else while saved work exists, that work was never shown here: do not replace it.
     if (
@@ -112,7 +124,10 @@ export function startAutosave(store: EditorStore, delayMs: number = AUTOSAVE_DEL
   });
 
   const unsubscribe = store.subscribe((s, prev) => {
-    if (s.doc === prev.doc) return;
+    // The play state is saved with the work, but is no work itself: pausing the
+    // untouched example writes nothing (the first-write rule above).
+    const played = s.playing !== prev.playing && (s.doc !== startDoc || (knownRevision ?? 0) > 0);
+    if (s.doc === prev.doc && !played) return;
     dirty = true;
     schedule();
   });
@@ -139,7 +154,7 @@ export function startAutosave(store: EditorStore, delayMs: number = AUTOSAVE_DEL
       failed(err);
       return;
     }
-    writeDocumentRecord(text, knownRevision ?? null).then(
+    writeDocumentRecord(text, knownRevision ?? null, store.getState().playing).then(
       (revision) => {
         writing = false;
         knownRevision = revision;
@@ -235,7 +250,14 @@ export function startAutosave(store: EditorStore, delayMs: number = AUTOSAVE_DEL
     if (!ready || paused || stopped || knownRevision == null || !(dirty || writing)) return;
     try {
       const text = sceneText(store.getState().doc);
-      if (writePending({ text, tabId: TAB_ID, base: knownRevision, afterOwnWrite: writing })) {
+      const copy = {
+        text,
+        tabId: TAB_ID,
+        base: knownRevision,
+        afterOwnWrite: writing,
+        playing: store.getState().playing,
+      };
+      if (writePending(copy)) {
         hasPending = true;
       }
     } catch {

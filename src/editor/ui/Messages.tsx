@@ -7,6 +7,8 @@ type Message = EditorState['messages'][number];
 
 /** Information goes away by itself after this long (ms); errors stay until dismissed. */
 const INFO_LIFETIME = 8000;
+/** Information that offers something to do stays longer: time to read it and reach the button. */
+const INFO_ACTION_LIFETIME = 20000;
 /** Details shown before the list folds (a broken file can have a hundred errors). */
 const DETAILS_SHOWN = 6;
 
@@ -28,11 +30,15 @@ function Banner({ message, onDismiss }: { message: Message; onDismiss(): void })
   // The timer belongs to the message: a re-render (another message arriving) must not restart it.
   const dismiss = useRef(onDismiss);
   dismiss.current = onDismiss;
+  const hasAction = action !== undefined;
   useEffect(() => {
     if (kind !== 'info') return;
-    const timer = setTimeout(() => dismiss.current(), INFO_LIFETIME);
+    const timer = setTimeout(
+      () => dismiss.current(),
+      hasAction ? INFO_ACTION_LIFETIME : INFO_LIFETIME,
+    );
     return () => clearTimeout(timer);
-  }, [kind]);
+  }, [kind, hasAction]);
   const shown = details.slice(0, DETAILS_SHOWN);
   const folded = details.slice(DETAILS_SHOWN);
   return (
