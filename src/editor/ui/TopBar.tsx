@@ -31,7 +31,8 @@ export function TopBar({ store, sim }: Props) {
   const playing = useStore(store, (s) => s.playing);
   const undoLabel = useStore(store, (s) => s.history.past.at(-1)?.label ?? null);
   const redoLabel = useStore(store, (s) => s.history.future.at(-1)?.label ?? null);
-  const size = useStore(store, (s) => `${s.doc.width} × ${s.doc.height} px · ${s.doc.fps} fps`);
+  const size = useStore(store, (s) => `${s.doc.width} × ${s.doc.height}`);
+  const fps = useStore(store, (s) => s.doc.fps);
   const [exporting, setExporting] = useState(false);
 
   // Failures of the file commands are shown, not lost in the console.
@@ -120,8 +121,9 @@ export function TopBar({ store, sim }: Props) {
       {exporting && <ExportDialog store={store} sim={sim} onClose={() => setExporting(false)} />}
       <ExportProgress />
 
-      <div className="doc-size" title="Scene size and frame rate">
+      <div className="doc-size" title={`Scene size and frame rate: ${size} px · ${fps} fps`}>
         {size}
+        <span className="doc-more"> px · {fps} fps</span>
       </div>
       <ShortcutsButton />
     </header>
