@@ -40,6 +40,12 @@ type Pinch = { ids: [number, number]; last: { centre: Vec; distance: number } };
  * top takes the pointer and shows the tools' marks, drawn here only when they
  * change, so a stroke being drawn appears at once whatever the scene costs.
  */
+/**
+ * Opacity of anchors and rigid runs outside the Draw tool: there they cannot be
+ * brushed, but an Undo of one must still show, and they explain why a stroke stays put.
+ */
+const FAINT_CONSTRAINTS = 0.5;
+
 /** One press of Zoom in: √2, so two presses double the zoom. */
 const ZOOM_STEP = Math.SQRT2;
 
@@ -242,7 +248,9 @@ export class CanvasController {
       showParticles: s.view.showParticles,
       showField: s.view.showField,
       showBrushes: s.tool === 'energy',
-      showConstraints: s.tool === 'draw',
+      // In every tool: in Draw, where they are brushed, at full strength, elsewhere faint.
+      showConstraints: true,
+      constraintAlpha: s.tool === 'draw' ? 1 : FAINT_CONSTRAINTS,
       selectedBrush: s.selectedBrushId,
       selectedForce: s.selectedForceId,
     };
@@ -363,6 +371,7 @@ export class CanvasController {
       // touch screens a constant too, which would thin every stroke to half its width.
       pressure: e.pointerType === 'pen' && e.pressure > 0 ? e.pressure : undefined,
       inCanvas: sx >= 0 && sy >= 0 && sx <= rect.width && sy <= rect.height,
+      alt: e.altKey,
     };
   }
 
@@ -551,6 +560,7 @@ export class CanvasController {
   // ——— Keys ———
 
   private readonly onKeyDown = (e: KeyboardEvent): void => {
+    if (e.key === 'Alt') this.setAlt(true);
     if (isTyping(e.target) || modalOpen()) return;
     if (e.code === 'Space') {
       // A new press: no pan has happened with it yet (the shortcuts read this on keyup).
@@ -580,7 +590,17 @@ export class CanvasController {
 
   private readonly onKeyUp = (e: KeyboardEvent): void => {
     if (e.code === 'Space') this.setSpace(false);
+    if (e.key === 'Alt') this.setAlt(false);
   };
+
+  /** Alt pressed or released over the canvas: the tool's hover (a handle's ring) follows at once. */
+  private setAlt(held: boolean): void {
+    if (!this.hover || this.hover.alt === held || this.gesture) return;
+    this.hover = { ...this.hover, alt: held };
+    this.currentTool()?.hover?.(this.hover);
+    this.dirty = true;
+    this.updateCursor();
+  }
 
   private setSpace(held: boolean): void {
     if (this.spaceHeld === held) return;

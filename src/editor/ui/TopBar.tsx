@@ -1,6 +1,6 @@
 import { useEffect, useRef, useState } from 'react';
 import { useStore } from 'zustand';
-import { openSceneFile, saveSceneFile } from '../persistence/index.ts';
+import { openSceneFile, saveSceneFile, startNewScene } from '../persistence/index.ts';
 import type { Simulation } from '../live/Simulation.ts';
 import type { EditorStore } from '../state/editorStore.ts';
 import { ExportDialog } from '../export/ExportDialog.tsx';
@@ -8,6 +8,7 @@ import { ExportProgress } from '../export/ExportProgress.tsx';
 import { ShortcutsButton } from './ShortcutsDialog.tsx';
 import {
   ExportIcon,
+  NewIcon,
   OpenIcon,
   PauseIcon,
   PlayIcon,
@@ -30,7 +31,8 @@ export function TopBar({ store, sim }: Props) {
   const playing = useStore(store, (s) => s.playing);
   const undoLabel = useStore(store, (s) => s.history.past.at(-1)?.label ?? null);
   const redoLabel = useStore(store, (s) => s.history.future.at(-1)?.label ?? null);
-  const size = useStore(store, (s) => `${s.doc.width} × ${s.doc.height} px · ${s.doc.fps} fps`);
+  const size = useStore(store, (s) => `${s.doc.width} × ${s.doc.height}`);
+  const fps = useStore(store, (s) => s.doc.fps);
   const [exporting, setExporting] = useState(false);
 
   // Failures of the file commands are shown, not lost in the console.
@@ -92,6 +94,14 @@ export function TopBar({ store, sim }: Props) {
       <div className="group" role="group" aria-label="File">
         <button
           type="button"
+          title="New scene: blank, one layer (Ctrl+Alt+N); Undo brings this one back"
+          onClick={() => startNewScene(store)}
+        >
+          <NewIcon />
+          New
+        </button>
+        <button
+          type="button"
           title="Open a scene file"
           onClick={() => run('Open', () => openSceneFile(store))}
         >
@@ -111,8 +121,9 @@ export function TopBar({ store, sim }: Props) {
       {exporting && <ExportDialog store={store} sim={sim} onClose={() => setExporting(false)} />}
       <ExportProgress />
 
-      <div className="doc-size" title="Scene size and frame rate">
+      <div className="doc-size" title={`Scene size and frame rate: ${size} px · ${fps} fps`}>
         {size}
+        <span className="doc-more"> px · {fps} fps</span>
       </div>
       <ShortcutsButton />
     </header>
