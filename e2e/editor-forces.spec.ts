@@ -27,6 +27,7 @@ interface DocForce {
 interface DocLayer {
   strokes: { id: string }[];
   forces: DocForce[];
+  elasticity?: number;
 }
 
 async function layers(page: Page): Promise<DocLayer[]> {
@@ -81,6 +82,12 @@ test('Gravity: a click adds it to the layer, and a strand anchored at its left e
     [208, 206],
   ]);
   await button(page, 'Energy brush').click();
+  // No elastic pull: it would hold the strand toward its drawn, level shape (a spring
+  // against gravity's 1 px a frame balances at 50 px of sag).
+  const elasticity = page.getByRole('slider', { name: 'Elasticity', exact: true });
+  await elasticity.focus();
+  await elasticity.press('Home');
+  await expect.poll(async () => (await layers(page))[0].elasticity).toBe(0);
   await button(page, 'Gravity').click();
   await drag(page, [[600, 100]]);
   const [layer] = await layers(page);
