@@ -156,6 +156,50 @@ const smoke = scene(
   },
 );
 
+/**
+ * The breeze of a flag whose pole side is at x, from `top`, w × h: a gust along its
+ * middle and two rows of swirls, turning opposite ways, along its top and bottom edges.
+ * Brush ids get `prefix-` when a prefix is given.
+ */
+function flagBreeze(prefix: string, x: number, top: number, w: number, h: number): EnergyBrush[] {
+  const id = (name: string) => (prefix ? `${prefix}-${name}` : name);
+  return [
+    brush(
+      id('gust'),
+      'wind',
+      [
+        [x - 80, top + h / 2],
+        [x + w + 260, top + h / 2],
+      ],
+      {
+        interval: 14,
+        speed: 4,
+        strength: 0.05,
+        size: 130,
+        randomness: { interval: 0.2, speed: 0, strength: 0.2, size: 0.1 },
+      },
+    ),
+    brush(
+      id('ripple'),
+      'swirl',
+      [
+        [x - 20, top + 10],
+        [x + w + 260, top + 10],
+      ],
+      { interval: 30, speed: 4, strength: 0.5, size: 70, clockwise: true },
+    ),
+    brush(
+      id('ripple2'),
+      'swirl',
+      [
+        [x - 20, top + h - 10],
+        [x + w + 260, top + h - 10],
+      ],
+      { interval: 30, speed: 4, strength: 0.5, size: 70, clockwise: false },
+    ),
+  ];
+}
+
 // Figure 15: a flag anchored to its pole, strong stretch so it keeps its length and waves.
 const flagTop = 140;
 const flagH = 180;
@@ -208,41 +252,7 @@ const flag = scene(
             },
           ),
         ],
-        brushes: [
-          brush(
-            'gust',
-            'wind',
-            [
-              [120, 230],
-              [760, 230],
-            ],
-            {
-              interval: 14,
-              speed: 4,
-              strength: 0.05,
-              size: 130,
-              randomness: { interval: 0.2, speed: 0, strength: 0.2, size: 0.1 },
-            },
-          ),
-          brush(
-            'ripple',
-            'swirl',
-            [
-              [180, 150],
-              [760, 150],
-            ],
-            { interval: 30, speed: 4, strength: 0.5, size: 70, clockwise: true },
-          ),
-          brush(
-            'ripple2',
-            'swirl',
-            [
-              [180, 310],
-              [760, 310],
-            ],
-            { interval: 30, speed: 4, strength: 0.5, size: 70, clockwise: false },
-          ),
-        ],
+        brushes: flagBreeze('', poleX, flagTop, flagW, flagH),
       }),
     ],
   },
@@ -797,41 +807,7 @@ function texturedFlag(id: string, x: number, top: number, w: number, h: number):
           },
         ),
       ],
-      brushes: [
-        brush(
-          `${id}-gust`,
-          'wind',
-          [
-            [x - 80, top + h / 2],
-            [x + w + 260, top + h / 2],
-          ],
-          {
-            interval: 14,
-            speed: 4,
-            strength: 0.05,
-            size: 130,
-            randomness: { interval: 0.2, speed: 0, strength: 0.2, size: 0.1 },
-          },
-        ),
-        brush(
-          `${id}-ripple`,
-          'swirl',
-          [
-            [x - 20, top + 10],
-            [x + w + 260, top + 10],
-          ],
-          { interval: 30, speed: 4, strength: 0.5, size: 70, clockwise: true },
-        ),
-        brush(
-          `${id}-ripple2`,
-          'swirl',
-          [
-            [x - 20, top + h - 10],
-            [x + w + 260, top + h - 10],
-          ],
-          { interval: 30, speed: 4, strength: 0.5, size: 70, clockwise: false },
-        ),
-      ],
+      brushes: flagBreeze(id, x, top, w, h),
     }),
   ];
 }

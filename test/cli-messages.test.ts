@@ -2,15 +2,12 @@
  * What the CLI prints about a user's file (issue 15, item 7): one printable line
  * per error, whatever bytes the file holds; and flags bounded so outputs cannot wrap.
  */
-import { execFile } from 'node:child_process';
 import { mkdtemp, readFile, rm, writeFile } from 'node:fs/promises';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
-import { fileURLToPath } from 'node:url';
+import { runCliIn, type CliRun } from './support/runCli.ts';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { readGif } from './readGif.ts';
-
-const BIN = fileURLToPath(new URL('../bin/energy-brushes.mjs', import.meta.url));
 
 const SCENE = {
   format: 'energy-brushes-scene',
@@ -34,20 +31,8 @@ const SCENE = {
   ],
 };
 
-interface Run {
-  code: number;
-  stdout: string;
-  stderr: string;
-}
-
-function run(args: string[]): Promise<Run> {
-  return new Promise((resolve) => {
-    execFile(process.execPath, [BIN, ...args], { cwd: dir }, (error, stdout, stderr) => {
-      const code = error ? (typeof error.code === 'number' ? error.code : 1) : 0;
-      resolve({ code, stdout, stderr });
-    });
-  });
-}
+type Run = CliRun;
+const run = (args: string[]): Promise<Run> => runCliIn(dir, args);
 
 /** C0 but the newline that ends each line, DEL, C1, bidi controls, separators. */
 // eslint-disable-next-line no-control-regex

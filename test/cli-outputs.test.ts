@@ -3,7 +3,7 @@
  * another scene without --force, and not the previous output when the command
  * fails or is interrupted.
  */
-import { execFile, spawn } from 'node:child_process';
+import { spawn } from 'node:child_process';
 import {
   link,
   mkdir,
@@ -17,69 +17,14 @@ import {
 } from 'node:fs/promises';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
-import { fileURLToPath } from 'node:url';
+import { BIN, GRASS_SCENE, runCliIn, type CliRun } from './support/runCli.ts';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 
-const BIN = fileURLToPath(new URL('../bin/energy-brushes.mjs', import.meta.url));
-
-/** One anchored stroke and a wind brush: cheap to step, a few hundred bytes per frame. */
-const SCENE = {
-  format: 'energy-brushes-scene',
-  version: 1,
-  width: 160,
-  height: 120,
-  background: '#ffffff',
-  fps: 20,
-  seed: 1,
-  layers: [
-    {
-      id: 'l1',
-      name: 'Grass',
-      strokes: [
-        {
-          id: 's1',
-          points: [
-            [80, 110],
-            [80, 30],
-          ],
-          color: '#15803d',
-          width: 4,
-          anchors: [[0, 0.1]],
-        },
-      ],
-      brushes: [
-        {
-          id: 'b1',
-          particle: 'wind',
-          path: [
-            [10, 60],
-            [150, 60],
-          ],
-          interval: 4,
-          speed: 4,
-          strength: 1,
-          size: 40,
-        },
-      ],
-    },
-  ],
-};
+const SCENE = GRASS_SCENE;
 const SCENE_TEXT = JSON.stringify(SCENE, null, 2);
 
-interface Run {
-  code: number;
-  stdout: string;
-  stderr: string;
-}
-
-function run(args: string[]): Promise<Run> {
-  return new Promise((resolve) => {
-    execFile(process.execPath, [BIN, ...args], { cwd: dir }, (error, stdout, stderr) => {
-      const code = error ? (typeof error.code === 'number' ? error.code : 1) : 0;
-      resolve({ code, stdout, stderr });
-    });
-  });
-}
+type Run = CliRun;
+const run = (args: string[]): Promise<Run> => runCliIn(dir, args);
 
 function expectRefused(r: Run, pattern: RegExp): void {
   expect(r.code, r.stderr).toBe(1);

@@ -1,79 +1,18 @@
-import { execFile } from 'node:child_process';
 import { mkdtemp, readdir, readFile, rm, writeFile } from 'node:fs/promises';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { PassThrough } from 'node:stream';
-import { fileURLToPath } from 'node:url';
 import { createCanvas, loadImage } from '@napi-rs/canvas';
+import { GRASS_SCENE, runCliIn, type CliRun } from './support/runCli.ts';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { runCli } from '../src/cli/runCli.ts';
 import { probeVideo } from './probeVideo.ts';
 import { readGif } from './readGif.ts';
 
-const BIN = fileURLToPath(new URL('../bin/energy-brushes.mjs', import.meta.url));
-
-/** A layer with one dynamic stroke anchored at its root and a wind brush across it. */
-const SCENE = {
-  format: 'energy-brushes-scene',
-  version: 1,
-  width: 160,
-  height: 120,
-  background: '#ffffff',
-  fps: 20,
-  seed: 1,
-  layers: [
-    {
-      id: 'l1',
-      name: 'Grass',
-      strokes: [
-        {
-          id: 's1',
-          points: [
-            [80, 110],
-            [80, 30],
-          ],
-          color: '#15803d',
-          width: 4,
-          anchors: [[0, 0.1]],
-        },
-      ],
-      brushes: [
-        {
-          id: 'b1',
-          particle: 'wind',
-          path: [
-            [10, 60],
-            [150, 60],
-          ],
-          interval: 4,
-          speed: 4,
-          strength: 1,
-          size: 40,
-        },
-      ],
-    },
-  ],
-};
-
-interface Run {
-  code: number;
-  stdout: string;
-  stderr: string;
-}
-
-function run(args: string[], env: Record<string, string> = {}): Promise<Run> {
-  return new Promise((resolve) => {
-    execFile(
-      process.execPath,
-      [BIN, ...args],
-      { cwd: dir, env: { ...process.env, ...env }, maxBuffer: 64 << 20 },
-      (error, stdout, stderr) => {
-        const code = error ? (typeof error.code === 'number' ? error.code : 1) : 0;
-        resolve({ code, stdout, stderr });
-      },
-    );
-  });
-}
+const SCENE = GRASS_SCENE;
+type Run = CliRun;
+const run = (args: string[], env: Record<string, string> = {}): Promise<Run> =>
+  runCliIn(dir, args, env);
 
 /** A stack trace line, as Node prints them. */
 const STACK = /^\s+at .+[(:]/m;

@@ -1,5 +1,5 @@
 import type { Layer, Scene, Stroke } from './scene.ts';
-import type { StrokeState } from './strokeState.ts';
+import { isFluidFill, isMeshed, type StrokeState } from './strokeState.ts';
 import { brushTint, compileBrush, compileParticle, type BrushState } from './energyBrush.ts';
 import { compactParticles } from './flowParticles.ts';
 import { packParticleItems } from './influence.ts';
@@ -64,10 +64,10 @@ function patchLayer(
     const old = oldStrokes.get(sdoc.id);
     // A fill that turns from a mesh into a fluid outline (or back) starts from its drawn shape.
     const sameKind =
-      old !== undefined && old.meshed === willMesh(sdoc, meshFills, old.drawn.length / 2);
+      old !== undefined && old.meshed === isMeshed(sdoc, meshFills, old.drawn.length / 2);
     if (old && sameKind && old.doc === sdoc) return old;
     if (old && sameKind && GEOMETRY.every((k) => sameValue(old.doc[k], sdoc[k])))
-      return restyle(old, sdoc);
+      return restyle(old, sdoc, meshFills);
     return compileStrokeAt(sdoc, layer.offset, meshFills);
   });
 
@@ -112,16 +112,11 @@ function sameValue(a: unknown, b: unknown): boolean {
   return a === b || JSON.stringify(a) === JSON.stringify(b);
 }
 
-/** Whether a stroke of `count` drawn samples compiles to a mesh (as compileStroke decides). */
-function willMesh(doc: Stroke, meshFills: boolean, count: number): boolean {
-  return (doc.texture !== null || (doc.fill !== null && meshFills)) && count >= 3;
-}
-
 /** A stroke whose style changed: same samples, the new document for colour, fill and the like. */
-function restyle(st: StrokeState, doc: Stroke): StrokeState {
+function restyle(st: StrokeState, doc: Stroke, meshFills: boolean): StrokeState {
   st.doc = doc;
   // A line that gains a fill on a fluid layer (or loses it) keeps its shape: only how it is drawn changes.
-  st.fluidFill = !st.meshed && doc.fill !== null && st.drawn.length / 2 >= 3;
+  st.fluidFill = isFluidFill(doc, meshFills, st.drawn.length / 2);
   st.trianglesStale = true;
   return st;
 }

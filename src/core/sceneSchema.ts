@@ -15,6 +15,7 @@ import { HEX_COLOR } from './parseColor.ts';
 import { numberSchema, type NumberRule } from './numberRule.ts';
 import { numberList, type NumberList } from './numberList.ts';
 import { DEFAULT_ELASTICITY } from './sceneDefaults.ts';
+import { MATERIAL_NAMES } from './materials.ts';
 
 // ---- numbers -------------------------------------------------------------------------
 
@@ -262,7 +263,7 @@ export const LayerSchema = z.looseObject({
       'Elastic pull toward the drawn shape: the fraction of a free sample’s offset from its drawn place taken back per frame (an extension of v1).',
     ),
   material: z
-    .enum(['cloth', 'strand', 'smoke', 'water', 'fire', 'custom'])
+    .enum([...MATERIAL_NAMES, 'custom'])
     .default('custom')
     .describe(
       'The layer’s material (an extension of v1): smoke, water and fire make filled strokes flow as outlines; the others make them meshes that keep their form.',

@@ -116,7 +116,7 @@ export function compileStroke(doc: Stroke, meshFills = true): StrokeState {
   const smp = sampleStroke(doc.points, doc.closed);
   const n0 = smp.u.length;
   const textured = doc.texture !== null;
-  const meshed = (textured || (doc.fill !== null && meshFills)) && n0 >= 3;
+  const meshed = isMeshed(doc, meshFills, n0);
   const anchored0 = new Uint8Array(n0);
   const rigid0 = new Uint8Array(n0);
   const cls = new Uint8Array(n0);
@@ -184,7 +184,7 @@ export function compileStroke(doc: Stroke, meshFills = true): StrokeState {
     dynamic: doc.dynamic,
     closed: smp.closed,
     meshed,
-    fluidFill: !meshed && doc.fill !== null && n0 >= 3,
+    fluidFill: isFluidFill(doc, meshFills, n0),
     trianglesStale: true,
     capacity,
     count: n0,
@@ -202,6 +202,19 @@ export function compileStroke(doc: Stroke, meshFills = true): StrokeState {
   };
   if (doc.dynamic) findRigidSegments(state);
   return state;
+}
+
+/**
+ * Whether a stroke of `count` drawn samples is a mesh: textured, or filled on a layer
+ * whose fills keep their form (materials.ts); fewer than three samples enclose nothing.
+ */
+export function isMeshed(doc: Stroke, meshFills: boolean, count: number): boolean {
+  return (doc.texture !== null || (doc.fill !== null && meshFills)) && count >= 3;
+}
+
+/** Whether a stroke of `count` drawn samples is a filled outline that flows (not a mesh). */
+export function isFluidFill(doc: Stroke, meshFills: boolean, count: number): boolean {
+  return !isMeshed(doc, meshFills, count) && doc.fill !== null && count >= 3;
 }
 
 /** Cumulative arc length at each of n points (and, for a loop, back at the first). */
