@@ -31,11 +31,17 @@ function needsInstall() {
 if (needsInstall()) {
   console.log('Installing dependencies (npm ci)…');
   const npm = process.platform === 'win32' ? 'npm.cmd' : 'npm';
-  let install = spawnSync(npm, ['ci', '--no-audit', '--no-fund'], { stdio: 'inherit' });
-  // npm ci refuses a lock lacking other platforms' optional packages (not served by
-  // every registry mirror); npm install honours the lock for the rest.
-  if (install.status !== 0)
+  // The lock lists every platform's optional packages, so npm ci installs cleanly.
+  // Should a registry mirror still refuse it, its usage text stays out of sight and
+  // npm install, which honours the lock for everything it can, does the job.
+  let install = spawnSync(npm, ['ci', '--no-audit', '--no-fund'], { encoding: 'utf8' });
+  if (install.status === 0) {
+    console.log(/^added .*/m.exec(install.stdout)?.[0] ?? 'Installed.');
+  } else {
+    const why = /Missing: \S+/.exec(install.stderr + install.stdout)?.[0] ?? 'see npm ci';
+    console.log(`npm ci refused the lock (${why}); trying npm install.`);
     install = spawnSync(npm, ['install', '--no-audit', '--no-fund'], { stdio: 'inherit' });
+  }
   if (install.status !== 0) {
     console.error('Installing dependencies failed; see above.');
     process.exit(install.status ?? 1);

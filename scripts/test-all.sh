@@ -62,10 +62,18 @@ needs_install() {
 if needs_install; then
   banner "Set-up: npm ci"
   start=$SECONDS
-  # npm ci refuses a lock that lacks optional packages for other platforms, which
-  # this registry mirror does not serve (e.g. @napi-rs/webcodecs for darwin); then
+  # The lock lists every platform's optional packages, so npm ci installs cleanly.
+  # Should a registry mirror still refuse it, its usage text stays out of sight and
   # npm install, which honours the lock for everything it can, does the job.
-  if ! npm ci --no-audit --no-fund && ! npm install --no-audit --no-fund; then
+  log=$(mktemp)
+  if npm ci --no-audit --no-fund >"$log" 2>&1; then
+    grep -m1 '^added' "$log" || true
+  else
+    echo "npm ci refused the lock ($(grep -m1 -o 'Missing: [^ ]*' "$log" || echo "see $log")); trying npm install."
+    npm install --no-audit --no-fund || install_failed=1
+  fi
+  rm -f "$log"
+  if [ -n "${install_failed:-}" ]; then
     record "npm install" 0 1 0 $((SECONDS - start))
     closing_line
     exit 1
