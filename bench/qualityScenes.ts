@@ -25,7 +25,10 @@ import {
  * What a material sets on a layer. Spread over the layer, so fields this branch's
  * Layer does not know yet (elasticity) ride along as extra fields.
  */
-export type MaterialSettings = Pick<Layer, 'stretch' | 'rigidity'> & { elasticity?: number };
+export type MaterialSettings = Pick<Layer, 'stretch' | 'rigidity'> & {
+  elasticity?: number;
+  flutter?: number;
+};
 
 /** The cloth material, as the Energy bar's Material choice sets it. */
 export const CLOTH: MaterialSettings = MATERIALS.cloth;

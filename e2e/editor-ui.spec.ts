@@ -205,7 +205,7 @@ test('the global tools switch the contextual toolbar', async ({ page }) => {
   }
   // Interval is when particles are emitted: no per-particle fade.
   await expect(page.getByRole('slider', { name: 'Interval fade in', exact: true })).toHaveCount(0);
-  for (const name of ['Stretch', 'Rigidity strength', 'Elasticity']) {
+  for (const name of ['Stretch', 'Rigidity strength', 'Elasticity', 'Flutter']) {
     await expect(page.getByRole('slider', { name, exact: true })).toBeVisible();
   }
   await expect(page.getByRole('combobox', { name: 'Material' })).toBeVisible();
@@ -235,7 +235,7 @@ test('the global tools switch the contextual toolbar', async ({ page }) => {
   await expect(design.getByRole('button', { name: 'Save particle' })).toBeVisible();
 });
 
-test('Material sets the layer’s stretch, rigidity and elasticity in one undoable edit', async ({
+test('Material sets the layer’s stretch, rigidity, elasticity and flutter in one undoable edit', async ({
   page,
 }) => {
   await button(page, 'Energy brush').click();
@@ -248,12 +248,14 @@ test('Material sets the layer’s stretch, rigidity and elasticity in one undoab
     await value('Stretch'),
     await value('Rigidity strength'),
     await value('Elasticity'),
+    await value('Flutter'),
   ];
   await material.selectOption({ label: 'Cloth' });
   await expect(material).toHaveValue('cloth');
   await expect.poll(() => value('Stretch')).toBe('14');
   expect(await value('Rigidity strength')).toBe('0.1');
   expect(await value('Elasticity')).toBe('0.005');
+  expect(await value('Flutter')).toBe('0.8');
   // The values stay editable; the material stays chosen.
   const stretch = page.getByRole('slider', { name: 'Stretch', exact: true });
   await stretch.focus();
@@ -269,6 +271,7 @@ test('Material sets the layer’s stretch, rigidity and elasticity in one undoab
     await value('Stretch'),
     await value('Rigidity strength'),
     await value('Elasticity'),
+    await value('Flutter'),
   ]).toEqual(before);
 });
 

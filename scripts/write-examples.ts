@@ -230,6 +230,7 @@ const flag = scene(
         stretch: 14,
         rigidity: 0.1,
         elasticity: 0.005,
+        flutter: 0.8,
         strokes: [
           // Drawn from the top at the pole, along the top, down the fly end, back along the bottom, up the pole.
           stroke(
@@ -786,6 +787,7 @@ function texturedFlag(id: string, x: number, top: number, w: number, h: number):
       stretch: 14,
       rigidity: 0.1,
       elasticity: 0.005,
+      flutter: 0.8,
       strokes: [
         stroke(
           id,

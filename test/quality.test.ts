@@ -301,11 +301,6 @@ const OPEN: Record<string, Target[]> = {
   // Hairpins narrower than the 6 px spacing, and the hinge at the torch's anchored base.
   smoke: ['smooth'],
   torch: ['smooth'],
-  // One wind brush along the flag: its particles overlap, so the push hardly varies
-  // and the flag billows once and then holds (0.010 → 0.002 px per frame). It keeps
-  // its shape and mesh; what it lacks is flutter, which the flag example gets from swirls.
-  'flag (a)': ['life'],
-  'textured flag (b)': ['life'],
 };
 
 function expectMet(scene: string, target: Target, found: string[]): void {

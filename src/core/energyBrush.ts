@@ -56,6 +56,8 @@ export interface BrushState {
   rng: Rng;
   /** Frame of the next emission. */
   nextEmit: number;
+  /** Emissions so far, made or skipped at the particle cap: each one's flutter phase. */
+  emitted: number;
   /** Which field its particles carry (FIELD_* of flowParticles.ts). */
   field: number;
   live: number;
@@ -125,6 +127,7 @@ export function compileBrush(
     // Each brush its own stream, from the scene's seed and the brush's id.
     rng: createRng(hashString(doc.id, scene.seed)),
     nextEmit: 0,
+    emitted: 0,
     live: 0,
     tint: brushTint(doc, custom),
     field: custom
@@ -166,6 +169,7 @@ export function emitParticles(
       const size = Math.max(1e-6, jitter(br.rng, 1, rnd.size));
       const late = frame - br.nextEmit;
       br.nextEmit += interval;
+      const side = Math.sin(br.emitted++ * flutterPhaseStep(d));
       if (br.length <= 0 || br.live >= MAX_PARTICLES_PER_BRUSH) continue;
       const i = reserveParticle(particles);
       particles.brush[i] = b;
@@ -176,10 +180,25 @@ export function emitParticles(
       particles.offX[i] = offX;
       particles.offY[i] = offY;
       particles.age[i] = late;
+      particles.side[i] = side;
       particles.seg[i] = 0;
       br.live++;
     }
   }
+}
+
+/**
+ * The flutter wave's length along a brush's path, in particle sizes. Particles
+ * overlap (a default brush's are 36 px apart and 60 in size), so a side that flipped
+ * from one particle to the next would cancel out; swinging over four sizes, the
+ * tilts add up into a wave that travels with the particles (240 px and 80 frames
+ * for a default brush: about a flag's length and a flap a second and a half).
+ */
+const FLUTTER_WAVELENGTH = 4;
+
+/** Phase advance of the flutter wave from one emission to the next, radians. */
+function flutterPhaseStep(d: EnergyBrush): number {
+  return (2 * Math.PI * d.interval * d.speed) / (FLUTTER_WAVELENGTH * d.size);
 }
 
 /** Fade factor 0..1 at progress t along the path: ramps over `in` and `out` fractions. */
@@ -199,11 +218,18 @@ const tintNow = new Float64Array(TINT_STRIDE);
  * frame's position, direction of travel, and faded size and strength.
  * Call after emitParticles for the same frame; writes positions for particles of
  * age 0 without moving them further.
+ *
+ * `flutter` (the layer's) tilts each particle's direction off its travel, to its
+ * side: a wind along a flag then pushes it up and down in turn as the particles pass,
+ * a wave that travels with them. That is how a real flag flaps: the vortices shed
+ * alternately from its pole push it to one side and then the other; a push along
+ * the cloth alone only stretches it, which its stretch constraint undoes.
  */
 export function moveParticles(
   brushes: BrushState[],
   particles: FlowParticles,
   advance: boolean,
+  flutter = 0,
 ): void {
   const alive = particles.alive;
   let dead = 0;
@@ -236,8 +262,18 @@ export function moveParticles(
     const ey = p[k * 2 + 3] - p[k * 2 + 1];
     particles.x[i] = p[k * 2] + ex * u + particles.offX[i];
     particles.y[i] = p[k * 2 + 1] + ey * u + particles.offY[i];
-    particles.dx[i] = len > 0 ? ex / len : 0;
-    particles.dy[i] = len > 0 ? ey / len : 1;
+    let dx = len > 0 ? ex / len : 0;
+    let dy = len > 0 ? ey / len : 1;
+    if (flutter > 0) {
+      // d + side·flutter·d⊥, normalized: the push keeps its strength.
+      const k = particles.side[i] * flutter;
+      const norm = 1 / Math.sqrt(1 + k * k);
+      const tx = (dx - k * dy) * norm;
+      dy = (dy + k * dx) * norm;
+      dx = tx;
+    }
+    particles.dx[i] = dx;
+    particles.dy[i] = dy;
     const t = s / br.length;
     const r = Math.max(1e-3, br.doc.size * particles.size[i] * fadeFactor(fade.size, t));
     const e = br.doc.strength * particles.strength[i] * fadeFactor(fade.strength, t);

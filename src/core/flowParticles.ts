@@ -20,6 +20,8 @@ export interface FlowParticles {
   offY: Float64Array;
   /** Frames since emission. */
   age: Float64Array;
+  /** −1..1, which side its flutter tilts it to (see moveParticles), set at emission. */
+  side: Float64Array;
   /** Path segment the particle is on (a search hint; paths are walked forward). */
   seg: Int32Array;
   /** Scratch for the move stage: 1 for particles that live on. */
@@ -64,6 +66,7 @@ const FIELDS = [
   'offX',
   'offY',
   'age',
+  'side',
   'x',
   'y',
   'dx',
@@ -97,6 +100,7 @@ export function createFlowParticles(capacity = 64): FlowParticles {
     offX: f(),
     offY: f(),
     age: f(),
+    side: f(),
     seg: new Int32Array(capacity),
     alive: new Uint8Array(capacity),
     x: f(),

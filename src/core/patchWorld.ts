@@ -83,7 +83,7 @@ function patchLayer(
     remap[j] = i;
     const old = layer.brushes[j];
     // Keep the emission clock, the random stream and the live count; take the rest anew.
-    return { ...fresh, rng: old.rng, nextEmit: old.nextEmit, live: old.live };
+    return { ...fresh, rng: old.rng, nextEmit: old.nextEmit, emitted: old.emitted, live: old.live };
   });
   const p = layer.particles;
   for (let k = 0; k < p.count; k++) {

@@ -149,6 +149,13 @@ export interface Layer extends Extra {
    */
   elasticity?: number;
   /**
+   * Flutter (an extension of v1): how far each flow particle of the layer tilts its
+   * push off its direction of travel, alternately to one side and the other from one
+   * particle to the next, as a transverse fraction 0..1 (1: 45°). The loader fills it
+   * in (0); code may omit it.
+   */
+  flutter?: number;
+  /**
    * The material the layer was set to (an extension of v1): 'smoke', 'water' and
    * 'fire' make its filled strokes flow as outlines; any other ('cloth', 'strand',
    * 'custom') makes them meshes that keep their form. The loader fills it in

@@ -79,6 +79,7 @@ export function defaultLayer(id: string, name: string): Layer {
     stretch: 4,
     rigidity: 0.6,
     elasticity: DEFAULT_ELASTICITY,
+    flutter: 0,
     material: 'custom',
     motion: null,
     strokes: [],

@@ -262,6 +262,11 @@ export const LayerSchema = z.looseObject({
     .describe(
       'Elastic pull toward the drawn shape: the fraction of a free sample’s offset from its drawn place taken back per frame (an extension of v1).',
     ),
+  flutter: num(FRACTION)
+    .default(0)
+    .describe(
+      'How far each flow particle tilts its push off its travel, alternately left and right from one particle to the next, as a transverse fraction (1: 45°); makes cloth wave in a wind along it (an extension of v1).',
+    ),
   material: z
     .enum([...MATERIAL_NAMES, 'custom'])
     .default('custom')

@@ -137,7 +137,7 @@ function stepLayer(layer: LayerState, t: number, probe?: (stage: Stage) => void)
   // 2–3. Emit, then move every particle along its brush path.
   emitParticles(brushes, particles, t, offset.x, offset.y);
   probe?.('emit');
-  moveParticles(brushes, particles, true);
+  moveParticles(brushes, particles, true, doc.flutter ?? 0);
   probe?.('move');
 
   // 4. Influence: p′ = p + t_g·v(s) for every free dynamic sample, v from the

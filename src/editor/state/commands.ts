@@ -82,7 +82,7 @@ export const clearLayer =
   };
 
 export const setLayer =
-  <K extends 'name' | 'visible' | 'running' | 'stretch' | 'rigidity' | 'elasticity'>(
+  <K extends 'name' | 'visible' | 'running' | 'stretch' | 'rigidity' | 'elasticity' | 'flutter'>(
     id: string,
     key: K,
     value: Layer[K],
@@ -93,8 +93,8 @@ export const setLayer =
   };
 
 /**
- * A layer's material, and with a recipe (null for Custom) its stretch, rigidity and
- * elastic pull, in one edit.
+ * A layer's material, and with a recipe (null for Custom) its stretch, rigidity,
+ * elastic pull and flutter, in one edit.
  */
 export const setMaterial =
   (id: string, material: string, settings: MaterialSettings | null) =>
@@ -106,6 +106,7 @@ export const setMaterial =
     l.stretch = settings.stretch;
     l.rigidity = settings.rigidity;
     l.elasticity = settings.elasticity;
+    l.flutter = settings.flutter;
   };
 
 export const moveLayer =

@@ -400,7 +400,7 @@ function LayerConstraints({ store }: { store: EditorStore }) {
   const id = layer?.id ?? null;
   const change = (
     label: string,
-    key: 'stretch' | 'rigidity' | 'elasticity',
+    key: 'stretch' | 'rigidity' | 'elasticity' | 'flutter',
     value: number,
     committing: boolean,
   ) => {
@@ -418,7 +418,7 @@ function LayerConstraints({ store }: { store: EditorStore }) {
     <Section title={layer ? `Layer · ${layer.name}` : 'Layer'} className="constraints">
       <label
         className="material"
-        title="Sets stretch, rigidity and elasticity for this layer. Cloth and Custom make filled shapes meshes that keep their form; Smoke, Water and Fire make them flow"
+        title="Sets stretch, rigidity, elasticity and flutter for this layer. Cloth and Custom make filled shapes meshes that keep their form; Smoke, Water and Fire make them flow"
       >
         <span>Material</span>
         <select
@@ -466,6 +466,17 @@ function LayerConstraints({ store }: { store: EditorStore }) {
         disabled={!layer}
         format={(v) => `${(v * 100).toFixed(1)}%`}
         onChange={(v, c) => change('Change elasticity', 'elasticity', v, c)}
+      />
+      <Slider
+        label="Flutter"
+        title="How far the particles push to one side and then the other as they pass: makes cloth wave in a wind along it"
+        min={0}
+        max={1}
+        step={0.05}
+        value={layer?.flutter ?? 0}
+        disabled={!layer}
+        format={(v) => v.toFixed(2)}
+        onChange={(v, c) => change('Change flutter', 'flutter', v, c)}
       />
     </Section>
   );
