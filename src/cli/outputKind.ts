@@ -2,7 +2,7 @@ import { stat } from 'node:fs/promises';
 import { extname } from 'node:path';
 import { UserError } from './UserError.ts';
 
-export type OutputKind = 'gif' | 'webm' | 'mp4' | 'png' | 'png-sequence' | 'lottie';
+export type OutputKind = 'gif' | 'webm' | 'mp4' | 'png' | 'svg' | 'png-sequence' | 'lottie';
 
 /** What `render --out OUT` writes: by extension, or a PNG sequence for a folder. */
 export async function outputKind(out: string): Promise<OutputKind> {
@@ -15,12 +15,13 @@ export async function outputKind(out: string): Promise<OutputKind> {
     case '.webm':
     case '.mp4':
     case '.png':
+    case '.svg':
       return ext.slice(1) as OutputKind;
     case '.json':
       return 'lottie';
     default:
       throw new UserError(
-        `--out ${out}: unknown kind of output; use a .gif, .webm, .mp4, .png or .json (Lottie) file, or a folder/ for a PNG sequence`,
+        `--out ${out}: unknown kind of output; use a .gif, .webm, .mp4, .png, .svg or .json (Lottie) file, or a folder/ for a PNG sequence`,
       );
   }
 }

@@ -23,6 +23,9 @@ const OPTIONS = {
   scale: { type: 'string' },
   loop: { type: 'boolean' },
   force: { type: 'boolean' },
+  width: { type: 'string' },
+  height: { type: 'string' },
+  spacing: { type: 'string' },
 } as const;
 
 type OptionName = keyof typeof OPTIONS;
@@ -33,6 +36,7 @@ const COMMAND_OPTIONS: Record<CommandName, readonly OptionName[]> = {
   simulate: ['frames', 'every', 'out', 'force'],
   render: ['out', 'frames', 'fps', 'scale', 'loop', 'force'],
   examples: [],
+  import: ['out', 'width', 'height', 'spacing', 'force'],
 };
 
 const VALUE_FLAGS = new Set(
@@ -168,6 +172,24 @@ async function dispatch(argv: readonly string[], io: Io): Promise<void> {
             : parseRangeFlag('fps', values.fps, SCENE_LIMITS.minFps, SCENE_LIMITS.maxFps),
         scale: values.scale === undefined ? 1 : parsePositiveFlag('scale', values.scale, 16),
         loop: values.loop === true,
+        force: values.force === true,
+      });
+    }
+    case 'import': {
+      const path = file();
+      const { importCommand } = await import('./commands/import.ts');
+      const size = (name: 'width' | 'height') => {
+        const v = values[name];
+        return v === undefined
+          ? null
+          : parseIntegerFlag(name, v, SCENE_LIMITS.minCanvasSize, SCENE_LIMITS.maxCanvasSize);
+      };
+      return importCommand(io, path, {
+        out: values.out ?? null,
+        width: size('width'),
+        height: size('height'),
+        spacing:
+          values.spacing === undefined ? null : parsePositiveFlag('spacing', values.spacing, 1000),
         force: values.force === true,
       });
     }

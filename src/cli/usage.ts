@@ -4,6 +4,7 @@ export const COMMAND_USAGE = {
   simulate: 'simulate FILE --frames N [--every K] [--out trace.json] [--force]',
   render: 'render FILE --out OUT [--frames N] [--fps F] [--scale S] [--loop] [--force]',
   examples: 'examples [NAME]',
+  import: 'import FILE.svg [--out scene.json] [--width W] [--height H] [--spacing S] [--force]',
 } as const;
 
 export type CommandName = keyof typeof COMMAND_USAGE;
@@ -25,7 +26,7 @@ const DETAILS: Record<CommandName, string[]> = {
   ],
   render: [
     'Renders N frames (default: 2 s at the scene fps) to OUT: a .gif, .webm or',
-    '.mp4 file, a .png of the last frame, a .json Lottie animation (each stroke',
+    '.mp4 file, a .png or .svg of the last frame, a .json Lottie animation (each stroke',
     'a shape layer key-framed every frame, a texture an image layer where its',
     'mesh stays rigid), or a folder/ for frame-0000.png, ….',
     '--fps sets the playback rate, 1 to 240 (default the scene fps; a GIF keeps',
@@ -36,6 +37,15 @@ const DETAILS: Record<CommandName, string[]> = {
     ...OUTPUT_SAFETY,
   ],
   examples: ['Lists the bundled example scenes, or prints the one called NAME.'],
+  import: [
+    'Turns an SVG drawing into a scene (stdout unless --out): each shape a',
+    'dynamic stroke with no constraints, curves sampled every S px (default 6),',
+    'transforms applied, colours, widths and opacity kept, closed shapes filled;',
+    'top-level groups become layers. The viewBox fits W×H (default: the',
+    "drawing's own size), centred. What is converted or skipped (text, images,",
+    'gradients, clones, …) is said in one warning per kind.',
+    ...OUTPUT_SAFETY,
+  ],
 };
 
 /** The whole help text, or one command's. */

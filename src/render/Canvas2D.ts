@@ -47,3 +47,6 @@ export interface DrawableImage {
 export interface ImageLookup<Image> {
   get(url: string): Image | undefined;
 }
+
+/** The path calls alone: what the ink outline tracers need (a canvas, or an SVG path recorder). */
+export type PathSink = Pick<Canvas2D, 'moveTo' | 'lineTo' | 'arc' | 'closePath'>;

@@ -1,4 +1,4 @@
-import type { Canvas2D } from './Canvas2D.ts';
+import type { PathSink } from './Canvas2D.ts';
 
 /**
  * Below this turn (radians) an outer join is a straight line, not an arc: the gap
@@ -30,7 +30,7 @@ let scratch = new Float64Array(1024);
  * caller then traces the union instead.
  */
 export function traceInkContour(
-  ctx: Canvas2D,
+  ctx: PathSink,
   xy: ArrayLike<number>,
   width: ArrayLike<number>,
   count: number,
@@ -124,7 +124,7 @@ export function traceInkContour(
  * (0: "m", forward; 4: "k", backward), round the sample's disc.
  */
 function join(
-  ctx: Canvas2D,
+  ctx: PathSink,
   xy: ArrayLike<number>,
   width: ArrayLike<number>,
   t: Float64Array,
@@ -160,7 +160,7 @@ function join(
 
 /** A round cap at (cx, cy) from the current point (ax, ay) round to (bx, by). */
 function cap(
-  ctx: Canvas2D,
+  ctx: PathSink,
   cx: number,
   cy: number,
   r: number,

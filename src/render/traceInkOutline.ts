@@ -1,4 +1,4 @@
-import type { Canvas2D } from './Canvas2D.ts';
+import type { PathSink } from './Canvas2D.ts';
 
 /**
  * Adds to the current path the outline of a line of varying width through the
@@ -12,7 +12,7 @@ import type { Canvas2D } from './Canvas2D.ts';
  * pieces overlap (which separate `stroke()` calls per segment would).
  */
 export function traceInkOutline(
-  ctx: Canvas2D,
+  ctx: PathSink,
   xy: ArrayLike<number>,
   width: ArrayLike<number>,
   count: number,
@@ -50,7 +50,7 @@ export function traceInkOutline(
  * tangent points are pᵢ + rᵢ·m.
  */
 function traceTangentQuad(
-  ctx: Canvas2D,
+  ctx: PathSink,
   x1: number,
   y1: number,
   r1: number,

@@ -6,6 +6,7 @@ import { createGifEncoder } from '../../export/createGifEncoder.ts';
 import { createLottieBuilder } from '../../export/lottie.ts';
 import { createLoopMeter, describeLoopJump } from '../../export/loopMeter.ts';
 import { describeLoop, planLoop } from '../../export/planLoop.ts';
+import { svgFrame } from '../../export/svgFrame.ts';
 import { pngSequenceName } from '../../export/node/writePngSequence.ts';
 import { printable } from '../../core/index.ts';
 import { draw } from '../../render/draw.ts';
@@ -40,6 +41,7 @@ const KIND_NAMES: Record<OutputKind, string> = {
   webm: 'a WebM video',
   mp4: 'an MP4 video',
   png: 'a PNG',
+  svg: 'an SVG',
   'png-sequence': 'a PNG frame',
   lottie: 'a Lottie animation',
 };
@@ -93,6 +95,10 @@ export async function render(io: Io, file: string, options: RenderOptions): Prom
 
   if (kind === 'lottie') {
     await renderLottie(io, scene, loop, frames, fps, options, images);
+    return;
+  }
+  if (kind === 'svg') {
+    await renderSvg(io, scene, loop, frames, options.out);
     return;
   }
   const canvas = createCanvas(width, height);
@@ -171,13 +177,46 @@ async function renderLottie(
   }
 }
 
+/** `--out x.svg`: the last frame as vector paths, at the scene's size (see export/svgFrame.ts). */
+async function renderSvg(
+  io: Io,
+  scene: Awaited<ReturnType<typeof readScene>>['scene'],
+  loop: ReturnType<typeof planLoop> | null,
+  frames: number,
+  out: string,
+): Promise<void> {
+  const progress = progressBar(io.stderr, 'render', frames);
+  let svg = '';
+  let textures = 0;
+  try {
+    let i = 0;
+    for (const frame of animationFrames(scene, loop, frames)) {
+      // A frame is a view of the world until its next step: write it out now.
+      if (++i === frames)
+        ({
+          svg,
+          skipped: { textures },
+        } = svgFrame(frame));
+      progress.update(i);
+    }
+  } finally {
+    progress.end();
+  }
+  if (textures > 0)
+    io.stderr.write(
+      `warning: ${textures} textured strokes: the SVG has their fill and outline, not their picture\n`,
+    );
+  await writeOut(out, new TextEncoder().encode(svg));
+  io.stderr.write(`wrote ${out}: frame ${frames - 1} as SVG, ${scene.width}×${scene.height}\n`);
+}
+
 /** Above 50 fps a GIF keeps every k-th frame, so it still plays in real time. */
 function gifFrameStep(fps: number): number {
   return Math.ceil(fps / GIF_MAX_FPS);
 }
 
 async function createSink(
-  kind: OutputKind,
+  kind: Exclude<OutputKind, 'lottie' | 'svg'>,
   out: string,
   width: number,
   height: number,
@@ -230,8 +269,6 @@ async function createSink(
         finish: async () => writeOut(out, await video.finish()),
       };
     }
-    case 'lottie':
-      throw new Error('a Lottie file is written by renderLottie, not by a frame sink');
   }
 }
 
