@@ -46,4 +46,26 @@ export default tseslint.config(
       ],
     },
   },
+  {
+    // The player is a leaf: what the editor shares with it lives in src/playback.
+    files: [
+      'src/editor/**/*.{ts,tsx}',
+      'src/playback/**/*.ts',
+      'src/render/**/*.ts',
+      'src/export/**/*.ts',
+    ],
+    rules: {
+      'no-restricted-imports': [
+        'error',
+        {
+          patterns: [
+            {
+              group: ['**/player/*'],
+              message: 'src/player is a leaf; move what is shared to src/playback.',
+            },
+          ],
+        },
+      ],
+    },
+  },
 );

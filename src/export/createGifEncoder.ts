@@ -1,9 +1,7 @@
 import type { GifPalette } from 'gifenc';
 import { ditherToPalette } from './ditherToPalette.ts';
 import { gifenc } from './gifenc.ts';
-
-/** Pixels as canvases give them: RGBA, 4 bytes per pixel, row-major. */
-export type RGBAPixels = Uint8Array | Uint8ClampedArray;
+import type { RGBAPixels } from './RGBAPixels.ts';
 
 export interface GifOptions {
   /**

@@ -10,7 +10,7 @@ import {
   type Quality,
   type VideoCodec,
 } from 'mediabunny';
-import type { RGBAPixels } from './createGifEncoder.ts';
+import type { RGBAPixels } from './RGBAPixels.ts';
 
 export type VideoContainer = 'mp4' | 'webm';
 

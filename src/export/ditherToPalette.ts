@@ -1,5 +1,5 @@
 import type { GifPalette } from 'gifenc';
-import type { RGBAPixels } from './createGifEncoder.ts';
+import type { RGBAPixels } from './RGBAPixels.ts';
 
 /** The 8×8 Bayer threshold matrix, 0..63. */
 const BAYER_8 = (() => {

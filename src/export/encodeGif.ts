@@ -1,5 +1,6 @@
 import { gifenc } from './gifenc.ts';
-import { createGifEncoder, type GifOptions, type RGBAPixels } from './createGifEncoder.ts';
+import { createGifEncoder, type GifOptions } from './createGifEncoder.ts';
+import type { RGBAPixels } from './RGBAPixels.ts';
 
 /** Pixels sampled across all frames to build a global palette. */
 const PALETTE_SAMPLE_PIXELS = 1 << 20;

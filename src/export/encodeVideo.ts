@@ -1,4 +1,4 @@
-import type { RGBAPixels } from './createGifEncoder.ts';
+import type { RGBAPixels } from './RGBAPixels.ts';
 import {
   createVideoEncoder,
   type VideoContainer,

@@ -1,8 +1,8 @@
 import { compile, frameOf, step, type Scene, type World } from '../core/index.ts';
 import { draw } from '../render/index.ts';
-import { createClock, restartClock, tick } from './fixedStep.ts';
+import { createClock, restartClock, tick } from '../playback/fixedStep.ts';
 import { fitCanvas, type CanvasFit } from './fitCanvas.ts';
-import { decodeTexture, textureUrls } from './textures.ts';
+import { decodeTexture, textureUrls } from '../playback/textures.ts';
 import { Checkpoints } from './checkpoints.ts';
 import { clampFrame, ENDLESS, type PlaybackRange } from './playbackRange.ts';
 

@@ -1,4 +1,4 @@
-import { decodeTexture } from '../../player/textures.ts';
+import { decodeTexture } from '../../playback/textures.ts';
 
 /**
  * Decoded texture images by data URL, decoded on first use. `get` returns

@@ -14,7 +14,7 @@ import { createVideoEncoder } from '../../export/createVideoEncoder.ts';
 import { createLoopMeter, describeLoopJump } from '../../export/loopMeter.ts';
 import { describeLoop, planLoop } from '../../export/planLoop.ts';
 import { draw } from '../../render/index.ts';
-import { decodeBitmap, textureUrls } from '../../player/textures.ts';
+import { decodeBitmap, textureUrls } from '../../playback/textures.ts';
 import { FORMATS, QUALITIES, outputSize, type ExportSettings } from './exportSettings.ts';
 
 export interface ExportResult {

@@ -14,7 +14,7 @@ import {
   type Frame,
   type World,
 } from '../../core/index.ts';
-import { createClock, restartClock, tick, type FixedStepClock } from '../../player/fixedStep.ts';
+import { createClock, restartClock, tick, type FixedStepClock } from '../../playback/fixedStep.ts';
 import type { EditorStore } from '../state/editorStore.ts';
 import { copyFrame, type FrameSnapshot } from './copyFrame.ts';
 import type { Simulation } from './Simulation.ts';

@@ -7,8 +7,8 @@
  * each new frame into the canvas it was handed.
  */
 import { compile, frameOf, patchWorld, reset, step, type World } from '../../core/index.ts';
-import { createClock, restartClock, tick } from '../../player/fixedStep.ts';
-import { decodeBitmap } from '../../player/textures.ts';
+import { createClock, restartClock, tick } from '../../playback/fixedStep.ts';
+import { decodeBitmap } from '../../playback/textures.ts';
 import { paintScene, type ScenePaint } from '../canvas/paintScene.ts';
 import { copyFrame, frameBuffers } from './copyFrame.ts';
 import type { FrameNeeds } from './Simulation.ts';

@@ -1,5 +1,5 @@
 import { createCanvas } from '@napi-rs/canvas';
-import type { RGBAPixels } from '../createGifEncoder.ts';
+import type { RGBAPixels } from '../RGBAPixels.ts';
 
 /** Encodes RGBA pixels as a PNG file (Node only: @napi-rs/canvas). */
 export async function encodePng(rgba: RGBAPixels, width: number, height: number): Promise<Buffer> {
