@@ -1,6 +1,8 @@
 import { useEffect, useId, useMemo, useState, type ReactNode } from 'react';
 import { useStore } from 'zustand';
+import { BARELY_MOVES, measureMotion } from '../../export/measureMotion.ts';
 import { planLoop, type LoopPlan } from '../../export/planLoop.ts';
+import type { Scene } from '../../core/index.ts';
 import type { Simulation } from '../live/Simulation.ts';
 import { saveSceneFile } from '../persistence/index.ts';
 import { currentFile } from '../persistence/sceneFile.ts';
@@ -31,8 +33,11 @@ interface Props {
   onClose(): void;
 }
 
-/** The last settings used, so the dialog opens as it was left (for this page's life). */
-let remembered: ExportSettings | null = null;
+/**
+ * The last settings used, so the dialog opens as it was left (for this page's life).
+ * `loop` is remembered only once the person has set it; until then it follows the scene.
+ */
+let remembered: Partial<ExportSettings> | null = null;
 
 /**
  * `Export…`: the format, size, timing and look of an export. A modal dialog while
@@ -46,6 +51,8 @@ export function ExportDialog({ store, sim, onClose }: Props) {
     ...defaultSettings(doc),
     ...remembered,
   }));
+  // Duration as typed, before Enter or blur applies it: the summary follows it at once.
+  const [typedSeconds, setTypedSeconds] = useState<number | null>(null);
   const [video, setVideo] = useState<Record<'mp4' | 'webm', VideoSupport> | null>(null);
   const [busy, setBusy] = useState(false);
   const [error, setError] = useState<string | null>(null);
@@ -64,10 +71,13 @@ export function ExportDialog({ store, sim, onClose }: Props) {
       // A frame rate the new format cannot play becomes the fastest it can.
       const allowed = frameRates(doc.fps, FORMATS[next.format].maxFps);
       if (!allowed.some((r) => r.step === next.frameStep)) next.frameStep = allowed[0].step;
-      remembered = next;
+      const loopSet = 'loop' in patch || (remembered !== null && 'loop' in remembered);
+      remembered = { ...next };
+      if (!loopSet) delete remembered.loop;
       return next;
     });
   };
+  const seconds = typedSeconds ?? settings.seconds;
 
   // Codecs can depend on the picture size (codec levels), so ask again when it changes.
   useEffect(() => {
@@ -88,19 +98,44 @@ export function ExportDialog({ store, sim, onClose }: Props) {
   };
   const blocked = unavailable(settings.format);
 
-  const loopNote = useMemo(() => {
-    if (!settings.loop || !format.animated) return null;
-    const plan = planLoop(doc, {
-      minFrames: Math.round(settings.seconds * doc.fps),
-      frameStep: settings.frameStep,
-      findSeam: false,
-    });
-    return { plan };
-  }, [doc, settings.loop, settings.seconds, settings.frameStep, format.animated]);
+  // The loop as it would be planned, whether or not Seamless loop is on: its motion
+  // decides the default, and the note describes it.
+  const loopPlan = useMemo(
+    () =>
+      planLoop(doc, {
+        minFrames: Math.round(seconds * doc.fps),
+        frameStep: settings.frameStep,
+        findSeam: false,
+      }),
+    [doc, seconds, settings.frameStep],
+  );
+  const loopNote = settings.loop && format.animated ? { plan: loopPlan } : null;
+  const plainFrames = Math.max(1, Math.round(seconds * doc.fps));
+  const motion = useClipMotion(
+    doc,
+    format.animated ? Math.max(loopPlan.warmup + loopPlan.length, plainFrames) : 0,
+  );
+  const loopMotion = motion?.meanStep(loopPlan.warmup, loopPlan.warmup + loopPlan.length) ?? null;
+  const plainMotion = motion?.meanStep(0, plainFrames) ?? null;
 
-  const sceneFrames = loopNote
-    ? loopNote.plan.length
-    : Math.max(1, Math.round(settings.seconds * doc.fps));
+  // Seamless loop suits a scene that keeps moving after its warm-up; on one that has
+  // settled by then it would export a still picture, so it starts off there (until
+  // the person sets it).
+  const loopChosen = remembered !== null && 'loop' in remembered;
+  const loopStill = loopMotion !== null && loopMotion < BARELY_MOVES;
+  useEffect(() => {
+    if (!loopChosen && loopStill) setSettings((s) => (s.loop ? { ...s, loop: false } : s));
+  }, [loopChosen, loopStill]);
+
+  const clipMotion = loopNote ? loopMotion : plainMotion;
+  const stillWarning =
+    !format.animated || clipMotion === null || clipMotion >= BARELY_MOVES
+      ? null
+      : loopNote && plainMotion !== null && plainMotion >= BARELY_MOVES
+        ? 'This loop barely moves: the scene has settled by the end of the warm-up. Turn off Seamless loop to export it from frame 0, as it settles.'
+        : 'This clip barely moves: it would look like a still picture. Add an energy brush, or set a layer running, to make the strokes move.';
+
+  const sceneFrames = loopNote ? loopNote.plan.length : plainFrames;
   const outFrames = Math.ceil(sceneFrames / settings.frameStep);
   const transparent = settings.transparent && format.transparency;
 
@@ -122,7 +157,7 @@ export function ExportDialog({ store, sim, onClose }: Props) {
             : null;
         startExport(
           doc,
-          { ...settings, videoCodec },
+          { ...settings, seconds, videoCodec },
           settings.loop ? `${fileBase}-loop` : fileBase,
           `${format.label} · ${width} × ${height} · ${outFrames} frames`,
         );
@@ -150,7 +185,13 @@ export function ExportDialog({ store, sim, onClose }: Props) {
         : `Export ${format.label}`;
 
   return (
-    <dialog {...modal} className="export-dialog" aria-labelledby={`${id}-title`}>
+    <dialog
+      {...modal}
+      className="export-dialog"
+      aria-labelledby={`${id}-title`}
+      // What the motion measurement has found so far (tests wait for it).
+      data-motion={clipMotion === null ? 'measuring' : stillWarning ? 'still' : 'moving'}
+    >
       <form
         onSubmit={(e) => {
           e.preventDefault();
@@ -271,7 +312,11 @@ export function ExportDialog({ store, sim, onClose }: Props) {
                       max={MAX_SECONDS}
                       step={0.1}
                       unit="s"
-                      onCommit={(v) => set({ seconds: Math.min(MAX_SECONDS, Math.max(0.1, v)) })}
+                      onDraft={(v) => setTypedSeconds(v === null ? null : clampSeconds(v))}
+                      onCommit={(v) => {
+                        setTypedSeconds(null);
+                        set({ seconds: clampSeconds(v) });
+                      }}
                     />
                   </Field>
                 </div>
@@ -289,6 +334,15 @@ export function ExportDialog({ store, sim, onClose }: Props) {
                     ? loopSummary(loopNote.plan, doc.fps)
                     : 'Starts at frame 0, the strokes as drawn.'}
                 </p>
+                {stillWarning && (
+                  <p
+                    className="export-warning"
+                    role="status"
+                    title={`Strokes move ${clipMotion!.toFixed(3)} px a frame on average (below ${BARELY_MOVES}).`}
+                  >
+                    {stillWarning}
+                  </p>
+                )}
               </Group>
             )}
 
@@ -456,6 +510,7 @@ function NumberInput({
   step = 1,
   unit,
   onCommit,
+  onDraft,
 }: {
   id: string;
   value: number;
@@ -464,6 +519,8 @@ function NumberInput({
   step?: number;
   unit: string;
   onCommit(v: number): void;
+  /** Called on every keystroke with the number typed (null when it is none yet). */
+  onDraft?(v: number | null): void;
 }) {
   const [text, setText] = useState(String(value));
   useEffect(() => setText(String(value)), [value]);
@@ -481,7 +538,12 @@ function NumberInput({
         min={min}
         max={max}
         step={step}
-        onChange={(e) => setText(e.currentTarget.value)}
+        onChange={(e) => {
+          const t = e.currentTarget.value;
+          setText(t);
+          const v = Number(t);
+          onDraft?.(t.trim() !== '' && Number.isFinite(v) && v > 0 ? v : null);
+        }}
         onBlur={commit}
         onKeyDown={(e) => {
           if (e.key === 'Enter') {
@@ -509,6 +571,29 @@ function loopSummary(plan: LoopPlan, fps: number): string {
       ? ` ${plan.partial.length} ${plan.partial.length === 1 ? 'rhythm does' : 'rhythms do'} not fit whole; the blend covers ${plan.partial.length === 1 ? 'it' : 'them'}.`
       : '';
   return `${s(plan.length)}: ${span}, after a warm-up. The last ${s(plan.blend)} is blended into the start.${partial}`;
+}
+
+function clampSeconds(v: number): number {
+  return Math.min(MAX_SECONDS, Math.max(0.1, v));
+}
+
+/** Per scene frame, how much the scene moves; simulated a few milliseconds at a time. */
+function useClipMotion(doc: Scene, frames: number) {
+  const profile = useMemo(() => measureMotion(doc), [doc]);
+  const [, setMeasured] = useState(0);
+  useEffect(() => {
+    if (profile.frames() >= frames) return;
+    let timer = 0;
+    const run = () => {
+      const until = performance.now() + 12;
+      while (profile.frames() < frames && performance.now() < until) profile.advance(1);
+      setMeasured(profile.frames());
+      if (profile.frames() < frames) timer = window.setTimeout(run, 0);
+    };
+    timer = window.setTimeout(run, 0);
+    return () => window.clearTimeout(timer);
+  }, [profile, frames]);
+  return frames > 0 && profile.frames() >= frames ? profile : null;
 }
 
 function clampScale(scale: number, doc: { width: number; height: number }): number {

@@ -1,0 +1,83 @@
+import { expect, test, type Page } from '@playwright/test';
+import type { Scene } from '../src/core/index.ts';
+import { button, docOf, drag, line, watchProblems } from './support/canvasPage.ts';
+
+/*
+ * More of what a newcomer tripped on in the editor's first hour (issue 12, items 4,
+ * 7 and 10), done with the mouse and the keyboard: export defaults that suit the
+ * scene, a designer that speaks plainly, and bars that keep the canvas still.
+ */
+
+/** Screenshots for a person to look at (git-ignored). */
+const SHOTS = '.tmp/newcomer';
+
+test.use({ trace: { mode: 'retain-on-failure', snapshots: false, screenshots: false } });
+
+let problems: string[] = [];
+
+test.beforeEach(async ({ page }) => {
+  problems = watchProblems(page);
+  await page.goto('/');
+  await expect(button(page, 'Add layer')).toBeVisible();
+});
+
+test.afterEach(() => {
+  expect(problems).toEqual([]);
+});
+
+async function openExport(page: Page) {
+  await page.getByRole('button', { name: 'Export', exact: true }).click();
+  const dialog = page.getByRole('dialog', { name: 'Export' });
+  await expect(dialog).toBeVisible();
+  return dialog;
+}
+
+test('Export of a scene that moves: a seamless loop, no warning; the summary follows Duration as it is typed', async ({
+  page,
+}) => {
+  // The example (smoke) keeps moving: a seamless loop, and no warning.
+  const dialog = await openExport(page);
+  await expect(dialog).toHaveAttribute('data-motion', 'moving');
+  const loop = dialog.getByRole('checkbox', { name: 'Seamless loop' });
+  await expect(loop).toBeChecked();
+  await expect(dialog.locator('.export-warning')).toHaveCount(0);
+
+  // Typing a duration (no Enter, no blur): the summary and the loop's periods follow.
+  // smoke's period is 240 frames (4 s): 9 s rounds up to 3 periods, 12 s.
+  await dialog.getByLabel('Frame rate').selectOption({ label: '30 fps' });
+  const summary = dialog.locator('.export-summary');
+  const duration = dialog.getByRole('spinbutton', { name: 'Duration' });
+  await duration.click();
+  await duration.press('Control+A');
+  await duration.pressSequentially('9');
+  await expect(summary).toHaveText(/^360 frames · .* · 30 fps · 12\.00 s$/);
+  await expect(dialog.getByText(/3 periods of 4 s/)).toBeVisible();
+  await loop.uncheck();
+  await duration.pressSequentially('.5');
+  await expect(summary).toHaveText(/^285 frames · .* · 30 fps · 9\.50 s$/);
+  await expect(duration).toBeFocused();
+});
+
+test('Export of a scene that is still: no seamless loop forced on it, and a warning that it barely moves', async ({
+  page,
+}) => {
+  // A new scene with one stroke and no brush: nothing moves.
+  await button(page, 'New').click();
+  await expect.poll(async () => (await docOf<Scene>(page)).layers[0].strokes.length).toBe(0);
+  await button(page, 'Draw').click();
+  await drag(page, line([300, 360], [900, 360], 24));
+  await expect.poll(async () => (await docOf<Scene>(page)).layers[0].strokes.length).toBe(1);
+  const dialog = await openExport(page);
+  await expect(dialog).toHaveAttribute('data-motion', 'still');
+  // Seamless loop is not forced on it, and the dialog says the clip would be a still.
+  const loop = dialog.getByRole('checkbox', { name: 'Seamless loop' });
+  await expect(loop).not.toBeChecked();
+  const warning = dialog.getByRole('status').filter({ hasText: 'barely moves' });
+  await expect(warning).toContainText('still picture');
+  await dialog.screenshot({ path: `${SHOTS}/export-still.png` });
+  // Asked for anyway, the loop is as still, and the warning stays.
+  await loop.check();
+  await expect(dialog.getByText(/after a warm-up/)).toBeVisible();
+  await expect(dialog).toHaveAttribute('data-motion', 'still');
+  await expect(warning).toBeVisible();
+});
