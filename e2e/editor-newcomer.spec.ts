@@ -1,6 +1,15 @@
 import { expect, test, type Page } from '@playwright/test';
 import type { Scene } from '../src/core/index.ts';
-import { button, docOf, drag, line, watchProblems } from './support/canvasPage.ts';
+import {
+  button,
+  docOf,
+  drag,
+  line,
+  pixelsOf,
+  watchProblems,
+  type Pixels,
+  type XY,
+} from './support/canvasPage.ts';
 
 /*
  * More of what a newcomer tripped on in the editor's first hour (issue 12, items 4,
@@ -80,4 +89,62 @@ test('Export of a scene that is still: no seamless loop forced on it, and a warn
   await expect(dialog.getByText(/after a warm-up/)).toBeVisible();
   await expect(dialog).toHaveAttribute('data-motion', 'still');
   await expect(warning).toBeVisible();
+});
+
+/** Faint particle colour (magenta #c026d3 over white): red and blue well above green, but light. */
+function countFaintMagenta(p: Pixels, [x0, y0, x1, y1]: [number, number, number, number]): number {
+  let n = 0;
+  for (let y = Math.max(0, Math.floor(y0)); y < Math.min(p.height, y1); y++)
+    for (let x = Math.max(0, Math.floor(x0)); x < Math.min(p.width, x1); x++) {
+      const i = 4 * (y * p.width + x);
+      const [r, g, b] = [p.data[i], p.data[i + 1], p.data[i + 2]];
+      if (g > 150 && r - g > 15 && b - g > 15) n++;
+    }
+  return n;
+}
+
+test('the particle designer says in plain words what letting go did, and shows the sketch faintly under the arrows', async ({
+  page,
+}) => {
+  await button(page, 'Flow particle design').click();
+  await button(page, 'New particle').click();
+  const field = page.getByRole('application', { name: 'Velocity field canvas' });
+  const note = page.getByLabel('What letting go did');
+  await expect(note).toContainText('Nothing sketched yet');
+
+  // One upward stroke on the left of the disk (local x = −0.5; +y is travel, up on screen).
+  const box = (await field.boundingBox())!;
+  const r = (box.width / 2) * 0.88;
+  const at = ([x, y]: XY): XY => [box.x + box.width / 2 + x * r, box.y + box.height / 2 - y * r];
+  const stroke = line([-0.5, -0.6], [-0.5, 0.6], 12).map(at);
+  await page.mouse.move(...stroke[0]);
+  await page.mouse.down();
+  for (const p of stroke.slice(1)) await page.mouse.move(...p);
+  await page.mouse.up();
+
+  // Plain words, no figures; the figures are in the tooltip.
+  await expect(note).toContainText('Smoothed when you let go');
+  await expect(note).toContainText('squeeze strokes together or pull them apart');
+  await expect(note).not.toContainText(/\d/);
+  await expect(note).toHaveAttribute(
+    'title',
+    /Divergence of the sketch [\d.]+, after smoothing .* % left/,
+  );
+  await expect(page.getByText('Divergence, sketch')).toHaveCount(0);
+
+  // The stroke shows faintly along where it was drawn, and nowhere on the other side.
+  const cx = box.width / 2;
+  const cy = box.height / 2;
+  const band = (x: number): [number, number, number, number] => [
+    cx + x * r - 8,
+    cy - 0.5 * r,
+    cx + x * r + 8,
+    cy + 0.5 * r,
+  ];
+  await expect
+    .poll(async () => countFaintMagenta(await pixelsOf(field), band(-0.5)))
+    .toBeGreaterThan(0.3 * 16 * r);
+  const shot = await pixelsOf(field, `${SHOTS}/designer-sketch-under-arrows.png`);
+  expect(countFaintMagenta(shot, band(0.5))).toBe(0);
+  await page.locator('.designer-field').screenshot({ path: `${SHOTS}/designer-plain-words.png` });
 });

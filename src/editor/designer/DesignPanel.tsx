@@ -34,8 +34,8 @@ export function DesignPanel({ store }: { store: EditorStore }) {
           <div className="field-frame">
             <FieldCanvas designer={designer} />
             <p id="field-canvas-help" className="field-help">
-              Sketch strokes to set the field’s direction; the particle travels up. The field is
-              made divergence-free when you let go.
+              Sketch strokes to set the field’s direction; the particle travels up. Letting go
+              smooths the flow (see below).
             </p>
           </div>
           <Divergence designer={designer} />
@@ -186,29 +186,25 @@ function SketchTools({ designer }: { designer: Designer }) {
   );
 }
 
-/** Divergence of the active key-frame, before and after projection. */
+/**
+ * What the projection did to the active key-frame, in plain words; the divergence
+ * before and after (the figures) are in the tooltip, and on data attributes for tests.
+ */
 function Divergence({ designer }: { designer: Designer }) {
   const k = useStore(designer.state, (s) => s.draft.keyframes[s.draft.active]);
-  const ratio = k.divergenceRaw > 0 ? k.divergenceProjected / k.divergenceRaw : 0;
+  const sketched = k.divergenceRaw > 0;
+  const ratio = sketched ? k.divergenceProjected / k.divergenceRaw : 0;
+  const figures = sketched
+    ? `Divergence of the sketch ${formatDivergence(k.divergenceRaw)}, after smoothing ${formatDivergence(k.divergenceProjected)} (${formatDivergence(ratio * 100)} % left).`
+    : 'Divergence 0: nothing sketched yet.';
   return (
-    <dl className="divergence" aria-label="Divergence of the key-frame">
-      <div>
-        <dt>Divergence, sketch</dt>
-        <dd data-divergence="raw" data-value={k.divergenceRaw}>
-          {formatDivergence(k.divergenceRaw)}
-        </dd>
-      </div>
-      <div>
-        <dt>Divergence, projected</dt>
-        <dd data-divergence="projected" data-value={k.divergenceProjected}>
-          {formatDivergence(k.divergenceProjected)}
-        </dd>
-      </div>
-      <div>
-        <dt>Left after projection</dt>
-        <dd>{k.divergenceRaw > 0 ? `${formatDivergence(ratio * 100)} %` : '—'}</dd>
-      </div>
-    </dl>
+    <p className="divergence" aria-label="What letting go did" title={figures}>
+      <span hidden data-divergence="raw" data-value={k.divergenceRaw} />
+      <span hidden data-divergence="projected" data-value={k.divergenceProjected} />
+      {sketched
+        ? 'Smoothed when you let go: where your sketch would squeeze strokes together or pull them apart, the flow now goes round instead, so the particle only carries and swirls what it passes, as water and smoke do. Your strokes stay faintly under the arrows.'
+        : 'Nothing sketched yet: the particle leaves strokes where they are.'}
+    </p>
   );
 }
 

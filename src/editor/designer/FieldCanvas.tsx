@@ -34,6 +34,7 @@ export function FieldCanvas({ designer }: { designer: Designer }) {
           n: s.draft.resolution,
           color: s.draft.color,
           trail: stroke?.trail ?? null,
+          strokes: k.strokes,
           erasing,
           brush: hover ? { x: hover[0], y: hover[1], radius: s.radius } : null,
         });
@@ -102,11 +103,12 @@ export function FieldCanvas({ designer }: { designer: Designer }) {
     const up = (e: PointerEvent) => {
       if (!stroke || e.pointerId !== stroke.pointerId) return;
       paint(local(e));
-      const { raw } = stroke;
-      const erasing = designer.state.getState().mode === 'erase';
+      const { raw, trail } = stroke;
+      const { mode, radius } = designer.state.getState();
+      const erasing = mode === 'erase';
       stroke = null;
       designer.update(
-        commitRaw(designer.draft, raw),
+        commitRaw(designer.draft, raw, { points: trail, erase: erasing, radius }),
         erasing ? 'Erase in particle' : 'Sketch particle',
       );
       redraw();

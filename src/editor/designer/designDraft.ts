@@ -27,6 +27,16 @@ export interface DraftKeyframe {
   projected: Float64Array;
   divergenceRaw: number;
   divergenceProjected: number;
+  /** The strokes sketched into `raw` since it was last cleared, drawn faintly under the arrows. */
+  strokes: readonly SketchStroke[];
+}
+
+/** A finished sketch (or erase) stroke, in the particle's local frame. */
+export interface SketchStroke {
+  points: readonly (readonly [number, number])[];
+  erase: boolean;
+  /** The brush's radius, local units. */
+  radius: number;
 }
 
 export interface DesignDraft {
@@ -54,6 +64,7 @@ export function keyframeFromRaw(raw: Float64Array, n: number, lifetime: number):
     projected,
     divergenceRaw: divergenceNorm(raw, n),
     divergenceProjected: divergenceNorm(projected, n),
+    strokes: [],
   };
 }
 
@@ -173,9 +184,16 @@ export function setLifetime(d: DesignDraft, index: number, lifetime: number): De
   return { ...d, keyframes: ks };
 }
 
-/** Replaces the active key-frame's raw sketch and projects it (a finished sketch stroke, Clear). */
-export function commitRaw(d: DesignDraft, raw: Float64Array): DesignDraft {
+/**
+ * Replaces the active key-frame's raw sketch and projects it: a finished sketch
+ * stroke (`stroke`, kept to be drawn), or Clear (no stroke: the strokes go too).
+ */
+export function commitRaw(d: DesignDraft, raw: Float64Array, stroke?: SketchStroke): DesignDraft {
   const old = d.keyframes[d.active];
-  const k = { ...keyframeFromRaw(raw, d.resolution, old.lifetime), key: old.key };
+  const k = {
+    ...keyframeFromRaw(raw, d.resolution, old.lifetime),
+    key: old.key,
+    strokes: stroke ? [...old.strokes, stroke] : [],
+  };
   return { ...d, keyframes: d.keyframes.map((x, i) => (i === d.active ? k : x)) };
 }

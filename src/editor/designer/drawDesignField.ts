@@ -1,7 +1,10 @@
+import type { SketchStroke } from './designDraft.ts';
+
 /**
  * Drawing the velocity-field canvas of the designer: the unit disk of the particle's
  * local frame, its direction of travel pointing up, an arrow per grid node inside
- * the disk, the sketch stroke in progress and the brush outline under the pointer.
+ * the disk over the strokes sketched so far (faint), the sketch stroke in progress
+ * and the brush outline under the pointer.
  */
 
 export interface FieldView {
@@ -36,12 +39,16 @@ export interface FieldDrawing {
   color: string;
   /** Points (local) of the stroke being drawn, or null. */
   trail: [number, number][] | null;
+  /** The finished strokes of this key-frame's sketch, drawn faintly under the arrows. */
+  strokes?: readonly SketchStroke[];
   erasing: boolean;
   /** The brush under the pointer: centre (local) and radius (local), or null. */
   brush: { x: number; y: number; radius: number } | null;
 }
 
 const ARROW = '#1e293b';
+/** The sketched strokes are a faint trace: the arrows (the field the particle carries) stay on top. */
+const SKETCH_ALPHA = 0.22;
 
 export function drawDesignField(
   ctx: CanvasRenderingContext2D,
@@ -89,6 +96,8 @@ export function drawDesignField(
   ctx.arc(c, c, r, 0, 2 * Math.PI);
   ctx.stroke();
 
+  if (d.strokes && d.strokes.length > 0) drawSketch(ctx, v, d.color, d.strokes);
+
   // The direction of travel: a chevron over the top of the disk.
   ctx.fillStyle = '#8a8d98';
   ctx.beginPath();
@@ -126,6 +135,63 @@ export function drawDesignField(
     ctx.stroke();
     ctx.setLineDash([]);
   }
+}
+
+/**
+ * The sketch as it was drawn: each stroke as a soft band of the particle's colour,
+ * erase strokes cutting through what came before, clipped to the disk. Drawn on a
+ * layer of its own so an erase cuts the sketch and not the disk.
+ */
+function drawSketch(
+  ctx: CanvasRenderingContext2D,
+  v: FieldView,
+  color: string,
+  strokes: readonly SketchStroke[],
+): void {
+  const w = Math.max(1, Math.round(v.size * v.dpr));
+  const layer = sketchLayer(w);
+  const g = layer.getContext('2d');
+  if (!g) return;
+  const r = diskRadius(v);
+  g.setTransform(v.dpr, 0, 0, v.dpr, 0, 0);
+  g.clearRect(0, 0, v.size, v.size);
+  g.lineCap = 'round';
+  g.lineJoin = 'round';
+  g.strokeStyle = color;
+  for (const s of strokes) {
+    if (s.points.length === 0) continue;
+    g.globalCompositeOperation = s.erase ? 'destination-out' : 'source-over';
+    // A sketch stroke as wide as the brush's core; an erase as wide as the brush.
+    g.lineWidth = Math.max(3, (s.erase ? 2 : 0.6) * s.radius * r);
+    g.beginPath();
+    s.points.forEach(([x, y], i) => {
+      const [px, py] = toCanvas(v, x, y);
+      if (i === 0) g.moveTo(px, py);
+      else g.lineTo(px, py);
+    });
+    // A dab (one point) still leaves a round mark.
+    if (s.points.length === 1) g.lineTo(...toCanvas(v, s.points[0][0] + 1e-3, s.points[0][1]));
+    g.stroke();
+  }
+  g.globalCompositeOperation = 'source-over';
+  ctx.save();
+  ctx.beginPath();
+  ctx.arc(v.size / 2, v.size / 2, r, 0, 2 * Math.PI);
+  ctx.clip();
+  ctx.globalAlpha = SKETCH_ALPHA;
+  ctx.setTransform(1, 0, 0, 1, 0, 0);
+  ctx.drawImage(layer, 0, 0);
+  ctx.restore();
+}
+
+let layerCanvas: HTMLCanvasElement | null = null;
+
+/** One scratch canvas for the sketch layer, resized as needed. */
+function sketchLayer(size: number): HTMLCanvasElement {
+  layerCanvas ??= document.createElement('canvas');
+  if (layerCanvas.width !== size) layerCanvas.width = size;
+  if (layerCanvas.height !== size) layerCanvas.height = size;
+  return layerCanvas;
 }
 
 /** An arrow per node inside the disk, its length ∝ |v| (the strongest spans 0.9 of a cell). */
