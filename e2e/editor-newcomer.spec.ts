@@ -148,3 +148,45 @@ test('the particle designer says in plain words what letting go did, and shows t
   expect(countFaintMagenta(shot, band(0.5))).toBe(0);
   await page.locator('.designer-field').screenshot({ path: `${SHOTS}/designer-plain-words.png` });
 });
+
+test('the tool bar is one height at every window width from 1024 px, for every tool: the canvas never moves', async ({
+  page,
+}) => {
+  const WIDTHS = [1024, 1100, 1160, 1280, 1600];
+  const seen: string[] = [];
+  for (const tool of ['Draw', 'Energy brush', 'Motion']) {
+    await button(page, tool).click();
+    const bar = page.getByRole('toolbar', { name: `${tool} options` });
+    for (const width of WIDTHS) {
+      await page.setViewportSize({ width, height: 800 });
+      // The layout after the resize: the page's width is the window's.
+      await expect
+        .poll(() => page.evaluate(() => document.documentElement.clientWidth))
+        .toBe(width);
+      const m = await bar.evaluate((el) => {
+        const body = el.querySelector('.context-body')!;
+        const hint = el.querySelector('.draw-hint');
+        const box = el.getBoundingClientRect();
+        const stage = document.querySelector('.stage')!.getBoundingClientRect();
+        return {
+          height: Math.round(box.height),
+          stageTop: Math.round(stage.top),
+          // Controls cut off at the right (the bar would have to scroll to show them).
+          hidden: body.scrollWidth - body.clientWidth,
+          // Empty space between the help line and the bar's bottom edge.
+          band: hint ? Math.round(box.bottom - hint.getBoundingClientRect().bottom) : 0,
+        };
+      });
+      seen.push(`${tool} ${width}: ${JSON.stringify(m)}`);
+      expect(m.hidden, `${tool} at ${width} px`).toBeLessThanOrEqual(0);
+      expect(m.band, `${tool} at ${width} px`).toBeLessThan(24);
+      if (width === 1024)
+        await bar.screenshot({ path: `${SHOTS}/bar-${tool.split(' ')[0]}-1024.png` });
+    }
+  }
+  // One bar height and one canvas top, whatever the tool and the width.
+  const heights = new Set(seen.map((s) => /"height":(\d+)/.exec(s)![1]));
+  const tops = new Set(seen.map((s) => /"stageTop":(\d+)/.exec(s)![1]));
+  expect([...heights], seen.join('\n')).toHaveLength(1);
+  expect([...tops], seen.join('\n')).toHaveLength(1);
+});

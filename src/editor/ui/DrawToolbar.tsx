@@ -71,7 +71,7 @@ export function DrawToolbar({ store }: { store: EditorStore }) {
 
   return (
     <div className="context-body">
-      <Section title="Tool">
+      <Section title="Tool" className="types stacked">
         <div className="segmented">
           <ToggleButton
             pressed={mode === 'brush'}
@@ -107,7 +107,7 @@ export function DrawToolbar({ store }: { store: EditorStore }) {
         />
       </Section>
 
-      <Section title="Constraints">
+      <Section title="Constraints" className="types stacked">
         <div className="segmented">
           <ToggleButton
             pressed={mode === 'anchor'}
@@ -195,7 +195,7 @@ export function DrawToolbar({ store }: { store: EditorStore }) {
         </div>
       </Section>
 
-      <Section title="Style">
+      <Section title="Style" className="rows">
         <label
           className="colour-field"
           title={selected ? 'Colour of the selected stroke' : 'Colour of new strokes'}

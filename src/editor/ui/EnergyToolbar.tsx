@@ -168,7 +168,7 @@ export function EnergyToolbar({ store, sim }: Props) {
   const target = selected ? brushTarget(store, selected) : defaultsTarget(defaults, particle);
 
   return (
-    <div className="context-body">
+    <div className="context-body one-row">
       <Section title="Brush type" className="types">
         <div className="segmented wrap" role="group" aria-label="Particle type of new brushes">
           {BUILTIN_PARTICLES.map((p) => (
@@ -218,18 +218,21 @@ export function EnergyToolbar({ store, sim }: Props) {
 
       <LayerConstraints store={store} />
 
-      <Section title="Recovery">
-        <button
-          type="button"
-          title="Put every stroke back to its drawn shape (R)"
-          onClick={() => sim.reset()}
-        >
-          <ResetIcon />
-          Reset
-        </button>
-      </Section>
+      {/* Recovery over View, one column: the bar keeps one row down to a 1024 px window. */}
+      <div className="section-stack">
+        <Section title="Recovery">
+          <button
+            type="button"
+            title="Put every stroke back to its drawn shape (R)"
+            onClick={() => sim.reset()}
+          >
+            <ResetIcon />
+            Reset
+          </button>
+        </Section>
 
-      <ViewToggles store={store} />
+        <ViewToggles store={store} />
+      </div>
     </div>
   );
 }
