@@ -10,6 +10,7 @@ import {
   drag,
   line,
   pageTransform,
+  sceneShows,
   toPage,
   zoom,
   type Pixels,
@@ -359,6 +360,8 @@ test('a brush in one layer leaves the strokes of another layer still', async ({ 
   // Only the strokes on the canvas: no brush overlays, no particle icons.
   await setCheck(page, 'Show flow particles', false);
   await button(page, 'Draw').click();
+  // The "before" picture is of a frame the worker painted after these changes.
+  await sceneShows(page, { showParticles: false, showBrushes: false });
   const upper = await sceneRect(page, [100, 100], [700, 220]);
   const lower = await sceneRect(page, [100, 300], [700, 560]);
   const before = await pixels(page, 'canvas-layers-before');

@@ -1,6 +1,13 @@
 import { mkdirSync, readFileSync } from 'node:fs';
 import { expect, test, type Locator, type Page } from '@playwright/test';
-import { SCENE_ONLY, button, decode, type Pixels, type RGB } from './support/canvasPage.ts';
+import {
+  SCENE_ONLY,
+  button,
+  decode,
+  sceneShows,
+  type Pixels,
+  type RGB,
+} from './support/canvasPage.ts';
 
 /*
  * The editor's shell as a person uses it: the layout of Figure 9, the tools and
@@ -436,15 +443,20 @@ test('Export → PNG of this frame downloads the frame at scene size', async ({ 
 
 test('screenshots of each tool, for a person to look at', async ({ page }) => {
   mkdirSync(SHOTS, { recursive: true });
-  await page.waitForTimeout(1500);
-  for (const [tool, file] of [
-    ['Draw', 'draw'],
-    ['Energy brush', 'energy'],
-    ['Motion', 'motion'],
-    ['Flow particle design', 'design'],
+  // The example a second and a half in (its particles out along the brushes), held
+  // there: a still page is quick to photograph however busy the machine is.
+  await expect.poll(() => frameNumber(page), { timeout: 20_000 }).toBeGreaterThanOrEqual(90);
+  await pause(page);
+  for (const [tool, file, brushes] of [
+    ['Draw', 'draw', false],
+    ['Energy brush', 'energy', true],
+    ['Motion', 'motion', false],
+    ['Flow particle design', 'design', null],
   ] as const) {
     await button(page, tool).click();
     await expect(button(page, tool)).toHaveAttribute('aria-pressed', 'true');
+    // The scene canvas as this tool paints it, not the last tool's picture.
+    await sceneShows(page, brushes === null ? {} : { showBrushes: brushes });
     await page.screenshot({ path: `${SHOTS}/editor-${file}.png` });
   }
   await button(page, 'Export').click();

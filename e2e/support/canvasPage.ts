@@ -154,3 +154,33 @@ export function countGreenish(
   }
   return n;
 }
+
+/** What a scene paint shows (see ScenePaint in src/editor/canvas/paintScene.ts). */
+export interface ShownPaint {
+  showFill?: boolean;
+  showParticles?: boolean;
+  showField?: boolean;
+  showBrushes?: boolean;
+  showConstraints?: boolean;
+}
+
+/**
+ * Waits until the scene canvas shows a frame of the current document painted with
+ * these settings: the worker paints on its own schedule, so a picture taken right
+ * after a click may still be the one before it. Where the scene is painted on the
+ * page's own thread (no worker), it already does.
+ */
+export async function sceneShows(page: Page, want: ShownPaint = {}): Promise<void> {
+  await page.waitForFunction((w) => {
+    const sim = (window as unknown as Record<string, { shown?: unknown }>).__ebSim;
+    if (!sim) return false;
+    if (!('shown' in sim)) return true;
+    const shown = sim.shown as {
+      paint: Record<string, unknown> | null;
+      latestPaint: boolean;
+      currentDocument: boolean;
+    };
+    if (!shown.currentDocument || !shown.latestPaint || !shown.paint) return false;
+    return Object.entries(w).every(([k, v]) => shown.paint![k] === v);
+  }, want);
+}

@@ -32,6 +32,11 @@ export class WorkerSimulation implements Simulation {
   private needs: FrameNeeds = 'none';
   private revision = 0;
   private painted: { revision: number; callback: () => void }[] = [];
+  private paintsSent = 0;
+  private readonly paintsInFlight = new Map<number, ScenePaint>();
+  private shownPaint: ScenePaint | null = null;
+  private shownRevision = 0;
+  private shownPaintId = 0;
   private readonly unsubscribe: () => void;
 
   constructor(private readonly store: EditorStore) {
@@ -77,7 +82,23 @@ export class WorkerSimulation implements Simulation {
 
   /** The backing store's size in device px, the view and the overlays to paint. */
   setPaint(width: number, height: number, paint: ScenePaint): void {
-    this.send({ type: 'paint', width, height, paint });
+    const id = ++this.paintsSent;
+    this.paintsInFlight.set(id, paint);
+    this.send({ type: 'paint', id, width, height, paint });
+  }
+
+  /**
+   * What the scene canvas shows now: the paint settings (view, overlays) of the last
+   * frame the worker painted, whether they are the last ones sent, and whether that
+   * frame is of the current document. Browser tests wait on this for the picture
+   * they compare, instead of for time.
+   */
+  get shown(): { paint: ScenePaint | null; latestPaint: boolean; currentDocument: boolean } {
+    return {
+      paint: this.shownPaint,
+      latestPaint: this.shownPaintId === this.paintsSent,
+      currentDocument: this.shownRevision === this.revision,
+    };
   }
 
   whenPainted(callback: () => void): void {
@@ -128,6 +149,14 @@ export class WorkerSimulation implements Simulation {
     if (m.type === 'frame') {
       this.frameNumber = m.frame;
       if (m.copy) this.latest = m.copy;
+      const paint = this.paintsInFlight.get(m.paintId);
+      if (paint) {
+        this.shownPaint = paint;
+        this.shownPaintId = m.paintId;
+        for (const id of this.paintsInFlight.keys())
+          if (id < m.paintId) this.paintsInFlight.delete(id);
+      }
+      this.shownRevision = m.revision;
       if (this.painted.length > 0) {
         const due = this.painted.filter((w) => w.revision <= m.revision);
         this.painted = this.painted.filter((w) => w.revision > m.revision);

@@ -36,6 +36,9 @@ let needs: FrameNeeds = 'none';
 /** The document revision received, and the one the canvas shows. */
 let revision = 0;
 let paintedRevision = 0;
+/** The paint settings received, and the ones the canvas shows. */
+let paintId = 0;
+let paintedId = 0;
 
 const bitmaps = new Map<string, ImageBitmap | 'pending' | 'failed'>();
 const images = {
@@ -89,6 +92,7 @@ function receive(m: ToWorker): void {
       break;
     case 'paint':
       paint = m.paint;
+      paintId = m.id;
       if (canvas && (canvas.width !== m.width || canvas.height !== m.height)) {
         canvas.width = m.width;
         canvas.height = m.height;
@@ -140,6 +144,7 @@ function frameWork(now: number): void {
     const t0 = performance.now();
     paintScene(ctx, frameOf(world), paint, images);
     paintedRevision = revision;
+    paintedId = paintId;
     paintMs = performance.now() - t0;
   }
   if (steps > 0 || paintMs > 0) announce(steps, simMs, paintMs);
@@ -156,6 +161,7 @@ function announce(steps: number, simMs: number, paintMs: number): void {
     paintMs,
     at: performance.now(),
     revision: paintedRevision,
+    paintId: paintedId,
     copy,
   };
   // The copies are this message's alone: moved, not cloned.

@@ -17,7 +17,8 @@ export type ToWorker =
   | { type: 'canvas'; canvas: OffscreenCanvas }
   | { type: 'detach' }
   /** Backing store size in device px, and what to paint. */
-  | { type: 'paint'; width: number; height: number; paint: ScenePaint }
+  /** `id` numbers the paints sent, so a frame can say which one it shows. */
+  | { type: 'paint'; id: number; width: number; height: number; paint: ScenePaint }
   | { type: 'snapshot'; id: number }
   /** Whether each frame's report carries a copy of the frame, and how much of it. */
   | { type: 'needs'; needs: FrameNeeds };
@@ -34,6 +35,8 @@ export type FromWorker =
       at: number;
       /** The revision of the document the canvas shows. */
       revision: number;
+      /** The id of the paint (view and overlays) the canvas shows; 0 before the first. */
+      paintId: number;
       copy: FrameSnapshot | null;
     }
   | { type: 'snapshot'; id: number; frame: FrameSnapshot }
