@@ -16,7 +16,9 @@ import {
 } from '../../core/index.ts';
 import { createClock, restartClock, tick, type FixedStepClock } from '../../player/fixedStep.ts';
 import type { EditorStore } from '../state/editorStore.ts';
+import { clampFrame } from '../../player/playbackRange.ts';
 import { copyFrame, type FrameSnapshot } from './copyFrame.ts';
+import { LiveCheckpoints } from './LiveCheckpoints.ts';
 import type { Simulation } from './Simulation.ts';
 
 export class LiveSimulation implements Simulation {
@@ -24,16 +26,22 @@ export class LiveSimulation implements Simulation {
   private clock: FixedStepClock = createClock();
   private unsubscribe: () => void;
   private readonly listeners = new Set<() => void>();
+  private readonly checkpoints = new LiveCheckpoints();
 
   constructor(private store: EditorStore) {
     this.world = compile(store.getState().doc);
+    this.checkpoints.compiled(this.world);
     this.unsubscribe = store.subscribe((s, prev) => {
       if (s.docSerial !== prev.docSerial) {
         // Loaded whole (Open): from frame 0, compiled once (not patched, then reset).
         this.world = compile(s.doc);
+        this.checkpoints.compiled(this.world);
         restartClock(this.clock);
         this.changed();
-      } else if (s.doc !== prev.doc) patchWorld(this.world, s.doc);
+      } else if (s.doc !== prev.doc) {
+        patchWorld(this.world, s.doc);
+        this.checkpoints.patched();
+      }
       if (s.playing !== prev.playing) restartClock(this.clock);
     });
   }
@@ -45,7 +53,7 @@ export class LiveSimulation implements Simulation {
       return 0;
     }
     const steps = tick(this.clock, now, this.world.scene.fps);
-    for (let i = 0; i < steps; i++) step(this.world);
+    for (let i = 0; i < steps; i++) this.stepWorld();
     if (steps > 0) this.changed();
     return steps;
   }
@@ -55,12 +63,19 @@ export class LiveSimulation implements Simulation {
   }
 
   stepOnce(): void {
-    step(this.world);
+    this.stepWorld();
+    this.changed();
+  }
+
+  seek(frame: number): void {
+    this.world = this.checkpoints.seek(this.world, this.store.getState().doc, clampFrame(frame));
+    restartClock(this.clock);
     this.changed();
   }
 
   reset(): void {
     reset(this.world);
+    this.checkpoints.compiled(this.world);
     restartClock(this.clock);
     this.changed();
   }
@@ -89,6 +104,11 @@ export class LiveSimulation implements Simulation {
 
   dispose(): void {
     this.unsubscribe();
+  }
+
+  private stepWorld(): void {
+    step(this.world);
+    this.checkpoints.stepped(this.world);
   }
 
   private changed(): void {

@@ -15,6 +15,13 @@ export interface Simulation {
   /** One step, whatever the clock (for stepping while paused). */
   stepOnce(): void;
   /**
+   * Shows frame `frame` of the document as it is now: simulated from its start (from
+   * a kept snapshot where one is), so it equals what playing from frame 0 shows
+   * (LiveCheckpoints). The timeline's scrub; asynchronous in a worker, where only
+   * the latest of several seeks in a row is computed.
+   */
+  seek(frame: number): void;
+  /**
    * The frame as the tools see it: the live one on the main thread; from a worker,
    * the latest copy it sent, with what `needFrames` asked for (nothing until asked).
    */

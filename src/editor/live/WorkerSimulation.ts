@@ -102,6 +102,10 @@ export class WorkerSimulation implements Simulation {
     this.send({ type: 'step' });
   }
 
+  seek(frame: number): void {
+    this.send({ type: 'seek', frame });
+  }
+
   snapshot(): Promise<FrameSnapshot> {
     const id = this.nextSnapshot++;
     return new Promise((resolve) => {

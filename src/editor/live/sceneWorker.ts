@@ -6,11 +6,21 @@
  * view; this side steps at the scene's fps with the fixed-step clock and paints
  * each new frame into the canvas it was handed.
  */
-import { compile, frameOf, patchWorld, reset, step, type World } from '../../core/index.ts';
+import {
+  compile,
+  frameOf,
+  patchWorld,
+  reset,
+  step,
+  type Scene,
+  type World,
+} from '../../core/index.ts';
 import { createClock, restartClock, tick } from '../../player/fixedStep.ts';
 import { decodeBitmap } from '../../player/textures.ts';
+import { clampFrame } from '../../player/playbackRange.ts';
 import { paintScene, type ScenePaint } from '../canvas/paintScene.ts';
 import { copyFrame, frameBuffers } from './copyFrame.ts';
+import { LiveCheckpoints } from './LiveCheckpoints.ts';
 import type { FrameNeeds } from './Simulation.ts';
 import type { FromWorker, ToWorker } from './workerMessages.ts';
 
@@ -24,6 +34,11 @@ interface WorkerScope {
 const scope = self as unknown as WorkerScope;
 
 let world: World | null = null;
+/** The document as last received: what a seek simulates. */
+let doc: Scene | null = null;
+const checkpoints = new LiveCheckpoints();
+/** A seek not done yet: of several in a row (a scrub), only the latest is computed. */
+let seekTo: number | null = null;
 let playing = false;
 const clock = createClock();
 let canvas: OffscreenCanvas | null = null;
@@ -58,9 +73,16 @@ function receive(m: ToWorker): void {
   switch (m.type) {
     case 'doc':
       revision = m.revision;
-      if (world && !m.fresh) patchWorld(world, m.doc);
-      else {
+      // A scrub just before the edit happened first: the edit applies where it left off.
+      if (!m.fresh) seekNow();
+      doc = m.doc;
+      if (world && !m.fresh) {
+        patchWorld(world, m.doc);
+        checkpoints.patched();
+      } else {
+        seekTo = null;
         world = compile(m.doc);
+        checkpoints.compiled(world);
         restartClock(clock);
         announce(0, 0, 0);
       }
@@ -71,13 +93,21 @@ function receive(m: ToWorker): void {
       restartClock(clock);
       break;
     case 'reset':
-      if (world) reset(world);
+      seekTo = null;
+      if (world) {
+        reset(world);
+        checkpoints.compiled(world);
+      }
       restartClock(clock);
       announce(0, 0, 0);
       break;
     case 'step':
-      if (world) step(world);
+      seekNow();
+      if (world) stepWorld(world);
       announce(1, 0, 0);
+      break;
+    case 'seek':
+      seekTo = clampFrame(m.frame);
       break;
     case 'canvas':
       canvas = m.canvas;
@@ -99,6 +129,11 @@ function receive(m: ToWorker): void {
       announce(0, 0, 0);
       return;
     case 'snapshot':
+      // The copy shows the frame asked for last.
+      if (seekNow()) {
+        announce(0, 0, 0);
+        schedule();
+      }
       if (world) post({ type: 'snapshot', id: m.id, frame: copyFrame(frameOf(world)) });
       return;
   }
@@ -125,10 +160,13 @@ function frameWork(now: number): void {
   if (!world) return;
   let steps = 0;
   let simMs = 0;
+  const t0 = performance.now();
+  const sought = seekNow();
+  if (sought) simMs = performance.now() - t0;
   if (playing) {
     steps = tick(clock, now, world.scene.fps);
     const t0 = performance.now();
-    for (let i = 0; i < steps; i++) step(world);
+    for (let i = 0; i < steps; i++) stepWorld(world);
     simMs = performance.now() - t0;
     // Keep the clock running while playing, even through frames without a step.
     schedule();
@@ -142,7 +180,22 @@ function frameWork(now: number): void {
     paintedRevision = revision;
     paintMs = performance.now() - t0;
   }
-  if (steps > 0 || paintMs > 0) announce(steps, simMs, paintMs);
+  if (steps > 0 || paintMs > 0 || sought) announce(steps, simMs, paintMs);
+}
+
+function stepWorld(w: World): void {
+  step(w);
+  checkpoints.stepped(w);
+}
+
+/** Does the pending seek, if any; returns whether there was one. */
+function seekNow(): boolean {
+  if (seekTo === null || !world || !doc) return false;
+  world = checkpoints.seek(world, doc, seekTo);
+  seekTo = null;
+  restartClock(clock);
+  dirty = true;
+  return true;
 }
 
 function announce(steps: number, simMs: number, paintMs: number): void {

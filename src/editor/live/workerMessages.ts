@@ -13,6 +13,8 @@ export type ToWorker =
   | { type: 'playing'; playing: boolean }
   | { type: 'reset' }
   | { type: 'step' }
+  /** Show this frame of the document, simulated from its start (the timeline's scrub). */
+  | { type: 'seek'; frame: number }
   /** The scene canvas, transferred; the worker paints it from then on. */
   | { type: 'canvas'; canvas: OffscreenCanvas }
   | { type: 'detach' }
