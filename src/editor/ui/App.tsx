@@ -5,6 +5,7 @@ import { ContextBar } from './ContextBar.tsx';
 import { GlobalToolbar } from './GlobalToolbar.tsx';
 import { LayerPanel } from './LayerPanel.tsx';
 import { Messages } from './Messages.tsx';
+import { Timeline } from '../timeline/Timeline.tsx';
 import { TopBar } from './TopBar.tsx';
 import './editor.css';
 
@@ -16,7 +17,8 @@ interface Props {
 /**
  * The editor's layout, after the paper's Figure 9: the bar that is always there on
  * top, the global toolbar down the left, the active tool's contextual toolbar
- * under the top bar, the main canvas, and the layer panel on the right.
+ * under the top bar, the main canvas with the timeline under it, and the layer panel
+ * on the right.
  */
 export function App({ store, sim }: Props) {
   return (
@@ -24,10 +26,13 @@ export function App({ store, sim }: Props) {
       <TopBar store={store} sim={sim} />
       <GlobalToolbar store={store} />
       <ContextBar store={store} sim={sim} />
-      <main className="stage" aria-label="Canvas">
-        <EditorCanvas store={store} sim={sim} />
-        <Messages store={store} />
-      </main>
+      <div className="stage-column">
+        <main className="stage" aria-label="Canvas">
+          <EditorCanvas store={store} sim={sim} />
+          <Messages store={store} />
+        </main>
+        <Timeline store={store} sim={sim} />
+      </div>
       <LayerPanel store={store} />
     </div>
   );

@@ -1,4 +1,4 @@
-import { useEffect, useRef, useState } from 'react';
+import { useState } from 'react';
 import { useStore } from 'zustand';
 import { openSceneFile, saveSceneFile, startNewScene } from '../persistence/index.ts';
 import type { Simulation } from '../live/Simulation.ts';
@@ -6,29 +6,15 @@ import type { EditorStore } from '../state/editorStore.ts';
 import { ExportDialog } from '../export/ExportDialog.tsx';
 import { ExportProgress } from '../export/ExportProgress.tsx';
 import { ShortcutsButton } from './ShortcutsDialog.tsx';
-import {
-  ExportIcon,
-  NewIcon,
-  OpenIcon,
-  PauseIcon,
-  PlayIcon,
-  RedoIcon,
-  SaveIcon,
-  StepIcon,
-  UndoIcon,
-} from './Icons.tsx';
+import { ExportIcon, NewIcon, OpenIcon, RedoIcon, SaveIcon, UndoIcon } from './Icons.tsx';
 
 interface Props {
   store: EditorStore;
   sim: Simulation;
 }
 
-/** How often the frame counter is read (ms): a few times a second is enough to read. */
-const COUNTER_PERIOD = 200;
-
-/** The bar that is always there: playback, history, and the document's file. */
+/** The bar that is always there: history and the document's file (playback is on the timeline). */
 export function TopBar({ store, sim }: Props) {
-  const playing = useStore(store, (s) => s.playing);
   const undoLabel = useStore(store, (s) => s.history.past.at(-1)?.label ?? null);
   const redoLabel = useStore(store, (s) => s.history.future.at(-1)?.label ?? null);
   const size = useStore(store, (s) => `${s.doc.width} × ${s.doc.height}`);
@@ -47,28 +33,6 @@ export function TopBar({ store, sim }: Props) {
   return (
     <header className="topbar">
       <div className="brand">Energy Brushes</div>
-
-      <div className="group" role="group" aria-label="Playback">
-        <button
-          type="button"
-          className={playing ? 'play playing' : 'play'}
-          title={playing ? 'Pause the animation (Space)' : 'Play the animation (Space)'}
-          onClick={() => store.getState().set({ playing: !playing })}
-        >
-          {playing ? <PauseIcon /> : <PlayIcon />}
-          {playing ? 'Pause' : 'Play'}
-        </button>
-        <button
-          type="button"
-          aria-label="Next frame"
-          title="One frame on, while paused (.)"
-          disabled={playing}
-          onClick={() => sim.stepOnce()}
-        >
-          <StepIcon />
-        </button>
-        <FrameCounter sim={sim} />
-      </div>
 
       <div className="group" role="group" aria-label="History">
         <button
@@ -127,27 +91,6 @@ export function TopBar({ store, sim }: Props) {
       </div>
       <ShortcutsButton />
     </header>
-  );
-}
-
-/**
- * The frame number, read from the world a few times a second and written straight
- * into the element: a React render per animation frame would cost the animation.
- */
-function FrameCounter({ sim }: { sim: Simulation }) {
-  const output = useRef<HTMLOutputElement>(null);
-  useEffect(() => {
-    const show = () => {
-      if (output.current) output.current.value = `Frame ${sim.frameNumber}`;
-    };
-    show();
-    const timer = setInterval(show, COUNTER_PERIOD);
-    return () => clearInterval(timer);
-  }, [sim]);
-  return (
-    <output ref={output} className="counter" aria-label="Frame counter">
-      Frame 0
-    </output>
   );
 }
 

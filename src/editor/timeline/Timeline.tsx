@@ -1,0 +1,295 @@
+import {
+  useEffect,
+  useLayoutEffect,
+  useRef,
+  useState,
+  type KeyboardEvent as ReactKeyboardEvent,
+  type PointerEvent,
+} from 'react';
+import { useStore } from 'zustand';
+import type { Simulation } from '../live/Simulation.ts';
+import type { EditorStore } from '../state/editorStore.ts';
+import { defaultSettings } from '../export/exportSettings.ts';
+import { isTextEntry } from '../persistence/shortcuts.ts';
+import { modalOpen } from '../ui/modalOpen.ts';
+import { PauseIcon, PlayIcon, StepIcon } from '../ui/Icons.tsx';
+import { exportRange, rangeBetween, resolveRange, setExportRange } from './exportRange.ts';
+import { formatTime, frameToX, timelineSpan, timelineTicks, xToFrame } from './timelineScale.ts';
+import './timeline.css';
+
+interface Props {
+  store: EditorStore;
+  sim: Simulation;
+}
+
+/** What a pointer on the strip is dragging: the playhead, or one end of the export range. */
+type Drag = { kind: 'scrub' } | { kind: 'start' | 'end'; keep: number };
+
+/**
+ * The timeline under the canvas: Play/Pause, Next frame, the current frame and
+ * time, and a strip of the scene's time with the playhead and the export range.
+ * A press or drag on the strip scrubs: it pauses and seeks (the document simulated
+ * from its start to that frame, so it shows what playing shows); the range's two
+ * ends are dragged by their handles, and the export dialog uses that range.
+ *
+ * The playhead and the counter follow every frame the simulation reports, written
+ * straight into the elements: a React render per animation frame would cost the
+ * animation (as the frame counter always did).
+ */
+export function Timeline({ store, sim }: Props) {
+  const playing = useStore(store, (s) => s.playing);
+  const fps = useStore(store, (s) => s.doc.fps);
+  const defaultSeconds = useStore(store, (s) => defaultSettings(s.doc).seconds);
+  const rangeSet = useStore(exportRange, (s) => s);
+  const range = resolveRange(rangeSet, fps, defaultSeconds);
+  const rangeLast = range.start + range.frames - 1;
+
+  const track = useRef<HTMLDivElement>(null);
+  const head = useRef<HTMLDivElement>(null);
+  const counter = useRef<HTMLOutputElement>(null);
+  const time = useRef<HTMLSpanElement>(null);
+  const [width, setWidth] = useState(0);
+  const [furthest, setFurthest] = useState(0);
+  const span = timelineSpan(fps, Math.max(furthest, rangeLast + 1));
+  const drag = useRef<Drag | null>(null);
+  /** The frame last asked for by a scrub or key, until the simulation shows it. */
+  const target = useRef<number | null>(null);
+
+  /** The frame shown, or about to be (a seek on its way to the worker). */
+  const current = () => target.current ?? sim.frameNumber;
+
+  // The latest values, for the listeners installed once.
+  const latest = useRef({ span, width, fps, range, rangeLast, playing });
+  latest.current = { span, width, fps, range, rangeLast, playing };
+
+  const placeHead = (frame: number) => {
+    const { span, width, fps } = latest.current;
+    if (head.current)
+      head.current.style.transform = `translateX(${frameToX(frame, span, width)}px)`;
+    if (track.current) {
+      track.current.setAttribute('aria-valuenow', String(frame));
+      track.current.setAttribute('aria-valuetext', `Frame ${frame}, ${formatTime(frame, fps)}`);
+    }
+  };
+
+  // Follow the simulation's frames.
+  useEffect(() => {
+    let queued = false;
+    const show = () => {
+      queued = false;
+      const frame = sim.frameNumber;
+      if (target.current === frame) target.current = null;
+      if (counter.current) counter.current.value = `Frame ${frame}`;
+      if (time.current) time.current.textContent = formatTime(frame, latest.current.fps);
+      if (target.current === null) placeHead(frame);
+      setFurthest((f) => (frame > f ? frame : f));
+    };
+    show();
+    // At most once per display frame, however many frames a worker report carries.
+    const unsubscribe = sim.subscribe(() => {
+      if (queued) return;
+      queued = true;
+      requestAnimationFrame(show);
+    });
+    return unsubscribe;
+    // placeHead reads `latest`; the subscription is once per simulation.
+  }, [sim]);
+
+  // The strip's width, for the mapping and the ticks.
+  useLayoutEffect(() => {
+    const el = track.current;
+    if (!el) return;
+    const measure = () => setWidth(el.clientWidth);
+    measure();
+    const observer = new ResizeObserver(measure);
+    observer.observe(el);
+    return () => observer.disconnect();
+  }, []);
+
+  // A new width or span moves the playhead with the ticks.
+  useLayoutEffect(() => placeHead(current()));
+
+  const seek = (frame: number) => {
+    const f = Math.max(0, Math.round(frame));
+    target.current = f === sim.frameNumber ? null : f;
+    placeHead(f);
+    sim.seek(f);
+  };
+
+  // Keys: Home, End, ← / → (while paused), I / O for the export range's ends.
+  useEffect(() => {
+    const onKey = (e: KeyboardEvent) => {
+      if (e.defaultPrevented || e.isComposing || modalOpen() || isTextEntry(e.target)) return;
+      if (e.ctrlKey || e.metaKey || e.altKey) return;
+      // Sliders and selects keep their arrows; the strip itself is the timeline's.
+      const t = e.target instanceof Element ? e.target : null;
+      if (t && t !== track.current && t.closest('input, select, [role=slider], [role=listbox]'))
+        return;
+      const { playing, range, rangeLast, fps } = latest.current;
+      const by = e.shiftKey ? 10 : 1;
+      const key = e.key.length === 1 ? e.key.toLowerCase() : e.key;
+      if (key === 'Home') seek(0);
+      else if (key === 'End') seek(rangeLast);
+      else if (key === 'ArrowLeft' && !playing) seek(Math.max(0, current() - by));
+      // On, as Next frame does: the live world steps (an edit made here carries on).
+      else if (key === 'ArrowRight' && !playing) for (let i = 0; i < by; i++) sim.stepOnce();
+      else if (key === 'i' && !e.shiftKey) {
+        const f = current();
+        setExportRange(f, f <= rangeLast ? rangeLast - f + 1 : range.frames, fps);
+      } else if (key === 'o' && !e.shiftKey) {
+        const f = current();
+        if (f >= range.start) setExportRange(range.start, f - range.start + 1, fps);
+        else setExportRange(Math.max(0, f - range.frames + 1), Math.min(range.frames, f + 1), fps);
+      } else return;
+      e.preventDefault();
+    };
+    window.addEventListener('keydown', onKey);
+    return () => window.removeEventListener('keydown', onKey);
+    // seek and current read refs only.
+  }, [sim]);
+
+  const frameAt = (e: PointerEvent) => {
+    const r = track.current!.getBoundingClientRect();
+    return xToFrame(e.clientX - r.left, latest.current.span, r.width);
+  };
+
+  const apply = (d: Drag, frame: number) => {
+    if (d.kind === 'scrub') seek(frame);
+    else {
+      const r = rangeBetween(d.keep, frame, fps);
+      setExportRange(r.start, r.frames, fps);
+    }
+  };
+
+  const onPointerDown = (e: PointerEvent<HTMLDivElement>, kind: Drag['kind']) => {
+    if (e.button !== 0) return;
+    e.preventDefault();
+    e.stopPropagation();
+    const d: Drag =
+      kind === 'scrub' ? { kind } : { kind, keep: kind === 'start' ? rangeLast : range.start };
+    drag.current = d;
+    e.currentTarget.setPointerCapture(e.pointerId);
+    if (kind === 'scrub') {
+      if (playing) store.getState().set({ playing: false });
+      track.current?.focus({ preventScroll: true });
+    }
+    apply(d, frameAt(e));
+  };
+  const onPointerMove = (e: PointerEvent) => {
+    if (drag.current) apply(drag.current, frameAt(e));
+  };
+  const onPointerUp = () => {
+    drag.current = null;
+  };
+
+  const handleKeys = (end: 'start' | 'end') => (e: ReactKeyboardEvent) => {
+    const by = e.shiftKey ? 10 : 1;
+    const delta =
+      e.key === 'ArrowLeft' || e.key === 'ArrowDown'
+        ? -by
+        : e.key === 'ArrowRight' || e.key === 'ArrowUp'
+          ? by
+          : 0;
+    if (delta === 0) return;
+    e.preventDefault();
+    const r =
+      end === 'start'
+        ? rangeBetween(rangeLast, Math.min(rangeLast, range.start + delta), fps)
+        : rangeBetween(range.start, Math.max(range.start, rangeLast + delta), fps);
+    setExportRange(r.start, r.frames, fps);
+  };
+
+  const x = (f: number) => frameToX(f, span, width);
+  const ticks = timelineTicks(span, fps, width);
+  const rangeTitle = `Export range: frames ${range.start}–${rangeLast} (${formatTime(range.frames, fps)}); drag its ends, or I / O at the playhead`;
+
+  return (
+    <div className="timeline" role="group" aria-label="Timeline and playback">
+      <div className="timeline-transport" role="group" aria-label="Playback">
+        <button
+          type="button"
+          className={playing ? 'play playing' : 'play'}
+          title={playing ? 'Pause the animation (Space)' : 'Play the animation (Space)'}
+          onClick={() => store.getState().set({ playing: !playing })}
+        >
+          {playing ? <PauseIcon /> : <PlayIcon />}
+          {playing ? 'Pause' : 'Play'}
+        </button>
+        <button
+          type="button"
+          aria-label="Next frame"
+          title="One frame on, while paused (. or →)"
+          disabled={playing}
+          onClick={() => sim.stepOnce()}
+        >
+          <StepIcon />
+        </button>
+        <span className="timeline-readout">
+          <output ref={counter} className="counter" aria-label="Frame counter">
+            Frame 0
+          </output>
+          <span ref={time} className="timeline-time" aria-label="Time">
+            0.00 s
+          </span>
+        </span>
+      </div>
+
+      <div
+        ref={track}
+        className="timeline-track"
+        role="slider"
+        tabIndex={0}
+        aria-label="Timeline"
+        aria-valuemin={0}
+        aria-valuemax={span}
+        aria-valuenow={0}
+        aria-orientation="horizontal"
+        title="Drag to scrub (pauses); Home: frame 0, ← / →: a frame back / on"
+        data-span={span}
+        onPointerDown={(e) => onPointerDown(e, 'scrub')}
+        onPointerMove={onPointerMove}
+        onPointerUp={onPointerUp}
+        onPointerCancel={onPointerUp}
+      >
+        <div className="timeline-ticks" aria-hidden="true">
+          {ticks.map((t) => (
+            <span
+              key={`${t.frame}-${t.seconds === null ? 'm' : 'l'}`}
+              className={t.seconds === null ? 'tick minor' : 'tick'}
+              style={{ left: x(t.frame) }}
+            >
+              {t.seconds !== null && <span className="tick-label">{`${t.seconds} s`}</span>}
+            </span>
+          ))}
+        </div>
+        <div
+          className="timeline-range"
+          title={rangeTitle}
+          style={{ left: x(range.start), width: Math.max(2, x(rangeLast) - x(range.start)) }}
+        />
+        {(['start', 'end'] as const).map((end) => {
+          const frame = end === 'start' ? range.start : rangeLast;
+          return (
+            <div
+              key={end}
+              className={`timeline-handle ${end}`}
+              role="slider"
+              tabIndex={0}
+              aria-label={end === 'start' ? 'Export start' : 'Export end'}
+              aria-valuemin={0}
+              aria-valuemax={span}
+              aria-valuenow={frame}
+              aria-valuetext={`Frame ${frame}, ${formatTime(frame, fps)}`}
+              title={`${end === 'start' ? 'First' : 'Last'} frame exported: ${frame} (${formatTime(frame, fps)}). ${rangeTitle}`}
+              style={{ left: x(frame) }}
+              // Moves and the release bubble to the strip, which handles them.
+              onPointerDown={(e) => onPointerDown(e, end)}
+              onKeyDown={handleKeys(end)}
+            />
+          );
+        })}
+        <div ref={head} className="timeline-head" aria-hidden="true" />
+      </div>
+    </div>
+  );
+}
