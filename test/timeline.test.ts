@@ -24,6 +24,8 @@ import {
   xToFrame,
 } from '../src/editor/timeline/timelineScale.ts';
 import { MAX_FRAME } from '../src/player/playbackRange.ts';
+import { animationFrames } from '../src/export/animationFrames.ts';
+import { planLoop } from '../src/export/planLoop.ts';
 
 function example(name: string): Scene {
   const r = loadScene(JSON.parse(readFileSync(`examples/${name}.json`, 'utf8')));
@@ -109,6 +111,16 @@ describe('export range', () => {
     // The kept end stays; the moved one stops at the longest range.
     expect(rangeBetween(10, 100_000, 60)).toEqual({ start: 10, frames: 3600 });
     expect(rangeBetween(5000, 0, 60)).toEqual({ start: 1401, frames: 3600 });
+  });
+
+  it('an export of the range shows frames start … start+frames−1 of the played animation', () => {
+    const scene = example('smoke');
+    const frames = [...animationFrames(scene, null, 3, 40)].map((f) => f.frame);
+    expect(frames).toEqual([40, 41, 42]);
+    const first = animationFrames(scene, null, 1, 75).next().value!;
+    expect(fingerprint(first)).toBe(fingerprint(frameOf(straightTo(scene, 75))));
+    // A seamless loop of a chosen range starts at its start (no seam search moves it).
+    expect(planLoop(scene, { warmup: 90, minFrames: 120 }).warmup).toBe(90);
   });
 
   it('without a length set, takes the dialog’s default duration', () => {

@@ -5,8 +5,9 @@ import type { LoopPlan } from './planLoop.ts';
 
 /**
  * The frames of an export, simulated from the document (so the editor and the
- * command line give the same pictures): without a loop, scene frames 0 … frames−1
- * (frame 0 is the document's shapes, then one step per frame); with one, the
+ * command line give the same pictures): without a loop, scene frames start …
+ * start+frames−1 (frame 0 is the document's shapes, then one step per frame; the
+ * frames before `start` are simulated, not shown); with one, the
  * loop's `length` frames after its warm-up, the last `blend` of them blended into
  * the frames just before the first, so the last flows into the first as one step
  * does into the next. Each frame is valid until the next is asked for.
@@ -15,9 +16,11 @@ export function* animationFrames(
   scene: Scene,
   loop: LoopPlan | null,
   frames: number,
+  start = 0,
 ): Generator<Frame, void, undefined> {
   const world = compile(scene);
   if (!loop) {
+    while (world.frame < start) step(world);
     for (let i = 0; i < frames; i++) {
       if (i > 0) step(world);
       yield frameOf(world);

@@ -36,6 +36,11 @@ export interface LoopOptions {
    * false gives the period and length at once, for a preview (default true).
    */
   findSeam?: boolean;
+  /**
+   * The loop's first frame, as chosen by the user (the editor's export range): the
+   * warm-up is exactly this (at least the blend), and no seam is searched for.
+   */
+  warmup?: number;
 }
 
 /** Longest period taken whole: 12 s. Longer patterns are approximated and blended. */
@@ -117,8 +122,10 @@ export function planLoop(scene: Scene, options: LoopOptions = {}): LoopPlan {
       Math.min(MAX_WARMUP_SECONDS * fps, Math.max(MIN_WARMUP_SECONDS * fps, Math.ceil(lifetime))),
     ),
   );
-  const warmup =
-    options.findSeam === false
+  const chosen = options.warmup !== undefined && Number.isFinite(options.warmup);
+  const warmup = chosen
+    ? Math.max(blend, Math.round(options.warmup!))
+    : options.findSeam === false
       ? minWarmup
       : calmestStart(
           scene,

@@ -5,6 +5,7 @@ import type { Simulation } from '../live/Simulation.ts';
 import { saveSceneFile } from '../persistence/index.ts';
 import { currentFile } from '../persistence/sceneFile.ts';
 import type { EditorStore } from '../state/editorStore.ts';
+import { exportRange, resolveRange, setExportRange } from '../timeline/exportRange.ts';
 import { useModalDialog } from '../ui/useModalDialog.ts';
 import { downloadBlob } from './downloadBlob.ts';
 import { exportJobs, startExport } from './exportJob.ts';
@@ -56,6 +57,10 @@ export function ExportDialog({ store, sim, onClose }: Props) {
   const { width, height } = outputSize(doc, settings.scale);
   const rates = frameRates(doc.fps, format.maxFps);
   const fps = doc.fps / settings.frameStep;
+  // Which frames: the timeline's export range (this dialog's Start and Duration set it too).
+  const range = resolveRange(useStore(exportRange), doc.fps, settings.seconds);
+  const seconds = range.frames / doc.fps;
+  const rangeLast = range.start + range.frames - 1;
 
   const set = (patch: Partial<ExportSettings>) => {
     setError(null);
@@ -91,16 +96,15 @@ export function ExportDialog({ store, sim, onClose }: Props) {
   const loopNote = useMemo(() => {
     if (!settings.loop || !format.animated) return null;
     const plan = planLoop(doc, {
-      minFrames: Math.round(settings.seconds * doc.fps),
+      minFrames: range.frames,
       frameStep: settings.frameStep,
       findSeam: false,
+      warmup: range.start > 0 ? range.start : undefined,
     });
     return { plan };
-  }, [doc, settings.loop, settings.seconds, settings.frameStep, format.animated]);
+  }, [doc, settings.loop, range.frames, range.start, settings.frameStep, format.animated]);
 
-  const sceneFrames = loopNote
-    ? loopNote.plan.length
-    : Math.max(1, Math.round(settings.seconds * doc.fps));
+  const sceneFrames = loopNote ? loopNote.plan.length : range.frames;
   const outFrames = Math.ceil(sceneFrames / settings.frameStep);
   const transparent = settings.transparent && format.transparency;
 
@@ -122,7 +126,7 @@ export function ExportDialog({ store, sim, onClose }: Props) {
             : null;
         startExport(
           doc,
-          { ...settings, videoCodec },
+          { ...settings, seconds, start: range.start, videoCodec },
           settings.loop ? `${fileBase}-loop` : fileBase,
           `${format.label} · ${width} × ${height} · ${outFrames} frames`,
         );
@@ -263,15 +267,32 @@ export function ExportDialog({ store, sim, onClose }: Props) {
                       ))}
                     </select>
                   </Field>
+                  <Field label="Start" id={`${id}-start`}>
+                    <NumberInput
+                      id={`${id}-start`}
+                      value={roundSeconds(range.start / doc.fps)}
+                      min={0}
+                      max={MAX_SECONDS * 10}
+                      step={0.1}
+                      unit="s"
+                      onCommit={(v) =>
+                        setExportRange(Math.round(Math.max(0, v) * doc.fps), range.frames, doc.fps)
+                      }
+                    />
+                  </Field>
                   <Field label="Duration" id={`${id}-seconds`}>
                     <NumberInput
                       id={`${id}-seconds`}
-                      value={settings.seconds}
+                      value={roundSeconds(seconds)}
                       min={0.1}
                       max={MAX_SECONDS}
                       step={0.1}
                       unit="s"
-                      onCommit={(v) => set({ seconds: Math.min(MAX_SECONDS, Math.max(0.1, v)) })}
+                      onCommit={(v) => {
+                        const s = Math.min(MAX_SECONDS, Math.max(0.1, v));
+                        set({ seconds: s });
+                        setExportRange(range.start, Math.round(s * doc.fps), doc.fps);
+                      }}
                     />
                   </Field>
                 </div>
@@ -287,7 +308,9 @@ export function ExportDialog({ store, sim, onClose }: Props) {
                 <p className="export-note" id={`${id}-loop-note`}>
                   {loopNote
                     ? loopSummary(loopNote.plan, doc.fps)
-                    : 'Starts at frame 0, the strokes as drawn.'}
+                    : range.start > 0
+                      ? `Frames ${range.start}–${rangeLast} (the timeline’s export range); the ${range.start} before are a warm-up, simulated, not shown.`
+                      : `Frames 0–${rangeLast} (the timeline’s export range), from the strokes as drawn.`}
                 </p>
               </Group>
             )}
@@ -509,6 +532,11 @@ function loopSummary(plan: LoopPlan, fps: number): string {
       ? ` ${plan.partial.length} ${plan.partial.length === 1 ? 'rhythm does' : 'rhythms do'} not fit whole; the blend covers ${plan.partial.length === 1 ? 'it' : 'them'}.`
       : '';
   return `${s(plan.length)}: ${span}, after a warm-up. The last ${s(plan.blend)} is blended into the start.${partial}`;
+}
+
+/** Seconds as a field shows them: to the hundredth (a frame at up to 100 fps). */
+function roundSeconds(s: number): number {
+  return Math.round(s * 100) / 100;
 }
 
 function clampScale(scale: number, doc: { width: number; height: number }): number {

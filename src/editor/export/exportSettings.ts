@@ -15,6 +15,11 @@ export interface ExportSettings {
   frameStep: number;
   /** Length in seconds (a seamless loop rounds it up to whole periods). */
   seconds: number;
+  /**
+   * The first frame exported (the timeline's export range); the frames before it are
+   * a warm-up, simulated and not shown. 0 with a seamless loop: its own warm-up.
+   */
+  start?: number;
   quality: ExportQuality;
   /** A CSS colour painted under the drawing, unless `transparent`. */
   background: string;

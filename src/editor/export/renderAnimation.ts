@@ -63,7 +63,14 @@ export async function renderAnimation(
   const k = Math.max(1, Math.round(settings.frameStep));
   const fps = scene.fps / k;
   const sceneFrames = Math.max(1, Math.round(settings.seconds * scene.fps));
-  const loop = settings.loop ? planLoop(scene, { minFrames: sceneFrames, frameStep: k }) : null;
+  const start = Math.max(0, Math.round(settings.start ?? 0));
+  const loop = settings.loop
+    ? planLoop(scene, {
+        minFrames: sceneFrames,
+        frameStep: k,
+        warmup: start > 0 ? start : undefined,
+      })
+    : null;
   const total = loop ? loop.length : sceneFrames;
   const count = Math.ceil(total / k);
   const transparent = settings.transparent && FORMATS[format].transparency;
@@ -131,7 +138,7 @@ export async function renderAnimation(
   const meter = createLoopMeter();
   let i = 0;
   let written = 0;
-  for (const frame of animationFrames(scene, loop, total)) {
+  for (const frame of animationFrames(scene, loop, total, start)) {
     if (i % k === 0) {
       if (lottie) lottie.add({ ...frame, background: settings.background });
       else paint(ctx, frame, settings, transparent, images);
