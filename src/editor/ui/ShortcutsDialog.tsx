@@ -31,6 +31,17 @@ const SHORTCUTS: { group: string; rows: [keys: string, does: string][] }[] = [
     ],
   },
   {
+    group: 'Timeline',
+    rows: [
+      ['Drag on the timeline', 'Scrub to a frame (pauses): what playing to it shows'],
+      ['Home', 'Frame 0'],
+      ['End', 'The export range’s last frame'],
+      ['←  /  →', 'A frame back / on, while paused (Shift: 10 frames)'],
+      ['I  /  O', 'The export range starts / ends at the playhead'],
+      ['Drag a range end', 'Set the export range (the Export dialog’s Start and Duration)'],
+    ],
+  },
+  {
     group: 'View',
     rows: [
       ['Space + drag, middle button drag', 'Pan'],
