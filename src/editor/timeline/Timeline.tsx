@@ -82,7 +82,8 @@ export function Timeline({ store, sim }: Props) {
       if (counter.current) counter.current.value = `Frame ${frame}`;
       if (time.current) time.current.textContent = formatTime(frame, latest.current.fps);
       if (target.current === null) placeHead(frame);
-      setFurthest((f) => (frame > f ? frame : f));
+      // A render only when the strip must grow (doubling: once in a long while).
+      if (frame > latest.current.span) setFurthest(frame);
     };
     show();
     // At most once per display frame, however many frames a worker report carries.
