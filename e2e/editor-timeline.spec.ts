@@ -135,6 +135,13 @@ test('a press on the strip while playing pauses there; Play goes on from that fr
   await expect(counter(page)).toHaveText('Frame 200');
   await button(page, 'Play').click();
   await expect.poll(() => shownFrame(page)).toBeGreaterThan(210);
+  // Home while playing: back to frame 0, playing on, the playhead with it.
+  await page.keyboard.press('Home');
+  await expect.poll(() => shownFrame(page)).toBeLessThan(100);
+  await expect(button(page, 'Pause')).toBeVisible();
+  await expect
+    .poll(async () => Number(await strip(page).getAttribute('aria-valuenow')))
+    .toBeGreaterThan(120);
 });
 
 test('Home, ← and → step through frames while paused; the shortcuts list says so', async ({

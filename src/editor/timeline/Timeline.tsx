@@ -22,6 +22,12 @@ interface Props {
   sim: Simulation;
 }
 
+/**
+ * How long a seek's frame stands for the current one if the simulation reports
+ * others (ms): a step or playing may go on from it before it is ever reported alone.
+ */
+const TARGET_MS = 250;
+
 /** What a pointer on the strip is dragging: the playhead, or one end of the export range. */
 type Drag = { kind: 'scrub' } | { kind: 'start' | 'end'; keep: number };
 
@@ -54,6 +60,8 @@ export function Timeline({ store, sim }: Props) {
   const drag = useRef<Drag | null>(null);
   /** The frame last asked for by a scrub or key, until the simulation shows it. */
   const target = useRef<number | null>(null);
+  /** When it was asked for (performance.now()). */
+  const targetAt = useRef(0);
 
   /** The frame shown, or about to be (a seek on its way to the worker). */
   const current = () => target.current ?? sim.frameNumber;
@@ -78,7 +86,9 @@ export function Timeline({ store, sim }: Props) {
     const show = () => {
       queued = false;
       const frame = sim.frameNumber;
-      if (target.current === frame) target.current = null;
+      // Shown; or overtaken (a step or playing went on from it), once the drag is over.
+      const stale = drag.current === null && performance.now() - targetAt.current > TARGET_MS;
+      if (target.current === frame || stale) target.current = null;
       if (counter.current) counter.current.value = `Frame ${frame}`;
       if (time.current) time.current.textContent = formatTime(frame, latest.current.fps);
       if (target.current === null) placeHead(frame);
@@ -113,6 +123,7 @@ export function Timeline({ store, sim }: Props) {
   const seek = (frame: number) => {
     const f = Math.max(0, Math.round(frame));
     target.current = f === sim.frameNumber ? null : f;
+    targetAt.current = performance.now();
     placeHead(f);
     sim.seek(f);
   };
