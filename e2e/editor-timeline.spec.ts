@@ -81,7 +81,22 @@ function differing(a: Pixels, b: Pixels): number {
   return n;
 }
 
-test('frame N scrubbed to with the pointer equals frame N reached by playing', async ({ page }) => {
+for (const [where, path] of [
+  ['in the scene worker', '/'],
+  ['on the main thread', '/?worker=0'],
+] as const) {
+  test(`frame N scrubbed to with the pointer equals frame N reached by playing, ${where}`, async ({
+    page,
+  }) => {
+    if (path !== '/') {
+      await page.goto(path);
+      await expect(strip(page)).toBeVisible();
+    }
+    await scrubEqualsPlayed(page);
+  });
+}
+
+async function scrubEqualsPlayed(page: Page): Promise<void> {
   // Play (the example plays on open) well into the animation, then pause.
   await expect.poll(() => shownFrame(page), { timeout: 20_000 }).toBeGreaterThan(150);
   await button(page, 'Pause').click();
@@ -124,7 +139,7 @@ test('frame N scrubbed to with the pointer equals frame N reached by playing', a
   await page.mouse.click(...(await xOf(page, n)));
   await expect(counter(page)).toHaveText(`Frame ${n}`);
   expect((await frameData(page)).data).toEqual(played.data);
-});
+}
 
 test('a press on the strip while playing pauses there; Play goes on from that frame', async ({
   page,
