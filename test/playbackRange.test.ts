@@ -4,7 +4,7 @@ import {
   DEFAULT_LOOP_SECONDS,
   MAX_FRAME,
   playbackRange,
-} from '../src/player/playbackRange.ts';
+} from '../src/playback/playbackRange.ts';
 import { frameReadout, scrubberSpan } from '../src/player-element/frameReadout.ts';
 
 const attrs = (over: Partial<Parameters<typeof playbackRange>[0]> = {}) => ({

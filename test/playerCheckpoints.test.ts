@@ -8,7 +8,7 @@ import {
   type Scene,
   type World,
 } from '../src/core/index.ts';
-import { Checkpoints } from '../src/player/checkpoints.ts';
+import { Checkpoints } from '../src/playback/checkpoints.ts';
 
 /**
  * The player's seek: a world from a snapshot, stepped on, must equal the world

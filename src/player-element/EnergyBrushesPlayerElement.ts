@@ -4,7 +4,7 @@ import {
   DEFAULT_LOOP_SECONDS,
   playbackRange,
   type PlaybackRange,
-} from '../player/playbackRange.ts';
+} from '../playback/playbackRange.ts';
 import { frameReadout, scrubberSpan } from './frameReadout.ts';
 import { loadSceneFrom } from './loadSceneFrom.ts';
 import { PLAYER_STYLES } from './playerStyles.ts';

@@ -1,4 +1,4 @@
-import type { PlaybackRange } from '../player/playbackRange.ts';
+import type { PlaybackRange } from '../playback/playbackRange.ts';
 
 /**
  * What the scrubber spans for a range: its start to its last frame, or, without an

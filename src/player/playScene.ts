@@ -3,8 +3,8 @@ import { draw } from '../render/index.ts';
 import { createClock, restartClock, tick } from '../playback/fixedStep.ts';
 import { fitCanvas, type CanvasFit } from './fitCanvas.ts';
 import { decodeTexture, textureUrls } from '../playback/textures.ts';
-import { Checkpoints } from './checkpoints.ts';
-import { clampFrame, ENDLESS, type PlaybackRange } from './playbackRange.ts';
+import { Checkpoints } from '../playback/checkpoints.ts';
+import { clampFrame, ENDLESS, type PlaybackRange } from '../playback/playbackRange.ts';
 
 /** The overlays the player's checkboxes switch. */
 export interface ViewOptions {

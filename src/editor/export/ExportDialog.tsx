@@ -7,6 +7,7 @@ import type { Simulation } from '../live/Simulation.ts';
 import { saveSceneFile } from '../persistence/index.ts';
 import { currentFile } from '../persistence/sceneFile.ts';
 import type { EditorStore } from '../state/editorStore.ts';
+import { exportRange, resolveRange, setExportRange } from '../timeline/exportRange.ts';
 import { useModalDialog } from '../ui/useModalDialog.ts';
 import { downloadBlob } from './downloadBlob.ts';
 import { exportJobs, startExport } from './exportJob.ts';
@@ -63,6 +64,8 @@ export function ExportDialog({ store, sim, onClose }: Props) {
   const { width, height } = outputSize(doc, settings.scale);
   const rates = frameRates(doc.fps, format.maxFps);
   const fps = doc.fps / settings.frameStep;
+  // Which frames: the timeline's export range (this dialog's Start and Duration set it too).
+  const range = resolveRange(useStore(exportRange), doc.fps, settings.seconds);
 
   const set = (patch: Partial<ExportSettings>) => {
     setError(null);
@@ -77,7 +80,7 @@ export function ExportDialog({ store, sim, onClose }: Props) {
       return next;
     });
   };
-  const seconds = typedSeconds ?? settings.seconds;
+  const seconds = typedSeconds ?? range.frames / doc.fps;
 
   // Codecs can depend on the picture size (codec levels), so ask again when it changes.
   useEffect(() => {
@@ -100,23 +103,25 @@ export function ExportDialog({ store, sim, onClose }: Props) {
 
   // The loop as it would be planned, whether or not Seamless loop is on: its motion
   // decides the default, and the note describes it.
+  const plainFrames = Math.max(1, Math.round(seconds * doc.fps));
+  const rangeLast = range.start + plainFrames - 1;
   const loopPlan = useMemo(
     () =>
       planLoop(doc, {
-        minFrames: Math.round(seconds * doc.fps),
+        minFrames: plainFrames,
         frameStep: settings.frameStep,
         findSeam: false,
+        warmup: range.start > 0 ? range.start : undefined,
       }),
-    [doc, seconds, settings.frameStep],
+    [doc, plainFrames, settings.frameStep, range.start],
   );
   const loopNote = settings.loop && format.animated ? { plan: loopPlan } : null;
-  const plainFrames = Math.max(1, Math.round(seconds * doc.fps));
   const motion = useClipMotion(
     doc,
-    format.animated ? Math.max(loopPlan.warmup + loopPlan.length, plainFrames) : 0,
+    format.animated ? Math.max(loopPlan.warmup + loopPlan.length, range.start + plainFrames) : 0,
   );
   const loopMotion = motion?.meanStep(loopPlan.warmup, loopPlan.warmup + loopPlan.length) ?? null;
-  const plainMotion = motion?.meanStep(0, plainFrames) ?? null;
+  const plainMotion = motion?.meanStep(range.start, range.start + plainFrames) ?? null;
 
   // Seamless loop suits a scene that keeps moving after its warm-up; on one that has
   // settled by then it would export a still picture, so it starts off there (until
@@ -157,7 +162,7 @@ export function ExportDialog({ store, sim, onClose }: Props) {
             : null;
         startExport(
           doc,
-          { ...settings, seconds, videoCodec },
+          { ...settings, seconds, start: range.start, videoCodec },
           settings.loop ? `${fileBase}-loop` : fileBase,
           `${format.label} · ${width} × ${height} · ${outFrames} frames`,
         );
@@ -304,10 +309,23 @@ export function ExportDialog({ store, sim, onClose }: Props) {
                       ))}
                     </select>
                   </Field>
+                  <Field label="Start" id={`${id}-start`}>
+                    <NumberInput
+                      id={`${id}-start`}
+                      value={roundSeconds(range.start / doc.fps)}
+                      min={0}
+                      max={MAX_SECONDS * 10}
+                      step={0.1}
+                      unit="s"
+                      onCommit={(v) =>
+                        setExportRange(Math.round(Math.max(0, v) * doc.fps), range.frames, doc.fps)
+                      }
+                    />
+                  </Field>
                   <Field label="Duration" id={`${id}-seconds`}>
                     <NumberInput
                       id={`${id}-seconds`}
-                      value={settings.seconds}
+                      value={roundSeconds(seconds)}
                       min={0.1}
                       max={MAX_SECONDS}
                       step={0.1}
@@ -315,7 +333,9 @@ export function ExportDialog({ store, sim, onClose }: Props) {
                       onDraft={(v) => setTypedSeconds(v === null ? null : clampSeconds(v))}
                       onCommit={(v) => {
                         setTypedSeconds(null);
-                        set({ seconds: clampSeconds(v) });
+                        const s = clampSeconds(v);
+                        set({ seconds: s });
+                        setExportRange(range.start, Math.round(s * doc.fps), doc.fps);
                       }}
                     />
                   </Field>
@@ -332,7 +352,9 @@ export function ExportDialog({ store, sim, onClose }: Props) {
                 <p className="export-note" id={`${id}-loop-note`}>
                   {loopNote
                     ? loopSummary(loopNote.plan, doc.fps)
-                    : 'Starts at frame 0, the strokes as drawn.'}
+                    : range.start > 0
+                      ? `Frames ${range.start}–${rangeLast} (the timeline’s export range); the ${range.start} before are a warm-up, simulated, not shown.`
+                      : `Frames 0–${rangeLast} (the timeline’s export range), from the strokes as drawn.`}
                 </p>
                 {stillWarning && (
                   <p
@@ -594,6 +616,11 @@ function useClipMotion(doc: Scene, frames: number) {
     return () => window.clearTimeout(timer);
   }, [profile, frames]);
   return frames > 0 && profile.frames() >= frames ? profile : null;
+}
+
+/** Seconds as a field shows them: to the hundredth (a frame at up to 100 fps). */
+function roundSeconds(s: number): number {
+  return Math.round(s * 100) / 100;
 }
 
 function clampScale(scale: number, doc: { width: number; height: number }): number {
