@@ -75,7 +75,9 @@ function sample(d: string, spacing: number, maxPoints: number): [number, number]
   for (const part of parts) {
     if (!(part.length > 1e-9) || !Number.isFinite(part.length)) continue;
     const straight = part.details[0] === 'L' || part.details[0] === 'H' || part.details[0] === 'V';
-    const n = straight ? 1 : Math.max(1, Math.ceil(part.length / step));
+    // A little under the step: the library's points at a length are close to, not
+    // exactly at, that arc length along a curve.
+    const n = straight ? 1 : Math.max(1, Math.ceil(part.length / (0.9 * step)));
     for (let k = 1; k <= n; k++) {
       const p = k === n ? part.end : part.getPointAtLength((part.length * k) / n);
       if (Number.isFinite(p.x) && Number.isFinite(p.y)) pts.push([p.x, p.y]);

@@ -260,7 +260,7 @@ function absoluteLength(text: string | undefined): number {
 /**
  * The scene size: as asked, else the drawing's own size in px (its width and
  * height, else its viewBox), scaled to 1280 px on its longer side when that is
- * under 320 px or over the canvas limit; else 1280×720.
+ * under 64 px (an icon) or over the canvas limit; else 1280×720.
  */
 function sceneSize(
   root: SvgElement,
@@ -272,7 +272,7 @@ function sceneSize(
   if (!(w > 0 && h > 0) && box) [w, h] = [box.w, box.h];
   if (!(w > 0 && h > 0)) [w, h] = [1280, 720];
   const longer = Math.max(w, h);
-  if (longer < 320 || longer > SCENE_LIMITS.maxCanvasSize)
+  if (longer < 64 || longer > SCENE_LIMITS.maxCanvasSize)
     [w, h] = [(w * 1280) / longer, (h * 1280) / longer];
   if (options.width !== undefined && options.height === undefined)
     [w, h] = [options.width, (h * options.width) / w];
