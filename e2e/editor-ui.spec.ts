@@ -490,6 +490,8 @@ async function selectBrush(page: Page, id: string): Promise<void> {
 test('the selected brush: its sliders edit it live, one undo step per drag; Delete brush', async ({
   page,
 }) => {
+  // Many drags: 15 s on a calm machine, past 30 s at load 15.
+  test.slow();
   await button(page, 'Energy brush').click();
   await selectBrush(page, 'curl');
   const panel = page.getByRole('group', { name: 'Selected brush · Swirl' });

@@ -3,6 +3,7 @@ import type { Simulation } from '../live/Simulation.ts';
 import type { EditorStore } from '../state/editorStore.ts';
 import { CanvasController } from './CanvasController.ts';
 import { ViewControls } from './ViewControls.tsx';
+import { importSvgPicked, isSvgFile } from '../persistence/index.ts';
 
 interface Props {
   store: EditorStore;
@@ -51,8 +52,33 @@ export function EditorCanvas({ store, sim }: Props) {
     };
   }, [store, sim]);
 
+  // An .svg dropped on the canvas is imported, as with the top bar's Import.
+  const svgOf = (e: React.DragEvent) =>
+    [...e.dataTransfer.items].some((i) => i.kind === 'file' && i.type === 'image/svg+xml') ||
+    [...e.dataTransfer.files].some(isSvgFile);
+  const onDragOver = (e: React.DragEvent) => {
+    if (!svgOf(e)) return;
+    e.preventDefault();
+    e.dataTransfer.dropEffect = 'copy';
+  };
+  const onDrop = (e: React.DragEvent) => {
+    const file = [...e.dataTransfer.files].find(isSvgFile);
+    if (!file) return;
+    e.preventDefault();
+    importSvgPicked(store, file).catch((err: unknown) =>
+      store
+        .getState()
+        .notify('error', `Import failed: ${err instanceof Error ? err.message : String(err)}`),
+    );
+  };
+
   return (
-    <div ref={stage} style={{ position: 'relative', width: '100%', height: '100%' }}>
+    <div
+      ref={stage}
+      style={{ position: 'relative', width: '100%', height: '100%' }}
+      onDragOver={onDragOver}
+      onDrop={onDrop}
+    >
       <canvas
         ref={ref}
         className="editor-canvas"

@@ -11,3 +11,4 @@ export { openSceneFile } from './openSceneFile.ts';
 export { saveSceneFile } from './saveSceneFile.ts';
 export { installShortcuts } from './shortcuts.ts';
 export { startNewScene } from './startNewScene.ts';
+export { importSvgFile, importSvgPicked, isSvgFile } from './importSvgFile.ts';

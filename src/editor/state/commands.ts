@@ -371,3 +371,32 @@ export const addParticles =
   (d: D): void => {
     for (const p of particles) if (!d.particles.some((q) => q.id === p.id)) d.particles.push(p);
   };
+
+/**
+ * Adds imported layers (an SVG drawing's) after the document's own, as one edit.
+ * Ids the document already uses are renamed (`id-2`, …), layers' and strokes' alike.
+ */
+export const addImportedLayers =
+  (layers: Layer[]) =>
+  (d: D): void => {
+    const taken = new Set<string>();
+    for (const l of d.layers) {
+      taken.add(l.id);
+      for (const s of l.strokes) taken.add(s.id);
+      for (const b of l.brushes) taken.add(b.id);
+      for (const f of l.forces ?? []) taken.add(f.id);
+    }
+    const fresh = (id: string) => {
+      let out = id;
+      for (let k = 2; taken.has(out); k++) out = `${id}-${k}`;
+      taken.add(out);
+      return out;
+    };
+    for (const l of layers) {
+      d.layers.push({
+        ...l,
+        id: fresh(l.id),
+        strokes: l.strokes.map((s) => ({ ...s, id: fresh(s.id) })),
+      });
+    }
+  };

@@ -104,6 +104,15 @@ export const OpenIcon = () => (
   </Icon>
 );
 
+/** A curve with its nodes coming in: a vector drawing imported. */
+export const ImportIcon = () => (
+  <Icon>
+    <path d="M4 18c3-9 9-11 16-12" />
+    <path d="M4 18h.01M20 6h.01" />
+    <path d="M12 13v7m-3-3 3 3 3-3" />
+  </Icon>
+);
+
 export const SaveIcon = () => (
   <Icon>
     <path d="M12 4v11m-4.5-4.5L12 15l4.5-4.5" />

@@ -1,12 +1,25 @@
 import { useState } from 'react';
 import { useStore } from 'zustand';
-import { openSceneFile, saveSceneFile, startNewScene } from '../persistence/index.ts';
+import {
+  importSvgFile,
+  openSceneFile,
+  saveSceneFile,
+  startNewScene,
+} from '../persistence/index.ts';
 import type { Simulation } from '../live/Simulation.ts';
 import type { EditorStore } from '../state/editorStore.ts';
 import { ExportDialog } from '../export/ExportDialog.tsx';
 import { ExportProgress } from '../export/ExportProgress.tsx';
 import { ShortcutsButton } from './ShortcutsDialog.tsx';
-import { ExportIcon, NewIcon, OpenIcon, RedoIcon, SaveIcon, UndoIcon } from './Icons.tsx';
+import {
+  ExportIcon,
+  ImportIcon,
+  NewIcon,
+  OpenIcon,
+  RedoIcon,
+  SaveIcon,
+  UndoIcon,
+} from './Icons.tsx';
 
 interface Props {
   store: EditorStore;
@@ -71,6 +84,14 @@ export function TopBar({ store, sim }: Props) {
         >
           <OpenIcon />
           Open
+        </button>
+        <button
+          type="button"
+          title="Import an SVG drawing into new layers (or drop an .svg on the canvas)"
+          onClick={() => run('Import', () => importSvgFile(store))}
+        >
+          <ImportIcon />
+          Import
         </button>
         <button
           type="button"
