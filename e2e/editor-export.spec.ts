@@ -155,6 +155,7 @@ test('the dialog names every control, and a person can look at it', async ({ pag
     'PNG sequence',
     'Lottie',
     'PNG of this frame',
+    'SVG frame',
     'Scene file',
   ]) {
     await expect(dialog.getByRole('radio', { name, exact: true })).toBeVisible();

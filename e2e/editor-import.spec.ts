@@ -1,5 +1,7 @@
 import { expect, test, type Page } from '@playwright/test';
+import { readFileSync } from 'node:fs';
 import type { Scene } from '../src/core/index.ts';
+import { importSvg } from '../src/import/importSvg.ts';
 import {
   button,
   canvas,
@@ -117,4 +119,34 @@ test('an SVG dropped on the canvas is imported; a refused one says why and chang
   await drop('drawing.svg', drawing(doc.width, doc.height));
   await expect(page.getByText('Imported drawing.svg: 2 layers, 2 strokes')).toBeVisible();
   expect((await docOf<Scene>(page)).layers).toHaveLength(doc.layers.length + 2);
+});
+
+test('Export → SVG frame downloads the frame on the canvas as vector paths, which import back to the same strokes', async ({
+  page,
+}) => {
+  const doc = await docOf<Scene>(page);
+  // The smoke example's layer, cleared: one line drawn to have something to export.
+  await button(page, 'Draw').click();
+  const [ax, ay] = await toPage(page, [200, 300]);
+  const [bx, by] = await toPage(page, [500, 320]);
+  await page.mouse.move(ax, ay);
+  await page.mouse.down();
+  for (let i = 1; i <= 20; i++)
+    await page.mouse.move(ax + ((bx - ax) * i) / 20, ay + ((by - ay) * i) / 20);
+  await page.mouse.up();
+  await expect.poll(async () => (await docOf<Scene>(page)).layers[0].strokes.length).toBe(1);
+  await button(page, 'Export').click();
+  const dialog = page.getByRole('dialog');
+  await dialog.getByRole('radio', { name: 'SVG frame', exact: true }).check();
+  const download = page.waitForEvent('download');
+  await dialog.getByRole('button', { name: 'Export SVG' }).click();
+  const file = await download;
+  expect(file.suggestedFilename()).toMatch(/-frame-\d{4}\.svg$/);
+  const svg = readFileSync(await file.path(), 'utf8');
+  const back = importSvg(svg);
+  expect([back.scene.width, back.scene.height]).toEqual([doc.width, doc.height]);
+  expect(back.scene.layers.map((l) => l.name)).toEqual([doc.layers[0].name]);
+  const line = (await docOf<Scene>(page)).layers[0].strokes[0];
+  expect(back.scene.layers[0].strokes).toHaveLength(1);
+  expect(back.scene.layers[0].strokes[0]).toMatchObject({ color: line.color, width: line.width });
 });

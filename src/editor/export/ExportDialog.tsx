@@ -1,3 +1,5 @@
+import { svgFrame } from '../../export/svgFrame.ts';
+import { drawableFrame } from '../live/copyFrame.ts';
 import { useEffect, useId, useMemo, useState, type ReactNode } from 'react';
 import { useStore } from 'zustand';
 import { BARELY_MOVES, measureMotion } from '../../export/measureMotion.ts';
@@ -155,6 +157,12 @@ export function ExportDialog({ store, sim, onClose }: Props) {
         setBusy(true);
         const { blob, frame } = await renderCurrentFrame(doc, sim, settings);
         downloadBlob(blob, `${fileBase}-frame-${String(frame).padStart(4, '0')}.png`);
+      } else if (settings.format === 'svg') {
+        setBusy(true);
+        const frame = drawableFrame(await sim.snapshot());
+        const { svg } = svgFrame(frame);
+        const blob = new Blob([svg], { type: 'image/svg+xml' });
+        downloadBlob(blob, `${fileBase}-frame-${String(frame.frame).padStart(4, '0')}.svg`);
       } else {
         const videoCodec =
           settings.format === 'mp4' || settings.format === 'webm'
@@ -187,7 +195,9 @@ export function ExportDialog({ store, sim, onClose }: Props) {
       ? 'Save scene file'
       : settings.format === 'png'
         ? 'Export PNG'
-        : `Export ${format.label}`;
+        : settings.format === 'svg'
+          ? 'Export SVG'
+          : `Export ${format.label}`;
 
   return (
     <dialog
@@ -247,7 +257,7 @@ export function ExportDialog({ store, sim, onClose }: Props) {
           </fieldset>
 
           <div className="export-options">
-            {settings.format !== 'scene' && (
+            {settings.format !== 'scene' && settings.format !== 'svg' && (
               <Group title="Size">
                 <div className="export-row">
                   <Field label="Scale" id={`${id}-scale`}>
@@ -368,7 +378,7 @@ export function ExportDialog({ store, sim, onClose }: Props) {
               </Group>
             )}
 
-            {settings.format !== 'scene' && (
+            {settings.format !== 'scene' && settings.format !== 'svg' && (
               <Group title="Look">
                 <div className="export-row">
                   {format.animated && (
@@ -481,6 +491,8 @@ export function ExportDialog({ store, sim, onClose }: Props) {
               </span>
             ) : settings.format === 'scene' ? (
               'The document as a .json scene file'
+            ) : settings.format === 'svg' ? (
+              `${doc.width} × ${doc.height} px, vector: one group per layer, one path per stroke`
             ) : format.animated ? (
               `${outFrames} frames · ${width} × ${height} px · ${fpsLabel(fps)} · ${(outFrames / fps).toFixed(2)} s`
             ) : (

@@ -3,7 +3,7 @@
  * posted to the export worker as it is.
  */
 
-export type ExportFormat = 'gif' | 'mp4' | 'webm' | 'png-zip' | 'lottie' | 'png' | 'scene';
+export type ExportFormat = 'gif' | 'mp4' | 'webm' | 'png-zip' | 'lottie' | 'png' | 'svg' | 'scene';
 
 export type ExportQuality = 'draft' | 'good' | 'high' | 'best';
 
@@ -103,6 +103,15 @@ export const FORMATS: Record<ExportFormat, FormatInfo> = {
     lossy: false,
     maxFps: 240,
   },
+  svg: {
+    label: 'SVG frame',
+    hint: 'The frame on the canvas as vector paths, for Inkscape or Illustrator',
+    extension: 'svg',
+    animated: false,
+    transparency: false,
+    lossy: false,
+    maxFps: 240,
+  },
   scene: {
     label: 'Scene file',
     hint: 'The document, to open again or render on the command line',
@@ -121,6 +130,7 @@ export const FORMAT_ORDER: ExportFormat[] = [
   'png-zip',
   'lottie',
   'png',
+  'svg',
   'scene',
 ];
 
