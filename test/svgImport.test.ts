@@ -2,6 +2,7 @@
  * Issue 14: SVG drawings in, SVG frames out. The fixtures are written here, small
  * SVGs in the styles of Inkscape's and Illustrator's exports.
  */
+import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import {
   compile,
@@ -314,5 +315,94 @@ describe('SVG frames out', () => {
     const { svg, skipped } = svgFrame(frameOf(compile(doc)));
     expect(svg).not.toContain('Ink');
     expect(skipped.textures).toBe(0);
+  });
+});
+
+describe('SVG import over random drawings (property)', () => {
+  const num = fc.double({ min: -500, max: 1500, noNaN: true, noDefaultInfinity: true });
+  const pos = fc.double({ min: 0, max: 400, noNaN: true, noDefaultInfinity: true });
+  const colour = fc.constantFrom(
+    '#f00',
+    'red',
+    'none',
+    'rgb(0,128,255)',
+    'url(#nope)',
+    'currentColor',
+    'bogus',
+  );
+  const transform = fc.oneof(
+    fc.constant(''),
+    fc.tuple(num, num).map(([x, y]) => `translate(${x} ${y})`),
+    fc
+      .tuple(fc.double({ min: -360, max: 360, noNaN: true }), num, num)
+      .map(([a, x, y]) => `rotate(${a} ${x} ${y})`),
+    fc
+      .tuple(
+        fc.double({ min: -4, max: 4, noNaN: true }),
+        fc.double({ min: -4, max: 4, noNaN: true }),
+      )
+      .map(([a, b]) => `scale(${a} ${b})`),
+    fc.tuple(num, num, num, num, num, num).map((m) => `matrix(${m.join(' ')})`),
+  );
+  const shape = fc.oneof(
+    fc
+      .tuple(num, num, pos, pos)
+      .map(([x, y, w, h]) => `<rect x="${x}" y="${y}" width="${w}" height="${h}" rx="${w / 5}"/>`),
+    fc.tuple(num, num, pos).map(([x, y, r]) => `<circle cx="${x}" cy="${y}" r="${r}"/>`),
+    fc
+      .tuple(num, num, pos, pos)
+      .map(([x, y, a, b]) => `<ellipse cx="${x}" cy="${y}" rx="${a}" ry="${b}"/>`),
+    fc
+      .array(num, { minLength: 0, maxLength: 12 })
+      .map((n) => `<polyline points="${n.join(' ')}"/>`),
+    fc.array(num, { minLength: 0, maxLength: 12 }).map((n) => `<polygon points="${n.join(',')}"/>`),
+    fc
+      .array(
+        fc.tuple(
+          fc.constantFrom('M', 'l', 'c', 'q', 's', 't', 'a', 'H', 'v', 'z'),
+          fc.array(num, { minLength: 7, maxLength: 7 }),
+        ),
+        { maxLength: 8 },
+      )
+      .map(
+        (segs) =>
+          `<path d="M0 0 ${segs.map(([c, n]) => `${c}${c === 'a' ? `${Math.abs(n[0])} ${Math.abs(n[1])} ${n[2]} 1 0 ${n[5]} ${n[6]}` : c === 'z' ? '' : n.slice(0, { M: 2, l: 2, c: 6, q: 4, s: 4, t: 2, H: 1, v: 1 }[c]).join(' ')}`).join(' ')}"/>`,
+      ),
+  );
+  const element = fc
+    .tuple(shape, colour, colour, fc.double({ min: 0, max: 20, noNaN: true }), transform)
+    .map(([s, fill, stroke, w, t]) =>
+      s.replace(
+        /\/>$/,
+        ` fill="${fill}" stroke="${stroke}" stroke-width="${w}" transform="${t}"/>`,
+      ),
+    );
+  const svg = fc
+    .tuple(
+      fc.array(fc.tuple(transform, fc.array(element, { maxLength: 5 })), { maxLength: 4 }),
+      fc.array(element, { maxLength: 3 }),
+    )
+    .map(
+      ([groups, loose]) =>
+        `<svg xmlns="http://www.w3.org/2000/svg" viewBox="-50 -50 700 500">${loose.join('')}${groups
+          .map(([t, els], i) => `<g id="g${i}" transform="${t}">${els.join('')}</g>`)
+          .join('')}</svg>`,
+    );
+
+  it('imports every drawing into a scene the loader accepts, with finite points', () => {
+    let strokes = 0;
+    fc.assert(
+      fc.property(svg, (text) => {
+        const { scene } = importSvg(text);
+        const r = loadScene(JSON.parse(JSON.stringify(scene)));
+        if (!r.ok) throw new Error(r.errors.map((e) => `${e.path}: ${e.message}`).join('\n'));
+        for (const s of strokesOf(scene))
+          for (const p of s.points) expect(p.every(Number.isFinite)).toBe(true);
+        strokes += strokesOf(scene).length;
+      }),
+      { numRuns: 150 },
+    );
+    // The drawings are not all empty: the property is about real strokes.
+    expect(strokes).toBeGreaterThan(150);
   });
 });
