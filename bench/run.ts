@@ -8,6 +8,8 @@
  *    compiled, warmed up to a steady particle count, then stepped; the median and
  *    p10–p90 of the step and of each stage are printed with the issue's target.
  * 2. Scaling, from the medium scene, at equal density (see SCALING_NOTE).
+ * 1b. After each, the C yardstick: influence and stretch in JS and in a C -O3 port on the
+ *     same data, times and ratio, results checked equal (bench/yardstick.ts; needs cc).
  * 3. The time to draw a 1280×720 frame of each scene with the renderer in Node.
  * 3b. What painting the medium scene's lines costs, by Skia and by WebGL2 (bench/rasterFloor.ts).
  * 3c. Motion quality of every example and the issue-11 test scenes over 30 s: shape,
@@ -47,6 +49,7 @@ import { editorFrames } from './editorFrames.ts';
 import { skiaFloor, webglFloor } from './rasterFloor.ts';
 import { playerFrames } from './playerFrames.ts';
 import { qualityReport } from './quality.ts';
+import { agrees, yardstick } from './yardstick.ts';
 
 const args = process.argv.slice(2);
 const QUICK = args.includes('--quick');
@@ -59,6 +62,8 @@ const WARM_CAP = QUICK ? 40 : 400;
 const SCALING_STEPS = QUICK ? 8 : 60;
 const SCALING_ROUNDS = QUICK ? 2 : 10;
 const RENDER_FRAMES = QUICK ? 3 : 10;
+/** Repeats of each stage on one snapshot for the C yardstick (both sides). */
+const YARDSTICK_REPEATS = QUICK ? 5 : 41;
 /** A doubling of samples or particles may cost at most this factor (the issue). */
 const DOUBLING_TARGET = 2.1;
 
@@ -98,6 +103,7 @@ async function main(): Promise<void> {
       summary.push(
         `${s.name.padEnd(12)} step ${ms(result.step.median).padStart(9)}  target ≤ ${s.targetMs} ms: ${v}`,
       );
+      summary.push(...versusC(s.name, world));
     } else {
       warmUp(world, warmUpFrames(world, WARM_CAP));
     }
@@ -242,6 +248,40 @@ function benchScene(
   rows.push(['  (sum of stage medians)', ms(sum), '', '', '']);
   printTable(['', 'median', 'p10', 'p90', 'of step'], rows);
   return { times, work, step };
+}
+
+/**
+ * The C yardstick on the scene's state after timing: influence and stretch in JS and
+ * in a C -O3 port over the same snapshot (bench/yardstick.ts). Returns summary lines.
+ */
+function versusC(name: string, world: World): string[] {
+  const result = yardstick(world, YARDSTICK_REPEATS);
+  if (typeof result === 'string') {
+    console.log(`  ${result}`);
+    return [`${name.padEnd(12)} ${result}`];
+  }
+  console.log(
+    `  vs C (bench/yardstick.c, cc -O3, same snapshot; medians of CPU time, ${YARDSTICK_REPEATS} runs of each kernel alone, JS and C in turns):`,
+  );
+  printTable(
+    ['', 'JS', 'C', 'JS / C', 'target', 'agree (worst rel. error)'],
+    result.map((r) => [
+      `  ${r.stage}`,
+      ms(r.js),
+      ms(r.c),
+      `×${(r.js / r.c).toFixed(2)}`,
+      r.js <= 2 * r.c ? 'met (≤ ×2)' : 'MISSED (≤ ×2)',
+      `${agrees(r) ? 'yes' : 'NO'} (${r.worst.toExponential(1)})`,
+    ]),
+  );
+  const bad = result.filter((r) => !agrees(r));
+  if (bad.length > 0) {
+    console.log(`  C and JS DISAGREE on ${bad.map((r) => r.stage).join(', ')} (tolerance 1e-9)`);
+  }
+  return result.map(
+    (r) =>
+      `${name.padEnd(12)} ${r.stage.padEnd(9)} JS ${ms(r.js).padStart(9)}  C ${ms(r.c).padStart(9)}  ×${(r.js / r.c).toFixed(2)}${agrees(r) ? '' : ' (DISAGREE)'}`,
+  );
 }
 
 function verdict(median: number, target: number): string {
