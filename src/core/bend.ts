@@ -41,6 +41,84 @@ export const BEND_STIFFNESS = 0.5;
  * below 3/4 (the alternating mode's offset changes by −(8/3)·stiffness of itself).
  */
 export function applyBend(st: StrokeState): void {
+  if (st.closed) applyBendJacobi(st);
+  else applyBendOpen(st);
+}
+
+/**
+ * applyBend for an open stroke, in one pass with no scratch: the same corrections
+ * (addCorrection's arithmetic), summed per sample in the same order (triple i − 1's,
+ * then i's, then i + 1's), so the same bits as applyBendJacobi. Sample i − 1 has all
+ * its corrections once triple i is done, and no later triple reads it, so it moves
+ * then; only two samples' sums are pending at a time. About half the time of the
+ * scratch version (no zeroing, no read-modify-write of six scratch entries per
+ * triple, no final pass). test/bend.test.ts checks it against applyBendJacobi.
+ */
+function applyBendOpen(st: StrokeState): void {
+  const n = st.count;
+  if (n < 3) return;
+  const { xy, bend, anchored } = st.s;
+  const stiffness = BEND_STIFFNESS;
+  // Pending sums of sample i − 1 (a*) and sample i (c*); positions of i − 1 and i.
+  let ax = 0;
+  let ay = 0;
+  let cx = 0;
+  let cy = 0;
+  let pax = xy[0];
+  let pay = xy[1];
+  let pix = xy[2];
+  let piy = xy[3];
+  let wa = anchored[0] ? 0 : 1;
+  let wi = anchored[1] ? 0 : 1;
+  for (let i = 1; i <= n - 2; i++) {
+    const b = i + 1;
+    const pbx = xy[b * 2];
+    const pby = xy[b * 2 + 1];
+    const wb = anchored[b] ? 0 : 1;
+    let nx = 0;
+    let ny = 0;
+    const w = (4 * wi + wa + wb) / 9;
+    if (w !== 0) {
+      const dx = pix - (pax + pix + pbx) / 3;
+      const dy = piy - (pay + piy + pby) / 3;
+      const d = Math.sqrt(dx * dx + dy * dy);
+      if (!(d < 1e-12)) {
+        const k = (stiffness * (d - bend[i])) / (w * d);
+        const mi = (wi * k * 2) / 3;
+        const mn = k / 3;
+        cx -= mi * dx;
+        cy -= mi * dy;
+        ax += wa * mn * dx;
+        ay += wa * mn * dy;
+        nx += wb * mn * dx;
+        ny += wb * mn * dy;
+      }
+    }
+    xy[(i - 1) * 2] += ax;
+    xy[(i - 1) * 2 + 1] += ay;
+    ax = cx;
+    ay = cy;
+    cx = nx;
+    cy = ny;
+    pax = pix;
+    pay = piy;
+    pix = pbx;
+    piy = pby;
+    wa = wi;
+    wi = wb;
+  }
+  xy[(n - 2) * 2] += ax;
+  xy[(n - 2) * 2 + 1] += ay;
+  xy[(n - 1) * 2] += cx;
+  xy[(n - 1) * 2 + 1] += cy;
+}
+
+/**
+ * applyBend as first written: every triple's correction into a zeroed scratch, then
+ * the sum applied. Used for loops (their first and last samples wrap), and the
+ * reference that applyBendOpen must equal.
+ */
+export function applyBendJacobi(st: StrokeState): void {
   const n = st.count;
   if (n < 3) return;
   const { xy, bend, anchored } = st.s;

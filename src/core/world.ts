@@ -146,20 +146,29 @@ function stepLayer(layer: LayerState, t: number, probe?: (stage: Stage) => void)
   packParticleItems(grid, particles);
   if (particles.count > 0 || forces.length > 0) {
     const v: Vec = { x: 0, y: 0 };
+    // In a local: an imported binding is read through a getter on every use under tsx.
+    const tg = TIME_STEP;
     for (const st of strokes) {
       if (!st.dynamic) continue;
       const { xy, anchored } = st.s;
       const n = st.vertexCount;
       const vel = velocityScratch(n);
       addVelocities(brushes, particles, grid, xy, anchored, n, vel);
+      if (forces.length === 0) {
+        for (let i = 0; i < n * 2; i += 2) {
+          if (anchored[i >> 1]) continue;
+          xy[i] += tg * vel[i];
+          xy[i + 1] += tg * vel[i + 1];
+        }
+        continue;
+      }
       for (let i = 0; i < n; i++) {
         if (anchored[i]) continue;
         v.x = vel[i * 2];
         v.y = vel[i * 2 + 1];
-        if (forces.length > 0)
-          addForceVelocity(forces, xy[i * 2], xy[i * 2 + 1], offset.x, offset.y, v);
-        xy[i * 2] += TIME_STEP * v.x;
-        xy[i * 2 + 1] += TIME_STEP * v.y;
+        addForceVelocity(forces, xy[i * 2], xy[i * 2 + 1], offset.x, offset.y, v);
+        xy[i * 2] += tg * v.x;
+        xy[i * 2 + 1] += tg * v.y;
       }
     }
   }
