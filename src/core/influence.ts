@@ -33,22 +33,16 @@ const SWIRL_CCW = 2;
 const SMOKE = 3;
 const CUSTOM = 4;
 
-// The FIELD_* codes, copied: under tsx an imported binding is a getter call per use.
-const F_WIND = FIELD_WIND;
-const F_SWIRL_CW = FIELD_SWIRL_CW;
-const F_SWIRL_CCW = FIELD_SWIRL_CCW;
-const F_SMOKE = FIELD_SMOKE;
-
 /** This module's code for a FIELD_* kind. */
 function kindOf(field: number): number {
   switch (field) {
-    case F_WIND:
+    case FIELD_WIND:
       return WIND;
-    case F_SWIRL_CW:
+    case FIELD_SWIRL_CW:
       return SWIRL_CW;
-    case F_SWIRL_CCW:
+    case FIELD_SWIRL_CCW:
       return SWIRL_CCW;
-    case F_SMOKE:
+    case FIELD_SMOKE:
       return SMOKE;
     default:
       return CUSTOM;

@@ -79,7 +79,17 @@ interface FreeRun {
   /** The constrained sample after the run, or −1 at an open stroke's end. */
   next: number;
   length: number;
+  /** Where its curve's segment lengths start in segLengths (segment c: points c, c + 1). */
+  seg: number;
 }
+
+// Reused by every stroke (resampling allocates nothing once these have grown): the
+// runs of the stroke being resampled, and the lengths of their curves' segments,
+// worked out once by findFreeRuns and read again by emitRun and moveBends (the same
+// values, so the same bits, as working each out three times).
+const runPool: FreeRun[] = [];
+const runs: FreeRun[] = [];
+let segLengths = new Float64Array(1024);
 
 function isFree(s: Samples, i: number): boolean {
   return !s.anchored[i] && !s.rigid[i];
@@ -87,7 +97,10 @@ function isFree(s: Samples, i: number): boolean {
 
 function findFreeRuns(st: StrokeState): FreeRun[] {
   const { s, count: n, closed } = st;
-  const runs: FreeRun[] = [];
+  runs.length = 0;
+  // Each run's curve has at most its samples and two more points.
+  if (segLengths.length < 3 * n + 2) segLengths = new Float64Array(6 * n + 4);
+  let seg = 0;
   let i = 0;
   while (i < n) {
     if (!isFree(s, i)) {
@@ -99,8 +112,15 @@ function findFreeRuns(st: StrokeState): FreeRun[] {
     const allFree = i === 0 && b === n - 1;
     const prev = i > 0 ? i - 1 : closed && !allFree ? n - 1 : -1;
     const next = b < n - 1 ? b + 1 : closed && !allFree ? 0 : -1;
-    const run: FreeRun = { a: i, b, prev, next, length: 0 };
+    const run = runPool[runs.length] ?? { a: 0, b: 0, prev: 0, next: 0, length: 0, seg: 0 };
+    runPool[runs.length] = run;
+    run.a = i;
+    run.b = b;
+    run.prev = prev;
+    run.next = next;
+    run.seg = seg;
     run.length = curveLength(st, run, closed && allFree);
+    seg += curvePoints(run, closed && allFree) - 1;
     runs.push(run);
     i = b + 1;
   }
@@ -122,6 +142,7 @@ function curvePoints(run: FreeRun, wholeLoop: boolean): number {
   return run.b - run.a + 1 + (run.prev >= 0 ? 1 : 0) + (run.next >= 0 || wholeLoop ? 1 : 0);
 }
 
+/** The curve's length; each segment's length is kept in segLengths from run.seg. */
 function curveLength(st: StrokeState, run: FreeRun, wholeLoop: boolean): number {
   const xy = st.s.xy;
   const m = curvePoints(run, wholeLoop);
@@ -129,7 +150,9 @@ function curveLength(st: StrokeState, run: FreeRun, wholeLoop: boolean): number 
   let p = curveIndex(run, 0, wholeLoop);
   for (let c = 1; c < m; c++) {
     const q = curveIndex(run, c, wholeLoop);
-    len += length(xy[q * 2] - xy[p * 2], xy[q * 2 + 1] - xy[p * 2 + 1]);
+    const l = length(xy[q * 2] - xy[p * 2], xy[q * 2 + 1] - xy[p * 2 + 1]);
+    segLengths[run.seg + c - 1] = l;
+    len += l;
     p = q;
   }
   return len;
@@ -198,7 +221,7 @@ function emitRun(
   let p = curveIndex(run, 0, wholeLoop);
   let q = curveIndex(run, 1, wholeLoop);
   let segStart = 0;
-  let segLen = length(xy[q * 2] - xy[p * 2], xy[q * 2 + 1] - xy[p * 2 + 1]);
+  let segLen = segLengths[run.seg];
   const w0 = w - jStart; // out index of the run's new sample j
   for (let j = jStart; j <= jEnd; j++) {
     const at = j === k ? run.length : j * step;
@@ -207,7 +230,7 @@ function emitRun(
       c++;
       p = q;
       q = curveIndex(run, c + 1, wholeLoop);
-      segLen = length(xy[q * 2] - xy[p * 2], xy[q * 2 + 1] - xy[p * 2 + 1]);
+      segLen = segLengths[run.seg + c];
     }
     const t = segLen > 0 ? Math.min(1, Math.max(0, (at - segStart) / segLen)) : 0;
     const x = xy[p * 2] + (xy[q * 2] - xy[p * 2]) * t;
@@ -247,14 +270,13 @@ function moveBends(
   out: Samples,
   wholeLoop: boolean,
 ): void {
-  const { xy, bend } = st.s;
+  const { bend } = st.s;
   const m = curvePoints(run, wholeLoop);
   let at = 0;
-  let p = curveIndex(run, 0, wholeLoop);
   for (let c = 0; c < m; c++) {
     const q = curveIndex(run, c, wholeLoop);
-    at += length(xy[q * 2] - xy[p * 2], xy[q * 2 + 1] - xy[p * 2 + 1]);
-    p = q;
+    // Segment c − 1 ends at point c (point 0 adds nothing: at stays 0).
+    if (c > 0) at += segLengths[run.seg + c - 1];
     const j = Math.round(at / step);
     if (j < jStart || j > jEnd || bend[q] <= out.bend[w0 + j]) continue;
     out.bend[w0 + j] = bend[q];

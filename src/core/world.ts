@@ -146,7 +146,6 @@ function stepLayer(layer: LayerState, t: number, probe?: (stage: Stage) => void)
   packParticleItems(grid, particles);
   if (particles.count > 0 || forces.length > 0) {
     const v: Vec = { x: 0, y: 0 };
-    // In a local: an imported binding is read through a getter on every use under tsx.
     const tg = TIME_STEP;
     for (const st of strokes) {
       if (!st.dynamic) continue;
