@@ -90,20 +90,33 @@ export interface StrokeState {
   drawnArc: Float64Array;
 }
 
+/**
+ * A buffer's arrays as views on one ArrayBuffer: one allocation instead of nine. A
+ * typed array's backing store is allocated outside V8's heap, each with a fixed cost
+ * and external-memory accounting that brings garbage collections forward; compiling
+ * the medium bench scene made ~8,000 of them, a third of its compile time.
+ */
 function allocSamples(capacity: number, textured: boolean): Samples {
-  return {
-    xy: new Float64Array(capacity * 2),
-    home: new Float64Array(capacity * 2),
-    rest: new Float64Array(capacity),
-    bend: new Float64Array(capacity),
-    width: new Float64Array(capacity),
-    anchored: new Uint8Array(capacity),
-    rigid: new Uint8Array(capacity),
-    group: new Int32Array(capacity),
-    uv: textured ? new Float64Array(capacity * 2) : null,
-    tint: null,
-    recovery: null,
+  const c = capacity;
+  const doubles = c * (textured ? 9 : 7);
+  const buffer = new ArrayBuffer(doubles * 8 + c * 4 + c * 2);
+  let at = 0;
+  const f64 = (n: number) => {
+    const a = new Float64Array(buffer, at, n);
+    at += n * 8;
+    return a;
   };
+  const xy = f64(c * 2);
+  const home = f64(c * 2);
+  const rest = f64(c);
+  const bend = f64(c);
+  const width = f64(c);
+  const uv = textured ? f64(c * 2) : null;
+  const group = new Int32Array(buffer, at, c);
+  at += c * 4;
+  const anchored = new Uint8Array(buffer, at, c);
+  const rigid = new Uint8Array(buffer, at + c, c);
+  return { xy, home, rest, bend, width, anchored, rigid, group, uv, tint: null, recovery: null };
 }
 
 /**
