@@ -217,37 +217,51 @@ function emitRun(
   const jStart = run.prev >= 0 ? 1 : 0;
   const jEnd = run.next >= 0 || wholeLoop ? k - 1 : k;
   const step = run.length / k;
+  // The arrays in locals: the loop then loads no property of s or out.
+  const { width, uv, tint } = s;
+  const oxy = out.xy;
+  const ohome = out.home;
+  const orest = out.rest;
+  const obend = out.bend;
+  const owidth = out.width;
+  const oanchored = out.anchored;
+  const origid = out.rigid;
+  const ogroup = out.group;
+  const ouv = uv ? out.uv : null;
+  const seg = segLengths;
+  const seg0 = run.seg;
+  const runLength = run.length;
   let c = 0; // current curve segment [c, c + 1]
   let p = curveIndex(run, 0, wholeLoop);
   let q = curveIndex(run, 1, wholeLoop);
   let segStart = 0;
-  let segLen = segLengths[run.seg];
+  let segLen = seg[seg0];
   const w0 = w - jStart; // out index of the run's new sample j
   for (let j = jStart; j <= jEnd; j++) {
-    const at = j === k ? run.length : j * step;
+    const at = j === k ? runLength : j * step;
     while (c < m - 2 && segStart + segLen < at) {
       segStart += segLen;
       c++;
       p = q;
       q = curveIndex(run, c + 1, wholeLoop);
-      segLen = segLengths[run.seg + c];
+      segLen = seg[seg0 + c];
     }
     const t = segLen > 0 ? Math.min(1, Math.max(0, (at - segStart) / segLen)) : 0;
     const x = xy[p * 2] + (xy[q * 2] - xy[p * 2]) * t;
     const y = xy[p * 2 + 1] + (xy[q * 2 + 1] - xy[p * 2 + 1]) * t;
-    out.xy[w * 2] = out.home[w * 2] = x;
-    out.xy[w * 2 + 1] = out.home[w * 2 + 1] = y;
-    out.rest[w] = j === 0 ? 0 : target;
-    out.bend[w] = 0;
-    out.width[w] = s.width[p] + (s.width[q] - s.width[p]) * t;
-    out.anchored[w] = 0;
-    out.rigid[w] = 0;
-    out.group[w] = -1;
-    if (s.uv && out.uv) {
-      out.uv[w * 2] = s.uv[p * 2] + (s.uv[q * 2] - s.uv[p * 2]) * t;
-      out.uv[w * 2 + 1] = s.uv[p * 2 + 1] + (s.uv[q * 2 + 1] - s.uv[p * 2 + 1]) * t;
+    oxy[w * 2] = ohome[w * 2] = x;
+    oxy[w * 2 + 1] = ohome[w * 2 + 1] = y;
+    orest[w] = j === 0 ? 0 : target;
+    obend[w] = 0;
+    owidth[w] = width[p] + (width[q] - width[p]) * t;
+    oanchored[w] = 0;
+    origid[w] = 0;
+    ogroup[w] = -1;
+    if (uv && ouv) {
+      ouv[w * 2] = uv[p * 2] + (uv[q * 2] - uv[p * 2]) * t;
+      ouv[w * 2 + 1] = uv[p * 2 + 1] + (uv[q * 2 + 1] - uv[p * 2 + 1]) * t;
     }
-    if (s.tint) blendTint(s, p, q, t, out, w);
+    if (tint) blendTint(s, p, q, t, out, w);
     w++;
   }
   moveBends(st, run, step, jStart, jEnd, w0, out, wholeLoop);
