@@ -7,7 +7,7 @@ import {
   type FlowParticles,
 } from './flowParticles.ts';
 import type { ParticleGrid } from './particleGrid.ts';
-import { gridField, type Vec } from './fields.ts';
+import type { Vec } from './fields.ts';
 
 /** The paper's time step t_g: p′ = p + t_g·v. */
 export const TIME_STEP = 0.1;
@@ -70,8 +70,6 @@ export function packParticleItems(g: ParticleGrid, p: FlowParticles): void {
     data[o + INDEX] = i;
   }
 }
-
-const local: Vec = { x: 0, y: 0 };
 
 /**
  * v(s) = Σᵢ e(qᵢ)·F(qᵢ, s) for every sample s of a stroke not marked in `skip`: the
@@ -143,7 +141,6 @@ export function addVelocities(
           fy = -k * lx;
         }
       } else {
-        // Custom particles are rarer; inlining their bilinear lookup gained nothing.
         const i = data[o + INDEX];
         const cp = brushes[p.brush[i]]?.custom;
         // Between an edit and the next step (the field view asks then), the brush may
@@ -151,9 +148,28 @@ export function addVelocities(
         // move stage brings the particle up to date; until then it adds nothing.
         const field = cp?.grids[p.keyframe[i]];
         if (!cp || !field) continue;
-        gridField(field, cp.n, lx, ly, local);
-        fx = local.x;
-        fy = local.y;
+        // gridField of fields.ts, inlined with the very same arithmetic (so the same
+        // bits): called, it got lx and ly boxed as heap numbers, ~190 kB of garbage a
+        // step on the medium bench scene.
+        if (lx * lx + ly * ly < 1) {
+          const n = cp.n;
+          const gx = ((lx + 1) * (n - 1)) / 2;
+          const gy = ((ly + 1) * (n - 1)) / 2;
+          const gi = Math.min(n - 2, Math.max(0, Math.floor(gx)));
+          const gj = Math.min(n - 2, Math.max(0, Math.floor(gy)));
+          const tx = gx - gi;
+          const ty = gy - gj;
+          const a = (gj * n + gi) * 2;
+          const b = a + 2;
+          const c2 = a + 2 * n;
+          const d = c2 + 2;
+          const w00 = (1 - tx) * (1 - ty);
+          const w10 = tx * (1 - ty);
+          const w01 = (1 - tx) * ty;
+          const w11 = tx * ty;
+          fx = w00 * field[a] + w10 * field[b] + w01 * field[c2] + w11 * field[d];
+          fy = w00 * field[a + 1] + w10 * field[b + 1] + w01 * field[c2 + 1] + w11 * field[d + 1];
+        }
       }
       const e = data[o + GAIN];
       vx += e * (fx * dy + fy * dx);

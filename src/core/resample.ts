@@ -20,17 +20,20 @@ export function resampleStroke(st: StrokeState): void {
   const n = st.count;
   if (n < 2) return;
   const s = st.s;
-  const runs = findFreeRuns(st);
-  if (runs.length === 0) return;
+  const runCount = findFreeRuns(st);
+  if (runCount === 0) return;
+  const runs = runPool;
 
   // Choose the spacing: the original one, unless the result would not fit.
   let kept = n;
-  for (const r of runs) kept -= r.b - r.a + 1;
+  for (let k = 0; k < runCount; k++) kept -= runs[k].b - runs[k].a + 1;
   let spacing = st.spacing;
   for (let tries = 0; tries < 32; tries++) {
     let total = kept;
-    for (const r of runs)
-      total += emittedCount(r, pairsFor(r, spacing, st.closed && runs.length === 1 && kept === 0));
+    for (let k = 0; k < runCount; k++) {
+      const r = runs[k];
+      total += emittedCount(r, pairsFor(r, spacing, st.closed && runCount === 1 && kept === 0));
+    }
     if (total <= st.capacity) break;
     spacing *= Math.max(1.1, total / st.capacity);
   }
@@ -42,7 +45,7 @@ export function resampleStroke(st: StrokeState): void {
   let i = 0;
   let runIndex = 0;
   while (i < n) {
-    const r = runs[runIndex];
+    const r = runIndex < runCount ? runs[runIndex] : undefined;
     if (r && r.a === i) {
       const wholeLoop = st.closed && kept === 0;
       const k = pairsFor(r, spacing, wholeLoop);
@@ -84,20 +87,22 @@ interface FreeRun {
 }
 
 // Reused by every stroke (resampling allocates nothing once these have grown): the
-// runs of the stroke being resampled, and the lengths of their curves' segments,
+// runs of the stroke being resampled (the first findFreeRuns() of runPool; not an
+// array emptied and refilled, whose backing store V8 frees and regrows), and the
+// lengths of their curves' segments,
 // worked out once by findFreeRuns and read again by emitRun and moveBends (the same
 // values, so the same bits, as working each out three times).
 const runPool: FreeRun[] = [];
-const runs: FreeRun[] = [];
 let segLengths = new Float64Array(1024);
 
 function isFree(s: Samples, i: number): boolean {
   return !s.anchored[i] && !s.rigid[i];
 }
 
-function findFreeRuns(st: StrokeState): FreeRun[] {
+/** Find the stroke's free runs, into runPool[0 …]; returns how many. */
+function findFreeRuns(st: StrokeState): number {
   const { s, count: n, closed } = st;
-  runs.length = 0;
+  let count = 0;
   // Each run's curve has at most its samples and two more points.
   if (segLengths.length < 3 * n + 2) segLengths = new Float64Array(6 * n + 4);
   let seg = 0;
@@ -112,8 +117,8 @@ function findFreeRuns(st: StrokeState): FreeRun[] {
     const allFree = i === 0 && b === n - 1;
     const prev = i > 0 ? i - 1 : closed && !allFree ? n - 1 : -1;
     const next = b < n - 1 ? b + 1 : closed && !allFree ? 0 : -1;
-    const run = runPool[runs.length] ?? { a: 0, b: 0, prev: 0, next: 0, length: 0, seg: 0 };
-    runPool[runs.length] = run;
+    const run = runPool[count] ?? { a: 0, b: 0, prev: 0, next: 0, length: 0, seg: 0 };
+    runPool[count++] = run;
     run.a = i;
     run.b = b;
     run.prev = prev;
@@ -121,10 +126,9 @@ function findFreeRuns(st: StrokeState): FreeRun[] {
     run.seg = seg;
     run.length = curveLength(st, run, closed && allFree);
     seg += curvePoints(run, closed && allFree) - 1;
-    runs.push(run);
     i = b + 1;
   }
-  return runs;
+  return count;
 }
 
 /** The sample indices along a run's curve, in order (a loop returns to its start). */
