@@ -2,7 +2,9 @@
  * The benchmarks (STYLE habit 8): `npm run bench` (about two minutes), or
  * `npm run bench -- --quick` for a smoke test (few steps, particles short of steady
  * state; its figures are not comparable). `--only=paper-size,medium,stress,scaling,render,raster,quality,editor,player`
- * runs a part. Run before and after any change that claims to be faster.
+ * runs a part. Run before and after any change that claims to be faster; on a busy
+ * machine, `npx tsx bench/compare.ts REV` steps REV's core and this tree's in turns
+ * in one process (CPU time), which keeps the ratio when the absolute figures move.
  *
  * 1. The standard scenes of bench/scenes/: each is loaded (it must still validate),
  *    compiled, warmed up to a steady particle count, then stepped; the median and
