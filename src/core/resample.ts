@@ -20,17 +20,20 @@ export function resampleStroke(st: StrokeState): void {
   const n = st.count;
   if (n < 2) return;
   const s = st.s;
-  const runs = findFreeRuns(st);
-  if (runs.length === 0) return;
+  const runCount = findFreeRuns(st);
+  if (runCount === 0) return;
+  const runs = runPool;
 
   // Choose the spacing: the original one, unless the result would not fit.
   let kept = n;
-  for (const r of runs) kept -= r.b - r.a + 1;
+  for (let k = 0; k < runCount; k++) kept -= runs[k].b - runs[k].a + 1;
   let spacing = st.spacing;
   for (let tries = 0; tries < 32; tries++) {
     let total = kept;
-    for (const r of runs)
-      total += emittedCount(r, pairsFor(r, spacing, st.closed && runs.length === 1 && kept === 0));
+    for (let k = 0; k < runCount; k++) {
+      const r = runs[k];
+      total += emittedCount(r, pairsFor(r, spacing, st.closed && runCount === 1 && kept === 0));
+    }
     if (total <= st.capacity) break;
     spacing *= Math.max(1.1, total / st.capacity);
   }
@@ -42,7 +45,7 @@ export function resampleStroke(st: StrokeState): void {
   let i = 0;
   let runIndex = 0;
   while (i < n) {
-    const r = runs[runIndex];
+    const r = runIndex < runCount ? runs[runIndex] : undefined;
     if (r && r.a === i) {
       const wholeLoop = st.closed && kept === 0;
       const k = pairsFor(r, spacing, wholeLoop);
@@ -79,15 +82,30 @@ interface FreeRun {
   /** The constrained sample after the run, or −1 at an open stroke's end. */
   next: number;
   length: number;
+  /** Where its curve's segment lengths start in segLengths (segment c: points c, c + 1). */
+  seg: number;
 }
+
+// Reused by every stroke (resampling allocates nothing once these have grown): the
+// runs of the stroke being resampled (the first findFreeRuns() of runPool; not an
+// array emptied and refilled, whose backing store V8 frees and regrows), and the
+// lengths of their curves' segments,
+// worked out once by findFreeRuns and read again by emitRun and moveBends (the same
+// values, so the same bits, as working each out three times).
+const runPool: FreeRun[] = [];
+let segLengths = new Float64Array(1024);
 
 function isFree(s: Samples, i: number): boolean {
   return !s.anchored[i] && !s.rigid[i];
 }
 
-function findFreeRuns(st: StrokeState): FreeRun[] {
+/** Find the stroke's free runs, into runPool[0 …]; returns how many. */
+function findFreeRuns(st: StrokeState): number {
   const { s, count: n, closed } = st;
-  const runs: FreeRun[] = [];
+  let count = 0;
+  // Each run's curve has at most its samples and two more points.
+  if (segLengths.length < 3 * n + 2) segLengths = new Float64Array(6 * n + 4);
+  let seg = 0;
   let i = 0;
   while (i < n) {
     if (!isFree(s, i)) {
@@ -99,12 +117,18 @@ function findFreeRuns(st: StrokeState): FreeRun[] {
     const allFree = i === 0 && b === n - 1;
     const prev = i > 0 ? i - 1 : closed && !allFree ? n - 1 : -1;
     const next = b < n - 1 ? b + 1 : closed && !allFree ? 0 : -1;
-    const run: FreeRun = { a: i, b, prev, next, length: 0 };
+    const run = runPool[count] ?? { a: 0, b: 0, prev: 0, next: 0, length: 0, seg: 0 };
+    runPool[count++] = run;
+    run.a = i;
+    run.b = b;
+    run.prev = prev;
+    run.next = next;
+    run.seg = seg;
     run.length = curveLength(st, run, closed && allFree);
-    runs.push(run);
+    seg += curvePoints(run, closed && allFree) - 1;
     i = b + 1;
   }
-  return runs;
+  return count;
 }
 
 /** The sample indices along a run's curve, in order (a loop returns to its start). */
@@ -122,6 +146,7 @@ function curvePoints(run: FreeRun, wholeLoop: boolean): number {
   return run.b - run.a + 1 + (run.prev >= 0 ? 1 : 0) + (run.next >= 0 || wholeLoop ? 1 : 0);
 }
 
+/** The curve's length; each segment's length is kept in segLengths from run.seg. */
 function curveLength(st: StrokeState, run: FreeRun, wholeLoop: boolean): number {
   const xy = st.s.xy;
   const m = curvePoints(run, wholeLoop);
@@ -129,7 +154,9 @@ function curveLength(st: StrokeState, run: FreeRun, wholeLoop: boolean): number 
   let p = curveIndex(run, 0, wholeLoop);
   for (let c = 1; c < m; c++) {
     const q = curveIndex(run, c, wholeLoop);
-    len += length(xy[q * 2] - xy[p * 2], xy[q * 2 + 1] - xy[p * 2 + 1]);
+    const l = length(xy[q * 2] - xy[p * 2], xy[q * 2 + 1] - xy[p * 2 + 1]);
+    segLengths[run.seg + c - 1] = l;
+    len += l;
     p = q;
   }
   return len;
@@ -194,37 +221,51 @@ function emitRun(
   const jStart = run.prev >= 0 ? 1 : 0;
   const jEnd = run.next >= 0 || wholeLoop ? k - 1 : k;
   const step = run.length / k;
+  // The arrays in locals: the loop then loads no property of s or out.
+  const { width, uv, tint } = s;
+  const oxy = out.xy;
+  const ohome = out.home;
+  const orest = out.rest;
+  const obend = out.bend;
+  const owidth = out.width;
+  const oanchored = out.anchored;
+  const origid = out.rigid;
+  const ogroup = out.group;
+  const ouv = uv ? out.uv : null;
+  const seg = segLengths;
+  const seg0 = run.seg;
+  const runLength = run.length;
   let c = 0; // current curve segment [c, c + 1]
   let p = curveIndex(run, 0, wholeLoop);
   let q = curveIndex(run, 1, wholeLoop);
   let segStart = 0;
-  let segLen = length(xy[q * 2] - xy[p * 2], xy[q * 2 + 1] - xy[p * 2 + 1]);
+  let segLen = seg[seg0];
   const w0 = w - jStart; // out index of the run's new sample j
   for (let j = jStart; j <= jEnd; j++) {
-    const at = j === k ? run.length : j * step;
+    const at = j === k ? runLength : j * step;
     while (c < m - 2 && segStart + segLen < at) {
       segStart += segLen;
       c++;
       p = q;
       q = curveIndex(run, c + 1, wholeLoop);
-      segLen = length(xy[q * 2] - xy[p * 2], xy[q * 2 + 1] - xy[p * 2 + 1]);
+      segLen = seg[seg0 + c];
     }
     const t = segLen > 0 ? Math.min(1, Math.max(0, (at - segStart) / segLen)) : 0;
     const x = xy[p * 2] + (xy[q * 2] - xy[p * 2]) * t;
     const y = xy[p * 2 + 1] + (xy[q * 2 + 1] - xy[p * 2 + 1]) * t;
-    out.xy[w * 2] = out.home[w * 2] = x;
-    out.xy[w * 2 + 1] = out.home[w * 2 + 1] = y;
-    out.rest[w] = j === 0 ? 0 : target;
-    out.bend[w] = 0;
-    out.width[w] = s.width[p] + (s.width[q] - s.width[p]) * t;
-    out.anchored[w] = 0;
-    out.rigid[w] = 0;
-    out.group[w] = -1;
-    if (s.uv && out.uv) {
-      out.uv[w * 2] = s.uv[p * 2] + (s.uv[q * 2] - s.uv[p * 2]) * t;
-      out.uv[w * 2 + 1] = s.uv[p * 2 + 1] + (s.uv[q * 2 + 1] - s.uv[p * 2 + 1]) * t;
+    oxy[w * 2] = ohome[w * 2] = x;
+    oxy[w * 2 + 1] = ohome[w * 2 + 1] = y;
+    orest[w] = j === 0 ? 0 : target;
+    obend[w] = 0;
+    owidth[w] = width[p] + (width[q] - width[p]) * t;
+    oanchored[w] = 0;
+    origid[w] = 0;
+    ogroup[w] = -1;
+    if (uv && ouv) {
+      ouv[w * 2] = uv[p * 2] + (uv[q * 2] - uv[p * 2]) * t;
+      ouv[w * 2 + 1] = uv[p * 2 + 1] + (uv[q * 2 + 1] - uv[p * 2 + 1]) * t;
     }
-    if (s.tint) blendTint(s, p, q, t, out, w);
+    if (tint) blendTint(s, p, q, t, out, w);
     w++;
   }
   moveBends(st, run, step, jStart, jEnd, w0, out, wholeLoop);
@@ -247,14 +288,13 @@ function moveBends(
   out: Samples,
   wholeLoop: boolean,
 ): void {
-  const { xy, bend } = st.s;
+  const { bend } = st.s;
   const m = curvePoints(run, wholeLoop);
   let at = 0;
-  let p = curveIndex(run, 0, wholeLoop);
   for (let c = 0; c < m; c++) {
     const q = curveIndex(run, c, wholeLoop);
-    at += length(xy[q * 2] - xy[p * 2], xy[q * 2 + 1] - xy[p * 2 + 1]);
-    p = q;
+    // Segment c − 1 ends at point c (point 0 adds nothing: at stays 0).
+    if (c > 0) at += segLengths[run.seg + c - 1];
     const j = Math.round(at / step);
     if (j < jStart || j > jEnd || bend[q] <= out.bend[w0 + j]) continue;
     out.bend[w0 + j] = bend[q];
