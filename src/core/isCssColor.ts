@@ -1,13 +1,19 @@
 /**
- * A reasonable check that a string is a CSS colour a Canvas 2D context accepts: hex
- * (#rgb, #rgba, #rrggbb, #rrggbbaa), rgb()/rgba()/hsl()/hsla() in comma or space
- * syntax, or a named colour. Not a full CSS parser (no color(), lab(), calc(), var()):
- * its job is to catch typos and garbage before they reach the renderer, which would
- * silently ignore them.
+ * Whether a string is a CSS colour that the canvases which draw scenes (Chromium's and
+ * @napi-rs/canvas's, which agree on every string of test/support/colorCorpus.ts) take:
+ * hex (#rgb, #rgba, #rrggbb, #rrggbbaa), a named colour, or rgb()/rgba()/hsl()/hsla()
+ * in the grammar of CSS Color 4. A canvas ignores a colour it does not parse (the
+ * stroke takes the previous stroke's colour), so this accepts no string a canvas
+ * would ignore: `hsl(120, 50, 50)` (the comma syntax wants percentages), `rgb(1%,2,3)`
+ * (numbers and percentages mixed), `5.` (not a CSS number), `none` between commas.
+ *
+ * Stricter than the canvases on purpose: no color(), lab(), hwb(), calc(), comments or
+ * `currentcolor` (the last depends on the page it is drawn in). Its job is to catch
+ * typos and garbage before they reach the renderer.
  */
 export function isCssColor(text: string): boolean {
   if (text.length > 100) return false; // the longest real colour is far shorter
-  const s = text.trim().toLowerCase();
+  const s = trimCss(text).toLowerCase();
   if (s.startsWith('#')) return HEX.test(s);
   const f = FUNCTION.exec(s);
   if (f) return functionArgsOk(f[1] as 'rgb' | 'hsl', f[3]);
@@ -16,24 +22,44 @@ export function isCssColor(text: string): boolean {
 
 const HEX = /^#(?:[0-9a-f]{3,4}|[0-9a-f]{6}|[0-9a-f]{8})$/;
 const FUNCTION = /^(rgb|hsl)(a?)\(([^()]*)\)$/;
-const NUMBER = '[+-]?(?:\\d+\\.?\\d*|\\.\\d+)(?:e[+-]?\\d+)?';
-const NUM_OR_PERCENT = new RegExp(`^(?:${NUMBER}%?|none)$`);
-const HUE = new RegExp(`^(?:${NUMBER}(?:deg|rad|grad|turn)?|none)$`);
+/** A CSS <number>: digits with an optional fraction (`.5`, `5.0`, never `5.`), an exponent. */
+const NUMBER = '[+-]?(?:\\d+(?:\\.\\d+)?|\\.\\d+)(?:e[+-]?\\d+)?';
+const NUM = new RegExp(`^${NUMBER}$`);
+const PERCENT = new RegExp(`^${NUMBER}%$`);
+const ANGLE = new RegExp(`^${NUMBER}(?:deg|rad|grad|turn)?$`);
+/** CSS whitespace: space, tab, line feed, carriage return, form feed (not U+00A0). */
+const SPACE = /[ \t\n\r\f]+/;
 
-/** Three components and an optional alpha, either `a, b, c[, alpha]` or `a b c[ / alpha]`. */
+function trimCss(text: string): string {
+  return text.replace(/^[ \t\n\r\f]+|[ \t\n\r\f]+$/g, '');
+}
+
+const isNum = (p: string) => NUM.test(p);
+const isPercent = (p: string) => PERCENT.test(p);
+const isNumOrPercent = (p: string) => isNum(p) || isPercent(p);
+
+/**
+ * The comma (legacy) syntax `a, b, c[, alpha]`: rgb's three all numbers or all
+ * percentages, hsl's a hue and two percentages, no `none`. The space (modern) syntax
+ * `a b c[ / alpha]`: each a number, a percentage or `none` (a hue an angle), mixed freely.
+ */
 function functionArgsOk(kind: 'rgb' | 'hsl', args: string): boolean {
-  let parts: string[];
   if (args.includes(',')) {
-    parts = args.split(',').map((p) => p.trim());
+    const parts = args.split(',').map(trimCss);
     if (parts.length !== 3 && parts.length !== 4) return false;
-  } else {
-    const [main, alpha, ...rest] = args.split('/');
-    if (rest.length > 0) return false;
-    parts = main.trim().split(/\s+/);
-    if (parts.length !== 3) return false;
-    if (alpha !== undefined) parts.push(alpha.trim());
+    const [a, b, c, alpha] = parts;
+    if (alpha !== undefined && !isNumOrPercent(alpha)) return false;
+    if (kind === 'hsl') return ANGLE.test(a) && isPercent(b) && isPercent(c);
+    return [a, b, c].every(isNum) || [a, b, c].every(isPercent);
   }
-  return parts.every((p, i) => (kind === 'hsl' && i === 0 ? HUE : NUM_OR_PERCENT).test(p));
+  const [main, alpha, ...rest] = args.split('/');
+  if (rest.length > 0) return false;
+  const parts = trimCss(main).split(SPACE);
+  if (parts.length !== 3) return false;
+  if (alpha !== undefined) parts.push(trimCss(alpha));
+  return parts.every(
+    (p, i) => p === 'none' || (kind === 'hsl' && i === 0 ? ANGLE.test(p) : isNumOrPercent(p)),
+  );
 }
 
 /** CSS Color Module Level 4 named colours, plus `transparent`. */
