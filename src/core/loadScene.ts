@@ -16,7 +16,8 @@
  *     particle references, the sample budget), reported together;
  *  5. missing layer, stroke and brush ids are generated, with a warning each: the
  *     first free `l1, l2, …`, `s1, …`, `b1, …` in document order, so the same file
- *     always gets the same ids. Custom particles must have ids (brushes refer to them).
+ *     always gets the same ids. Custom particles must have ids (brushes refer to them);
+ *  6. warnings for what loads but is likely a mistake: strokes far outside the canvas.
  */
 import { SCENE_FORMAT, SCENE_VERSION, type Scene } from './scene.ts';
 import { SCENE_LIMITS } from './sceneLimits.ts';
@@ -28,6 +29,7 @@ import { zodIssueMessage } from './numberRule.ts';
 import { checkSceneConsistency } from './checkSceneConsistency.ts';
 import { describeJsonError } from './jsonSyntaxError.ts';
 import { printable } from './printable.ts';
+import { strokesFarOutside } from './strokesFarOutside.ts';
 
 export type { SceneError } from './sceneError.ts';
 
@@ -136,6 +138,7 @@ function load(input: unknown, migrations: readonly Migration[]): LoadResult {
 
   const warnings = [...pre.warnings];
   const scene = fillIds(parsed.data, warnings);
+  warnings.push(...strokesFarOutside(scene));
   return { ok: true, scene, warnings: capErrors(warnings) };
 }
 
