@@ -17,7 +17,9 @@
  *  5. missing layer, stroke and brush ids are generated, with a warning each: the
  *     first free `l1, l2, …`, `s1, …`, `b1, …` in document order, so the same file
  *     always gets the same ids. Custom particles must have ids (brushes refer to them);
- *  6. warnings for what loads but is likely a mistake: strokes far outside the canvas.
+ *  6. warnings for what loads but is likely a mistake (strokes far outside the canvas),
+ *     and the cost model (sceneCost.ts): a scene too heavy to step is refused, a heavy
+ *     one warned of.
  */
 import { SCENE_FORMAT, SCENE_VERSION, type Scene } from './scene.ts';
 import { SCENE_LIMITS } from './sceneLimits.ts';
@@ -30,6 +32,7 @@ import { checkSceneConsistency } from './checkSceneConsistency.ts';
 import { describeJsonError } from './jsonSyntaxError.ts';
 import { printable } from './printable.ts';
 import { strokesFarOutside } from './strokesFarOutside.ts';
+import { costMessages, sceneCost } from './sceneCost.ts';
 
 export type { SceneError } from './sceneError.ts';
 
@@ -139,6 +142,9 @@ function load(input: unknown, migrations: readonly Migration[]): LoadResult {
   const warnings = [...pre.warnings];
   const scene = fillIds(parsed.data, warnings);
   warnings.push(...strokesFarOutside(scene));
+  const cost = costMessages(sceneCost(scene));
+  if (cost.errors.length > 0) return refuse(cost.errors);
+  warnings.push(...cost.warnings);
   return { ok: true, scene, warnings: capErrors(warnings) };
 }
 

@@ -102,6 +102,22 @@ export const SCENE_LIMITS = {
   maxImageSide: 16_384,
   maxTotalImagePixels: 64 * 1024 * 1024,
 
+  /**
+   * The cost model's bounds (sceneCost.ts), from what a browser tab and a CLI run can
+   * bear (issue 15 found accepted scenes of 65 M live particles, 4.9 GB and still
+   * growing). Refused: a step estimated over `maxStepSeconds` as drawn, or over
+   * `maxGrownStepSeconds` once every line of a layer with brushes or forces has grown
+   * to its cap (a bound rarely reached: chaotic flows grow some lines, not all), or a
+   * world over `maxWorldBytes`. Over the soft bounds, a scene loads with a warning
+   * naming the layer and what makes it heavy.
+   */
+  maxStepSeconds: 1,
+  maxGrownStepSeconds: 8,
+  maxWorldBytes: 1024 * 1024 * 1024,
+  softStepSeconds: 0.1,
+  softGrownStepSeconds: 1,
+  softWorldBytes: 256 * 1024 * 1024,
+
   /** Nesting depth of the values of unknown fields (kept and written back). */
   maxExtraDepth: 64,
   /**
