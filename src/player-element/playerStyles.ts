@@ -78,6 +78,8 @@ output {
   background: #fff4f2;
   border: 1px solid #f3b8ad;
   white-space: pre-line;
+  /* A long URL or JSON path breaks where it must rather than run out of the box. */
+  overflow-wrap: anywhere;
   max-height: 80%;
   overflow: auto;
 }
