@@ -376,7 +376,7 @@ test('autoplay waits for a press when the reader asks for reduced motion', async
   await playedTo(el, 5);
 });
 
-test('the standalone build (vite.player.config.ts) plays on a page of its own, within 70 kB gz', async ({
+test('the standalone build (vite.player.config.ts) plays on a page of its own, within 75 kB gz', async ({
   page,
 }) => {
   test.setTimeout(90_000);
@@ -391,8 +391,9 @@ test('the standalone build (vite.player.config.ts) plays on a page of its own, w
   // Issue 5's budget was 60 kB (then 56.3); the player now also carries the mesh
   // solver for cloth (≈ 6 kB: as-rigid-as-possible on triangles, its ordering and
   // factorization) and the loader's checks of hostile files (≈ 3 kB: image headers,
-  // JSON syntax positions). 67.8 kB here; 70 kB keeps the bound honest.
-  expect(gzipSync(script, { level: 9 }).length).toBeLessThanOrEqual(70_000);
+  // JSON syntax positions), then issue 15's cost model, wind-path grid, colour grammar
+  // and far-stroke warning (≈ 2.6 kB). 70.4 kB here; 75 kB keeps headroom and the bound honest.
+  expect(gzipSync(script, { level: 9 }).length).toBeLessThanOrEqual(75_000);
 
   // Another site, knowing nothing of this project but the script and a scene file.
   const site = 'https://embed.test/';
