@@ -91,4 +91,25 @@ describe('the wind path grid', () => {
     expect(worst).toBeLessThan(1_000);
     for (let k = 0; k < 2000; k++) expectSame(f, (k * 37.3) % 4000, (k * 91.7) % 4000);
   });
+
+  it('at the same spacing, a path 10× longer gives cells of as many segments', () => {
+    // A meander drawn at 6 px, 800 px wide, its rows 50 px apart: a longer path reaches
+    // further down, as densely (a path that crosses itself more costs more where it does).
+    const meander = (n: number): [number, number][] =>
+      Array.from({ length: n }, (_, i) => {
+        const along = i * 6;
+        const row = Math.floor(along / 800);
+        const x = row % 2 === 0 ? along % 800 : 800 - (along % 800);
+        return [x, 20 + row * 50];
+      });
+    const meanListed = (f: CompiledForce) => {
+      const g = f.grid!;
+      let cells = 0;
+      for (let c = 0; c < g.cols * g.rows; c++) if (g.start[c + 1] > g.start[c]) cells++;
+      return g.items.length / cells;
+    };
+    const short = meanListed(wind(meander(1_000), 40));
+    const long = meanListed(wind(meander(10_000), 40));
+    expect(long).toBeLessThan(short * 2);
+  });
 });
