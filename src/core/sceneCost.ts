@@ -1,4 +1,4 @@
-import type { Layer, Scene } from './scene.ts';
+import { BUILTIN_PARTICLES, type Layer, type Scene } from './scene.ts';
 import { SCENE_LIMITS as L } from './sceneLimits.ts';
 import type { SceneError } from './sceneError.ts';
 import { estimateSamples } from './checkSceneConsistency.ts';
@@ -140,7 +140,8 @@ function layerCost(layer: Layer, scene: Scene) {
     }
   }
   let particles = 0;
-  let diskArea = 0;
+  /** Per brush: live particles × their field's relative cost, and disk radius. */
+  const reaches: [number, number][] = [];
   for (const b of layer.brushes) {
     let len = 0;
     for (let i = 1; i < b.path.length; i++) {
@@ -149,7 +150,13 @@ function layerCost(layer: Layer, scene: Scene) {
     const live = Math.min(MAX_PARTICLES_PER_BRUSH, Math.ceil(len / (b.speed * b.interval)) + 1);
     const r = b.size * (1 + b.randomness.size);
     particles += live;
-    diskArea += live * Math.PI * r * r;
+    // A custom particle's field is a bilinear lookup in its key-frame's grid: measured
+    // about 3× a built-in field's cost (4 custom particles at the field limit, 2.3 s a
+    // step at frame 150), so its particles count thrice.
+    const weight = BUILTIN_PARTICLES.includes(b.particle as (typeof BUILTIN_PARTICLES)[number])
+      ? 1
+      : 3;
+    reaches.push([weight * live, r]);
     for (const [x, y] of b.path) grow(x, y, r);
   }
   // Clipped to the canvas and its size again on every side: far-off strokes warn
@@ -157,8 +164,10 @@ function layerCost(layer: Layer, scene: Scene) {
   const w = Math.min(box.x1, 2 * scene.width) - Math.max(box.x0, -scene.width);
   const h = Math.min(box.y1, 2 * scene.height) - Math.max(box.y0, -scene.height);
   const area = Math.max(1, w) * Math.max(1, h);
-  const share = particles > 0 ? Math.min(1, diskArea / particles / area) : 0;
-  const influence = (samples + meshVertices) * particles * share;
+  // Each particle reaches the share of the reach its disk covers, at most all of it.
+  let reached = 0;
+  for (const [weighted, r] of reaches) reached += weighted * Math.min(1, (Math.PI * r * r) / area);
+  const influence = (samples + meshVertices) * reached;
 
   let perSample = 0;
   let gridEntries = 0;
