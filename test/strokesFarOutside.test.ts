@@ -23,9 +23,10 @@ describe('strokes far outside the canvas', () => {
     const r = parseSceneText(typo(1000));
     expect(r.ok).toBe(true);
     if (!r.ok) return;
-    expect(r.warnings).toHaveLength(1);
-    const [w] = r.warnings;
-    expect(w.path).toBe('layers[0].strokes[3].points[5]');
+    // And the cost model's: the stroke is 73,000 samples long.
+    expect(r.warnings.map((w) => w.path)).toEqual(['layers[0].strokes[3].points[5]', 'layers[0]']);
+    const [w, heavy] = r.warnings;
+    expect(heavy.message).toMatch(/^the scene is heavy: about 7\d,\d{3} samples/);
     expect(formatSceneError(w)).toMatch(
       /stroke "water3" reaches \([\d.]+, \d{5,}\).*800×600 canvas/,
     );
