@@ -109,7 +109,9 @@ test('a filled shape anchored at its pole, Cloth and one Wind brush across it: a
   });
 
   // After the first seconds, watch the fly end for four more: it goes up and down.
-  await expect.poll(async () => (await cloth(page)).frame, { timeout: 120_000 }).toBeGreaterThan(300);
+  await expect
+    .poll(async () => (await cloth(page)).frame, { timeout: 120_000 })
+    .toBeGreaterThan(300);
   const heights: number[] = [];
   const areas: number[] = [];
   const start = (await cloth(page)).frame;

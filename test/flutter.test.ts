@@ -133,7 +133,13 @@ describe('flutter', () => {
 
 describe('flutter in the file', () => {
   it('defaults to 0 and is refused outside 0..1 at its path', () => {
-    const doc = { format: 'energy-brushes-scene', version: 1, width: 400, height: 300, layers: [{ strokes: [] }] };
+    const doc = {
+      format: 'energy-brushes-scene',
+      version: 1,
+      width: 400,
+      height: 300,
+      layers: [{ strokes: [] }],
+    };
     const ok = loadScene(doc);
     expect(ok.ok && ok.scene.layers[0].flutter).toBe(0);
     const bad = loadScene({ ...doc, layers: [{ strokes: [], flutter: 2 }] });
