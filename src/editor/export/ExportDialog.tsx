@@ -257,6 +257,16 @@ export function ExportDialog({ store, sim, onClose }: Props) {
           </fieldset>
 
           <div className="export-options">
+            {settings.format === 'svg' && (
+              <Group title="SVG frame">
+                <p className="export-note">
+                  The frame on the canvas now, at the scene’s size: one group per layer (labelled
+                  for Inkscape and Illustrator), one path per stroke with its fill, colour, width
+                  and opacity. A line of varying width is its filled outline; a tinted stroke takes
+                  the mean of its colours; textures are not carried. Import brings it back.
+                </p>
+              </Group>
+            )}
             {settings.format !== 'scene' && settings.format !== 'svg' && (
               <Group title="Size">
                 <div className="export-row">
