@@ -51,6 +51,8 @@ interface FrameRecord {
   paint: number[];
   /** Steps taken in all. */
   steps: number;
+  /** Painted frames that were drafts (worker only). */
+  drafts: number;
   elapsed: number;
 }
 
@@ -183,15 +185,24 @@ function readScene(file: string): Scene {
   return result.scene;
 }
 
-/** Replace the document with the scene and play it. */
-async function loadScene(page: Page, scene: Scene): Promise<void> {
-  await page.evaluate((doc) => {
-    const w = window as unknown as {
-      __ebStore: { getState(): { load(d: unknown): void; set(p: object): void } };
-    };
-    w.__ebStore.getState().load(doc);
-    w.__ebStore.getState().set({ playing: true });
-  }, scene as unknown);
+/** Playback qualities measured: full everywhere; draft and auto (issue 13 item 4) on medium. */
+type Quality = 'full' | 'draft' | 'auto';
+const DRAFT_SCENES = ['medium'];
+/** Issue 13's target for the medium scene's animation with draft playback. */
+const DRAFT_TARGET_MS = 33;
+
+/** Replace the document with the scene and play it, at a playback quality. */
+async function loadScene(page: Page, scene: Scene, quality: Quality): Promise<void> {
+  await page.evaluate(
+    ({ doc, quality }) => {
+      const w = window as unknown as {
+        __ebStore: { getState(): { load(d: unknown): void; set(p: object): void } };
+      };
+      w.__ebStore.getState().load(doc);
+      w.__ebStore.getState().set({ playing: true, playbackQuality: quality });
+    },
+    { doc: scene as unknown, quality },
+  );
 }
 
 /**
@@ -204,7 +215,7 @@ function recordFrames(page: Page, warmMs: number, recordMs: number): Promise<Fra
   return page.evaluate(
     ({ warmMs, recordMs }) =>
       new Promise<FrameRecord>((resolve) => {
-        type Stats = { steps: number; simMs: number; paintMs: number; at: number };
+        type Stats = { steps: number; simMs: number; paintMs: number; at: number; draft?: boolean };
         type Sim = { advance?(now: number): number; onStats?: ((s: Stats) => void) | null };
         const sim = (window as unknown as { __ebSim: Sim }).__ebSim;
         const rec: FrameRecord = {
@@ -214,6 +225,7 @@ function recordFrames(page: Page, warmMs: number, recordMs: number): Promise<Fra
           sim: [],
           paint: [],
           steps: 0,
+          drafts: 0,
           elapsed: 0,
         };
         let recording = false;
@@ -230,6 +242,7 @@ function recordFrames(page: Page, warmMs: number, recordMs: number): Promise<Fra
             rec.steps += st.steps;
             if (st.steps > 0) rec.sim.push(st.simMs);
             rec.paint.push(st.paintMs);
+            if (st.draft) rec.drafts++;
           };
         } else if (original) {
           sim.advance = function (this: Sim, now: number): number {
@@ -364,13 +377,36 @@ export async function editorFrames(quick: boolean, p: Printer): Promise<string[]
     let mediumVerdict = '';
     const rows: string[][] = [];
     const latRows: string[][] = [];
+    const draftRows: string[][] = [];
     const cell = (v: number[]) => `${p.ms(pct(v, 0.5))} / ${p.ms(pct(v, 0.95))}`;
     for (const worker of [true, false]) {
       await page.goto(worker ? url : `${url}?worker=0`);
       await page.waitForFunction(() => '__ebSim' in window && '__ebStore' in window);
       const mode = worker ? 'worker' : 'main thread';
       for (const s of STANDARD_SCENES) {
-        await loadScene(page, readScene(s.file));
+        // The worker paints drafts; the main thread's canvas is always at full quality.
+        const drafted: Quality[] = worker && DRAFT_SCENES.includes(s.name) ? ['draft', 'auto'] : [];
+        for (const quality of drafted) {
+          await loadScene(page, readScene(s.file), quality);
+          const r = await recordFrames(page, warmMs, recordMs);
+          const animP95 = pct(r.animation, 0.95);
+          const verdict =
+            animP95 <= DRAFT_TARGET_MS
+              ? `met (${animP95.toFixed(2)} ms)`
+              : `MISSED ×${(animP95 / DRAFT_TARGET_MS).toFixed(2)} (${animP95.toFixed(2)} ms)`;
+          draftRows.push([
+            s.name,
+            quality,
+            ((1000 * (r.animation.length + 1)) / r.elapsed).toFixed(1),
+            `${p.ms(pct(r.animation, 0.5))} / ${p.ms(animP95)}`,
+            cell(r.paint),
+            `${r.drafts} of ${r.paint.length}`,
+          ]);
+          summary.push(
+            `editor ${s.name} (worker, ${quality} playback) animation frame p95 ${p.ms(animP95)} ${verdict}; target ≤ ${DRAFT_TARGET_MS} ms`,
+          );
+        }
+        await loadScene(page, readScene(s.file), 'full');
         const r = await recordFrames(page, warmMs, recordMs);
         if (r.worker !== worker) throw new Error(`the page ran the ${mode} mode wrongly`);
         const uiP95 = pct(r.intervals, 0.95);
@@ -427,6 +463,13 @@ export async function editorFrames(quick: boolean, p: Printer): Promise<string[]
     );
     if (mediumVerdict)
       console.log(`  target p95 ≤ ${FRAME_TARGET_MS} ms, medium, worker: ${mediumVerdict}`);
+    console.log(
+      `  Playback quality (the timeline's; the rows above are at Full): Draft paints at half resolution while playing; Auto turns to it when paints miss the budget. Target: medium animation p95 ≤ ${DRAFT_TARGET_MS} ms with draft.`,
+    );
+    p.printTable(
+      ['scene', 'quality', 'anim fps', 'animation p50 / p95', 'paint p50 / p95', 'drafts'],
+      draftRows,
+    );
     for (const line of latencyNote(moves)) console.log(`  ${line}`);
     p.printTable(['scene', 'mode', 'moves', 'dispatch', 'drawn', 'painted'], latRows);
     if (errors.length > 0) console.log(`  page errors: ${errors.slice(0, 3).join(' | ')}`);

@@ -253,6 +253,7 @@ export class CanvasController {
       constraintAlpha: s.tool === 'draw' ? 1 : FAINT_CONSTRAINTS,
       selectedBrush: s.selectedBrushId,
       selectedForce: s.selectedForceId,
+      quality: s.playbackQuality,
     };
   }
 

@@ -1,5 +1,6 @@
 import type { Frame } from '../../core/index.ts';
 import { draw, type DrawableImage, type ImageLookup } from '../../render/index.ts';
+import type { PlaybackQuality } from '../live/draftPlayback.ts';
 
 /** The neutral grey around the scene: the page the artwork lies on. */
 export const PASTEBOARD = '#dfe1e5';
@@ -25,6 +26,8 @@ export interface ScenePaint {
   constraintAlpha: number;
   selectedBrush: string | null;
   selectedForce: string | null;
+  /** Draft playback (draftPlayback.ts): read by the scene worker, which paints the drafts. */
+  quality?: PlaybackQuality;
 }
 
 /**

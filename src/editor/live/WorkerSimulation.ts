@@ -12,6 +12,8 @@ export interface WorkerFrameStats {
   paintMs: number;
   /** performance.now() in the worker when the frame was done (same time origin as the page's). */
   at: number;
+  /** Whether the canvas shows a draft (draftPlayback.ts). */
+  draft: boolean;
 }
 
 /**
@@ -37,6 +39,7 @@ export class WorkerSimulation implements Simulation {
   private shownPaint: ScenePaint | null = null;
   private shownRevision = 0;
   private shownPaintId = 0;
+  private shownDraft = false;
   private readonly unsubscribe: () => void;
 
   constructor(private readonly store: EditorStore) {
@@ -93,11 +96,17 @@ export class WorkerSimulation implements Simulation {
    * frame is of the current document. Browser tests wait on this for the picture
    * they compare, instead of for time.
    */
-  get shown(): { paint: ScenePaint | null; latestPaint: boolean; currentDocument: boolean } {
+  get shown(): {
+    paint: ScenePaint | null;
+    latestPaint: boolean;
+    currentDocument: boolean;
+    draft: boolean;
+  } {
     return {
       paint: this.shownPaint,
       latestPaint: this.shownPaintId === this.paintsSent,
       currentDocument: this.shownRevision === this.revision,
+      draft: this.shownDraft,
     };
   }
 
@@ -161,6 +170,7 @@ export class WorkerSimulation implements Simulation {
           if (id < m.paintId) this.paintsInFlight.delete(id);
       }
       this.shownRevision = m.revision;
+      this.shownDraft = m.draft;
       if (this.painted.length > 0) {
         const due = this.painted.filter((w) => w.revision <= m.revision);
         this.painted = this.painted.filter((w) => w.revision > m.revision);

@@ -21,6 +21,7 @@ import { clampFrame } from '../../playback/playbackRange.ts';
 import { paintScene, type ScenePaint } from '../canvas/paintScene.ts';
 import { copyFrame, frameBuffers } from './copyFrame.ts';
 import { LiveCheckpoints } from './LiveCheckpoints.ts';
+import { DRAFT_SCALE, DraftChooser } from './draftPlayback.ts';
 import type { FrameNeeds } from './Simulation.ts';
 import type { FromWorker, ToWorker } from './workerMessages.ts';
 
@@ -54,6 +55,10 @@ let paintedRevision = 0;
 /** The paint settings received, and the ones the canvas shows. */
 let paintId = 0;
 let paintedId = 0;
+/** Draft playback: whether the canvas shows one, and the half-size canvas it is painted on. */
+const drafts = new DraftChooser();
+let paintedDraft = false;
+let draftCanvas: OffscreenCanvas | null = null;
 
 const bitmaps = new Map<string, ImageBitmap | 'pending' | 'failed'>();
 const images = {
@@ -94,6 +99,7 @@ function receive(m: ToWorker): void {
     case 'playing':
       playing = m.playing;
       restartClock(clock);
+      drafts.restart();
       break;
     case 'reset':
       seekTo = null;
@@ -126,6 +132,7 @@ function receive(m: ToWorker): void {
       if (canvas && (canvas.width !== m.width || canvas.height !== m.height)) {
         canvas.width = m.width;
         canvas.height = m.height;
+        drafts.restart();
       }
       break;
     case 'needs':
@@ -180,12 +187,39 @@ function frameWork(now: number): void {
   let paintMs = 0;
   if (ctx && paint) {
     const t0 = performance.now();
-    paintScene(ctx, frameOf(world), paint, images);
+    const draft = drafts.draft(paint.quality ?? 'auto', playing);
+    if (draft) paintDraft(ctx, world, paint);
+    else paintScene(ctx, frameOf(world), paint, images);
     paintedRevision = revision;
     paintedId = paintId;
+    paintedDraft = draft;
     paintMs = performance.now() - t0;
+    drafts.painted(paintMs, draft, playing);
   }
   if (steps > 0 || paintMs > 0 || sought) announce(steps, simMs, paintMs);
+}
+
+/** The scene painted at DRAFT_SCALE of the canvas's resolution, then scaled up onto it. */
+function paintDraft(
+  target: OffscreenCanvasRenderingContext2D,
+  w: World,
+  full: NonNullable<typeof paint>,
+): void {
+  const { width, height } = target.canvas;
+  const dw = Math.max(1, Math.ceil(width * DRAFT_SCALE));
+  const dh = Math.max(1, Math.ceil(height * DRAFT_SCALE));
+  if (!draftCanvas) draftCanvas = new OffscreenCanvas(dw, dh);
+  if (draftCanvas.width !== dw || draftCanvas.height !== dh) {
+    draftCanvas.width = dw;
+    draftCanvas.height = dh;
+  }
+  const dctx = draftCanvas.getContext('2d');
+  if (!dctx) return paintScene(target, frameOf(w), full, images);
+  paintScene(dctx, frameOf(w), { ...full, dpr: full.dpr * DRAFT_SCALE }, images);
+  target.setTransform(1, 0, 0, 1, 0, 0);
+  target.globalAlpha = 1;
+  target.imageSmoothingEnabled = true;
+  target.drawImage(draftCanvas, 0, 0, dw, dh, 0, 0, dw / DRAFT_SCALE, dh / DRAFT_SCALE);
 }
 
 function stepWorld(w: World): void {
@@ -215,6 +249,7 @@ function announce(steps: number, simMs: number, paintMs: number): void {
     at: performance.now(),
     revision: paintedRevision,
     paintId: paintedId,
+    draft: paintedDraft,
     copy,
   };
   // The copies are this message's alone: moved, not cloned.

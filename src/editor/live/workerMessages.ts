@@ -39,6 +39,8 @@ export type FromWorker =
       revision: number;
       /** The id of the paint (view and overlays) the canvas shows; 0 before the first. */
       paintId: number;
+      /** Whether the canvas shows a draft (draftPlayback.ts). */
+      draft: boolean;
       copy: FrameSnapshot | null;
     }
   | { type: 'snapshot'; id: number; frame: FrameSnapshot }

@@ -4,6 +4,7 @@
  * store, so canvas tools and the animation loop use it as React components do.
  * Every change to the document goes through `edit`, which records it for undo.
  */
+import type { PlaybackQuality } from '../live/draftPlayback.ts';
 import { createStore } from 'zustand/vanilla';
 import type { Draft } from 'immer';
 import type { ForceKind, Scene } from '../../core/index.ts';
@@ -51,6 +52,8 @@ export interface EditorState {
   selectedStrokeId: string | null;
   view: ViewOptions;
   playing: boolean;
+  /** Draft playback: a view preference, not part of the document. */
+  playbackQuality: PlaybackQuality;
   /** Messages to show the user (load errors, storage errors), newest last. */
   messages: Message[];
 }
@@ -106,6 +109,7 @@ export function createEditorStore(doc: Scene) {
     selectedStrokeId: null,
     view: { showParticles: true, showField: false, showFill: true },
     playing: true,
+    playbackQuality: 'auto',
     messages: [],
 
     edit(label, recipe, mergeKey) {

@@ -13,6 +13,7 @@ import { defaultSettings } from '../export/exportSettings.ts';
 import { isTextEntry } from '../persistence/shortcuts.ts';
 import { modalOpen } from '../ui/modalOpen.ts';
 import { PauseIcon, PlayIcon, StepIcon } from '../ui/Icons.tsx';
+import { PLAYBACK_QUALITIES, type PlaybackQuality } from '../live/draftPlayback.ts';
 import { exportRange, rangeBetween, resolveRange, setExportRange } from './exportRange.ts';
 import { formatTime, frameToX, timelineSpan, timelineTicks, xToFrame } from './timelineScale.ts';
 import './timeline.css';
@@ -44,6 +45,7 @@ type Drag = { kind: 'scrub' } | { kind: 'start' | 'end'; keep: number };
  */
 export function Timeline({ store, sim }: Props) {
   const playing = useStore(store, (s) => s.playing);
+  const quality = useStore(store, (s) => s.playbackQuality);
   const fps = useStore(store, (s) => s.doc.fps);
   const defaultSeconds = useStore(store, (s) => defaultSettings(s.doc).seconds);
   const rangeSet = useStore(exportRange, (s) => s);
@@ -302,6 +304,25 @@ export function Timeline({ store, sim }: Props) {
         })}
         <div ref={head} className="timeline-head" aria-hidden="true" />
       </div>
+      <label
+        className="timeline-quality"
+        title="Playback quality of the canvas while playing. Draft paints at half resolution, for large scenes on a machine without a GPU; Auto turns to it when frames take longer than the display's; paused and in every export, the picture is at full quality"
+      >
+        <span>Quality</span>
+        <select
+          aria-label="Playback quality"
+          value={quality}
+          onChange={(e) =>
+            store.getState().set({ playbackQuality: e.currentTarget.value as PlaybackQuality })
+          }
+        >
+          {PLAYBACK_QUALITIES.map((q) => (
+            <option key={q.value} value={q.value}>
+              {q.label}
+            </option>
+          ))}
+        </select>
+      </label>
     </div>
   );
 }

@@ -1,0 +1,61 @@
+/**
+ * Draft playback (issue 13): on a machine without a GPU the scene canvas is
+ * rasterized in software, and a large scene's paint alone outlasts a display frame
+ * (42 ms for the medium benchmark scene here). While playing, a draft paints the
+ * scene at half the resolution (a quarter of the pixels) and blows it up; paused, the
+ * canvas is at full quality again, and exports always are (they draw on their own).
+ */
+
+/** `auto`: draft while playing once full-quality paints miss the budget; `draft`, `full`: always. */
+export type PlaybackQuality = 'auto' | 'draft' | 'full';
+
+export const PLAYBACK_QUALITIES: { value: PlaybackQuality; label: string }[] = [
+  { value: 'auto', label: 'Auto' },
+  { value: 'draft', label: 'Draft' },
+  { value: 'full', label: 'Full' },
+];
+
+/** A draft's resolution, as a fraction of the canvas's on each side. */
+export const DRAFT_SCALE = 0.5;
+
+/**
+ * Paint time (ms) above which a frame misses the display period: a 60 Hz frame is
+ * 16.7 ms, and the step and the compositor need some of it.
+ */
+export const PAINT_BUDGET_MS = 12;
+
+/** Full-quality paints looked at before Auto decides, and how many of them must be slow. */
+const WINDOW = 6;
+const SLOW_OF_WINDOW = 4;
+
+/**
+ * Chooses, frame by frame, whether the scene worker paints a draft. Auto starts each
+ * play at full quality and turns to draft for the rest of it when most of the last
+ * few full-quality paints missed the budget; a pause (or a change of canvas size)
+ * starts it over.
+ */
+export class DraftChooser {
+  private recent: number[] = [];
+  private slow = false;
+
+  /** Whether the next paint is a draft. */
+  draft(quality: PlaybackQuality, playing: boolean): boolean {
+    if (!playing || quality === 'full') return false;
+    return quality === 'draft' || this.slow;
+  }
+
+  /** A paint took `ms`; only full-quality paints while playing say how slow full quality is. */
+  painted(ms: number, draft: boolean, playing: boolean): void {
+    if (draft || !playing || this.slow) return;
+    this.recent.push(ms);
+    if (this.recent.length > WINDOW) this.recent.shift();
+    const slow = this.recent.filter((t) => t > PAINT_BUDGET_MS).length;
+    if (this.recent.length === WINDOW && slow >= SLOW_OF_WINDOW) this.slow = true;
+  }
+
+  /** Play started or stopped, or the canvas changed size: judge afresh. */
+  restart(): void {
+    this.recent = [];
+    this.slow = false;
+  }
+}

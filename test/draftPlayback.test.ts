@@ -1,0 +1,47 @@
+/** Issue 13 item 4: when the scene worker paints a draft while playing. */
+import { describe, expect, it } from 'vitest';
+import { DraftChooser, PAINT_BUDGET_MS } from '../src/editor/live/draftPlayback.ts';
+
+const slow = PAINT_BUDGET_MS + 20;
+const fast = PAINT_BUDGET_MS / 2;
+
+/** Paints of `ms` each through the chooser, as the worker makes them; the last choice. */
+function play(c: DraftChooser, quality: 'auto' | 'draft' | 'full', times: number[]): boolean {
+  let draft = false;
+  for (const ms of times) {
+    draft = c.draft(quality, true);
+    c.painted(ms, draft, true);
+  }
+  return c.draft(quality, true);
+}
+
+describe('draft playback', () => {
+  it('paints full quality whenever paused, whatever the setting', () => {
+    const c = new DraftChooser();
+    for (const q of ['auto', 'draft', 'full'] as const) expect(c.draft(q, false)).toBe(false);
+  });
+
+  it('Draft drafts while playing and Full never does', () => {
+    expect(play(new DraftChooser(), 'draft', [fast])).toBe(true);
+    expect(play(new DraftChooser(), 'full', Array(20).fill(slow))).toBe(false);
+  });
+
+  it('Auto stays full while paints keep within the budget, and drafts once most of them miss it', () => {
+    expect(play(new DraftChooser(), 'auto', Array(30).fill(fast))).toBe(false);
+    // One slow paint (a texture decoded, a GC) is not enough.
+    expect(play(new DraftChooser(), 'auto', [fast, slow, fast, fast, fast, fast, fast])).toBe(false);
+    const c = new DraftChooser();
+    expect(play(c, 'auto', Array(5).fill(slow))).toBe(false); // not judged yet
+    expect(play(c, 'auto', [slow])).toBe(true);
+    // Drafts are fast: they do not turn it back within the play.
+    expect(play(c, 'auto', Array(10).fill(fast))).toBe(true);
+  });
+
+  it('judges afresh after a pause or a new canvas size', () => {
+    const c = new DraftChooser();
+    expect(play(c, 'auto', Array(6).fill(slow))).toBe(true);
+    c.restart();
+    expect(c.draft('auto', true)).toBe(false);
+    expect(play(c, 'auto', Array(10).fill(fast))).toBe(false);
+  });
+});
