@@ -30,7 +30,8 @@ test('Playback quality: Draft drafts while playing and not when paused; Full nev
 }) => {
   test.skip((await shown(page)) === null, 'the animation runs on the main thread here');
   const quality = page.getByRole('combobox', { name: 'Playback quality' });
-  await expect(quality).toHaveValue('auto');
+  // An automated browser starts at Full (a person's editor at Auto): see editorStore.
+  await expect(quality).toHaveValue('full');
   if (await button(page, 'Play').isVisible()) await button(page, 'Play').click();
 
   await quality.selectOption({ label: 'Draft' });

@@ -69,6 +69,26 @@ async function frameNumber(page: Page): Promise<number> {
   return Number(m[1]);
 }
 
+/**
+ * The frame the counter settles on after a pause: read until two readings a quarter
+ * second apart agree (the worker's last frame report may land late on a busy machine).
+ */
+async function settledFrame(page: Page): Promise<number> {
+  let last = -1;
+  await expect
+    .poll(
+      async () => {
+        const now = await frameNumber(page);
+        const same = now === last;
+        last = now;
+        return same;
+      },
+      { intervals: [250] },
+    )
+    .toBe(true);
+  return last;
+}
+
 async function pause(page: Page): Promise<void> {
   await button(page, 'Pause').click();
   await expect(button(page, 'Play')).toBeVisible();
@@ -285,9 +305,7 @@ test('Material sets the layer’s stretch, rigidity, elasticity and flutter in o
 test('Pause stops the frame counter and Play starts it again', async ({ page }) => {
   await expect.poll(() => frameNumber(page)).toBeGreaterThan(5);
   await pause(page);
-  // The counter is read a few times a second: let the last reading land.
-  await page.waitForTimeout(400);
-  const stopped = await frameNumber(page);
+  const stopped = await settledFrame(page);
   const still = await stagePixels(page);
   await page.waitForTimeout(700);
   expect(await frameNumber(page)).toBe(stopped);
@@ -305,8 +323,7 @@ test('Next frame and the . key step one frame while paused; the picture moves', 
   await expect(next).toBeDisabled();
   await expect.poll(() => frameNumber(page)).toBeGreaterThan(5);
   await pause(page);
-  await page.waitForTimeout(400);
-  const at = await frameNumber(page);
+  const at = await settledFrame(page);
   const before = await stagePixels(page);
   await next.click();
   await expect.poll(() => frameNumber(page)).toBe(at + 1);

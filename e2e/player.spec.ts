@@ -169,9 +169,8 @@ test('the page opens and plays the default example', async ({ page }) => {
   expect(countUnlike(first, background)).toBeGreaterThan(200);
 
   const before = await frameNumber(page);
-  await page.waitForTimeout(600);
+  await playedAtLeast(page, before + 10);
   const second = await decode(await shot(canvas));
-  expect(await frameNumber(page)).toBeGreaterThan(before);
   // The animation runs: the picture moves.
   expect(changed(first, second).length).toBeGreaterThan(50);
 });

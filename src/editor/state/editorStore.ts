@@ -109,7 +109,7 @@ export function createEditorStore(doc: Scene) {
     selectedStrokeId: null,
     view: { showParticles: true, showField: false, showFill: true },
     playing: true,
-    playbackQuality: 'auto',
+    playbackQuality: defaultPlaybackQuality(),
     messages: [],
 
     edit(label, recipe, mergeKey) {
@@ -158,6 +158,15 @@ export function createEditorStore(doc: Scene) {
       set({ messages: get().messages.filter((m) => m.id !== id) });
     },
   }));
+}
+
+/**
+ * Auto, except in an automated browser (browser tests, benchmarks), which starts at
+ * Full: what a test compares must not depend on how fast the machine paints; the
+ * tests and benchmarks of draft playback choose it themselves.
+ */
+function defaultPlaybackQuality(): PlaybackQuality {
+  return typeof navigator !== 'undefined' && navigator.webdriver ? 'full' : 'auto';
 }
 
 /**
