@@ -95,7 +95,7 @@ test('a brush with Colour change turns the stroke it crosses green there; undo o
     recovery: 0.02,
   });
 
-  // Where the particles pass, the line turns green; 150 px away it is still ink.
+  // Where the particles pass, the line turns green; 130 px away it is still ink.
   await button(page, 'Draw').click();
   const middle = await rect(page, [340, 120], [460, 520]);
   await expect
@@ -104,8 +104,10 @@ test('a brush with Colour change turns the stroke it crosses green there; undo o
     })
     .toBeGreaterThan(40);
   const shot = await pixelsOf(canvas(page), '.tmp/canvas/tint-green.png');
-  const left = await rect(page, [195, 300], [250, 340]);
-  expect(countNear(shot, INK_RGB, left, 50)).toBeGreaterThan(40);
+  // From the anchor's mark (red) to 130 px short of the brush: at the editor's fitted
+  // zoom (82 % since the timeline took its strip) the line there is some 60 px of ink.
+  const left = await rect(page, [195, 300], [270, 340]);
+  expect(countNear(shot, INK_RGB, left, 50)).toBeGreaterThan(30);
   expect(countGreenish(shot, left)).toBe(0);
 
   // The selected brush's colour change off is one undoable edit.
