@@ -7,11 +7,7 @@ const fast = PAINT_BUDGET_MS / 2;
 
 /** Paints of `ms` each through the chooser, as the worker makes them; the last choice. */
 function play(c: DraftChooser, quality: 'auto' | 'draft' | 'full', times: number[]): boolean {
-  let draft = false;
-  for (const ms of times) {
-    draft = c.draft(quality, true);
-    c.painted(ms, draft, true);
-  }
+  for (const ms of times) c.painted(ms, c.draft(quality, true), true);
   return c.draft(quality, true);
 }
 
