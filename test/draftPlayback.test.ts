@@ -25,7 +25,9 @@ describe('draft playback', () => {
   it('Auto stays full while paints keep within the budget, and drafts once most of them miss it', () => {
     expect(play(new DraftChooser(), 'auto', Array(30).fill(fast))).toBe(false);
     // One slow paint (a texture decoded, a GC) is not enough.
-    expect(play(new DraftChooser(), 'auto', [fast, slow, fast, fast, fast, fast, fast])).toBe(false);
+    expect(play(new DraftChooser(), 'auto', [fast, slow, fast, fast, fast, fast, fast])).toBe(
+      false,
+    );
     const c = new DraftChooser();
     expect(play(c, 'auto', Array(5).fill(slow))).toBe(false); // not judged yet
     expect(play(c, 'auto', [slow])).toBe(true);
