@@ -35,6 +35,18 @@ describe('draft playback', () => {
     expect(play(c, 'auto', Array(10).fill(fast))).toBe(true);
   });
 
+  it('Auto goes back to full quality for the play when its drafts are no faster', () => {
+    const c = new DraftChooser();
+    expect(play(c, 'auto', Array(6).fill(slow))).toBe(true);
+    expect(play(c, 'auto', Array(5).fill(slow + 5))).toBe(true); // not judged yet
+    expect(play(c, 'auto', [slow + 5])).toBe(false);
+    expect(play(c, 'auto', Array(10).fill(slow))).toBe(false);
+    // Drafts that pay are kept.
+    const d = new DraftChooser();
+    play(d, 'auto', Array(6).fill(slow));
+    expect(play(d, 'auto', Array(12).fill(fast))).toBe(true);
+  });
+
   it('judges afresh after a pause or a new canvas size', () => {
     const c = new DraftChooser();
     expect(play(c, 'auto', Array(6).fill(slow))).toBe(true);

@@ -30,32 +30,49 @@ const SLOW_OF_WINDOW = 4;
 
 /**
  * Chooses, frame by frame, whether the scene worker paints a draft. Auto starts each
- * play at full quality and turns to draft for the rest of it when most of the last
- * few full-quality paints missed the budget; a pause (or a change of canvas size)
- * starts it over.
+ * play at full quality and turns to draft when most of the last few full-quality
+ * paints missed the budget; if the drafts then turn out no faster (a draft's own
+ * scaling costs something: at dpr 1 here, with a full paint of 6 ms, a draft took
+ * 22), it goes back to full quality for the rest of the play. A pause (or a change
+ * of canvas size) starts it over.
  */
 export class DraftChooser {
-  private recent: number[] = [];
-  private slow = false;
+  private full: number[] = [];
+  private drafts: number[] = [];
+  private state: 'judging' | 'draft' | 'full' = 'judging';
 
   /** Whether the next paint is a draft. */
   draft(quality: PlaybackQuality, playing: boolean): boolean {
     if (!playing || quality === 'full') return false;
-    return quality === 'draft' || this.slow;
+    return quality === 'draft' || this.state === 'draft';
   }
 
-  /** A paint took `ms`; only full-quality paints while playing say how slow full quality is. */
+  /** A paint took `ms`. Only paints while playing say how slow each quality is. */
   painted(ms: number, draft: boolean, playing: boolean): void {
-    if (draft || !playing || this.slow) return;
-    this.recent.push(ms);
-    if (this.recent.length > WINDOW) this.recent.shift();
-    const slow = this.recent.filter((t) => t > PAINT_BUDGET_MS).length;
-    if (this.recent.length === WINDOW && slow >= SLOW_OF_WINDOW) this.slow = true;
+    if (!playing || this.state === 'full') return;
+    if (draft) {
+      if (this.state !== 'draft') return;
+      this.drafts.push(ms);
+      if (this.drafts.length === WINDOW && median(this.drafts) >= median(this.full))
+        this.state = 'full';
+      return;
+    }
+    if (this.state !== 'judging') return;
+    this.full.push(ms);
+    if (this.full.length > WINDOW) this.full.shift();
+    const slow = this.full.filter((t) => t > PAINT_BUDGET_MS).length;
+    if (this.full.length === WINDOW && slow >= SLOW_OF_WINDOW) this.state = 'draft';
   }
 
   /** Play started or stopped, or the canvas changed size: judge afresh. */
   restart(): void {
-    this.recent = [];
-    this.slow = false;
+    this.full = [];
+    this.drafts = [];
+    this.state = 'judging';
   }
+}
+
+function median(v: number[]): number {
+  const s = [...v].sort((a, b) => a - b);
+  return s.length === 0 ? NaN : s[Math.floor(s.length / 2)];
 }
