@@ -99,6 +99,8 @@ export function importSvg(text: string, options: SvgImportOptions = {}): SvgImpo
     const oy = (height - box.h * k) / 2;
     fit = `translate(${ox} ${oy}) scale(${k}) translate(${-box.x} ${-box.y})`;
   }
+  // Outermost first: the fit, then the root's own transform.
+  const base = `${fit} ${root.attrs.transform ?? ''}`;
 
   const layers: Layer[] = [];
   const ids = new Set<string>();
@@ -198,13 +200,13 @@ export function importSvg(text: string, options: SvgImportOptions = {}): SvgImpo
           'top-level group over the layer limit',
           `merged into the last layer (a scene holds ${SCENE_LIMITS.maxLayers})`,
         );
-        walk(c, rootPaint, `${fit} ${rootTransform(root)}`, layers[layers.length - 1]);
+        walk(c, rootPaint, base, layers[layers.length - 1]);
         continue;
       }
       // A hidden layer is imported as a hidden layer, its shapes as if shown.
       const paint = paintOf(c, rootPaint, sheet);
       const layer = newLayer(c, paint.hidden);
-      const t = `${fit} ${rootTransform(root)} ${c.attrs.transform ?? ''}`;
+      const t = `${base} ${c.attrs.transform ?? ''}`;
       for (const child of c.children) walk(child, { ...paint, hidden: false }, t, layer);
       continue;
     }
@@ -216,7 +218,7 @@ export function importSvg(text: string, options: SvgImportOptions = {}): SvgImpo
       continue;
     }
     loose ??= newLayer(null, false);
-    walk(c, rootPaint, `${fit} ${rootTransform(root)}`, loose);
+    walk(c, rootPaint, base, loose);
   }
   const kept = layers.filter((l) => l.strokes.length > 0);
   if (kept.length === 0) warn.add('drawing', 'nothing to import: no shapes were found');
@@ -233,10 +235,6 @@ export function importSvg(text: string, options: SvgImportOptions = {}): SvgImpo
 function collect(el: SvgElement, f: (el: SvgElement) => unknown): void {
   f(el);
   for (const c of el.children) collect(c, f);
-}
-
-function rootTransform(root: SvgElement): string {
-  return root.attrs.transform ?? '';
 }
 
 /** CSS px per unit of an absolute length (SVG's 96 px to the inch). */

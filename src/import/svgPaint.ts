@@ -112,7 +112,7 @@ export function paintOf(el: SvgElement, parent: Paint, sheet: StyleSheet): Paint
   for (const [k, v] of sheet.match(el)) d.set(k, v);
   if (el.attrs.style) for (const [k, v] of declarations(el.attrs.style)) d.set(k, v);
 
-  const p: Paint = { ...parent, opacity: parent.opacity };
+  const p: Paint = { ...parent };
   const value = (name: string) => {
     const v = d.get(name);
     return v === undefined || v === 'inherit' ? undefined : v;

@@ -59,6 +59,7 @@ let paintedId = 0;
 const drafts = new DraftChooser();
 let paintedDraft = false;
 let draftCanvas: OffscreenCanvas | null = null;
+let draftCtx: OffscreenCanvasRenderingContext2D | null = null;
 
 const bitmaps = new Map<string, ImageBitmap | 'pending' | 'failed'>();
 const images = {
@@ -208,12 +209,15 @@ function paintDraft(
   const { width, height } = target.canvas;
   const dw = Math.max(1, Math.ceil(width * DRAFT_SCALE));
   const dh = Math.max(1, Math.ceil(height * DRAFT_SCALE));
-  if (!draftCanvas) draftCanvas = new OffscreenCanvas(dw, dh);
+  if (!draftCanvas) {
+    draftCanvas = new OffscreenCanvas(dw, dh);
+    draftCtx = draftCanvas.getContext('2d');
+  }
   if (draftCanvas.width !== dw || draftCanvas.height !== dh) {
     draftCanvas.width = dw;
     draftCanvas.height = dh;
   }
-  const dctx = draftCanvas.getContext('2d');
+  const dctx = draftCtx;
   if (!dctx) return paintScene(target, frameOf(w), full, images);
   paintScene(dctx, frameOf(w), { ...full, dpr: full.dpr * DRAFT_SCALE }, images);
   target.setTransform(1, 0, 0, 1, 0, 0);

@@ -7,7 +7,7 @@
 import { importSvg, SvgError } from '../../import/importSvg.ts';
 import { addImportedLayers } from '../state/commands.ts';
 import type { EditorStore } from '../state/editorStore.ts';
-import { errorText } from './sceneFile.ts';
+import { errorText, pickWithInput } from './sceneFile.ts';
 
 /** Bigger files are refused before they are read (the importer reads at most 16 MB of text). */
 const MAX_FILE_BYTES = 64 * 1024 * 1024;
@@ -18,7 +18,7 @@ export function isSvgFile(file: File): boolean {
 }
 
 export async function importSvgFile(store: EditorStore): Promise<void> {
-  const file = await pickSvg();
+  const file = await pickWithInput('.svg,image/svg+xml');
   if (file) await importSvgPicked(store, file);
 }
 
@@ -55,23 +55,4 @@ export async function importSvgPicked(store: EditorStore, file: File): Promise<v
     `Imported ${file.name}: ${added.length} ${added.length === 1 ? 'layer' : 'layers'}, ${strokes} strokes`,
     result.warnings,
   );
-}
-
-/** A hidden file input for SVG files, in the document (some browsers ignore detached ones). */
-function pickSvg(): Promise<File | null> {
-  return new Promise((resolve) => {
-    const input = document.createElement('input');
-    input.type = 'file';
-    input.accept = '.svg,image/svg+xml';
-    input.hidden = true;
-    input.dataset.svgImport = '';
-    const done = (file: File | null): void => {
-      input.remove();
-      resolve(file);
-    };
-    input.addEventListener('change', () => done(input.files?.[0] ?? null), { once: true });
-    input.addEventListener('cancel', () => done(null), { once: true });
-    document.body.append(input);
-    input.click();
-  });
 }

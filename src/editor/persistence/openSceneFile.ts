@@ -8,6 +8,7 @@ import type { EditorStore } from '../state/editorStore.ts';
 import {
   SCENE_FILE_TYPES,
   currentFile,
+  pickWithInput,
   errorText,
   fileAccess,
   isAbort,
@@ -83,34 +84,6 @@ async function pickFile(
       pickerOpen = false;
     }
   }
-  const file = await pickWithInput();
+  const file = await pickWithInput('.json,application/json');
   return file ? { file, handle: null } : null;
-}
-
-/** The upload fallback's input still waiting for a file. */
-let waiting: ((file: File | null) => void) | null = null;
-
-/** The upload fallback: a hidden file input, in the document (some browsers ignore detached ones). */
-function pickWithInput(): Promise<File | null> {
-  // Browsers without the input's cancel event never say the last chooser was closed:
-  // a new Open gives up on it, rather than being blocked by it forever.
-  waiting?.(null);
-  return new Promise((resolve) => {
-    const input = document.createElement('input');
-    input.type = 'file';
-    input.accept = '.json,application/json';
-    input.hidden = true;
-    input.dataset.sceneOpen = '';
-    const done = (file: File | null): void => {
-      if (waiting === done) waiting = null;
-      input.remove();
-      resolve(file);
-    };
-    waiting = done;
-    input.addEventListener('change', () => done(input.files?.[0] ?? null), { once: true });
-    // Fired when the chooser is dismissed (Chromium 113+, Firefox 91+, Safari 16.4+).
-    input.addEventListener('cancel', () => done(null), { once: true });
-    document.body.append(input);
-    input.click();
-  });
 }

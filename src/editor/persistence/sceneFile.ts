@@ -56,3 +56,33 @@ export function errorText(err: unknown): string {
   if (err instanceof Error || err instanceof DOMException) return err.message || err.name;
   return String(err);
 }
+
+/** The file input still waiting for a file. */
+let waiting: ((file: File | null) => void) | null = null;
+
+/**
+ * A file chosen with a hidden file input (the upload fallback of Open, and Import's
+ * chooser), in the document: some browsers ignore detached ones. Null if dismissed.
+ */
+export function pickWithInput(accept: string): Promise<File | null> {
+  // Browsers without the input's cancel event never say the last chooser was closed:
+  // a new pick gives up on it, rather than being blocked by it forever.
+  waiting?.(null);
+  return new Promise((resolve) => {
+    const input = document.createElement('input');
+    input.type = 'file';
+    input.accept = accept;
+    input.hidden = true;
+    const done = (file: File | null): void => {
+      if (waiting === done) waiting = null;
+      input.remove();
+      resolve(file);
+    };
+    waiting = done;
+    input.addEventListener('change', () => done(input.files?.[0] ?? null), { once: true });
+    // Fired when the chooser is dismissed (Chromium 113+, Firefox 91+, Safari 16.4+).
+    input.addEventListener('cancel', () => done(null), { once: true });
+    document.body.append(input);
+    input.click();
+  });
+}

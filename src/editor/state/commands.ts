@@ -23,8 +23,8 @@ import {
 
 type D = Draft<Scene>;
 
-/** A fresh id with the prefix, not used by any object of the kind in the scene. */
-export function freshId(doc: Scene, prefix: 'l' | 's' | 'b' | 'p' | 'f'): string {
+/** Every id the scene's layers, strokes, brushes, forces and particles use. */
+function usedIds(doc: D | Scene): Set<string> {
   const used = new Set<string>();
   for (const l of doc.layers) {
     used.add(l.id);
@@ -33,6 +33,12 @@ export function freshId(doc: Scene, prefix: 'l' | 's' | 'b' | 'p' | 'f'): string
     for (const f of l.forces ?? []) used.add(f.id);
   }
   for (const p of doc.particles) used.add(p.id);
+  return used;
+}
+
+/** A fresh id with the prefix, not used by any object of the kind in the scene. */
+export function freshId(doc: Scene, prefix: 'l' | 's' | 'b' | 'p' | 'f'): string {
+  const used = usedIds(doc);
   let n = 1;
   while (used.has(`${prefix}${n}`)) n++;
   return `${prefix}${n}`;
@@ -379,13 +385,7 @@ export const addParticles =
 export const addImportedLayers =
   (layers: Layer[]) =>
   (d: D): void => {
-    const taken = new Set<string>();
-    for (const l of d.layers) {
-      taken.add(l.id);
-      for (const s of l.strokes) taken.add(s.id);
-      for (const b of l.brushes) taken.add(b.id);
-      for (const f of l.forces ?? []) taken.add(f.id);
-    }
+    const taken = usedIds(d);
     const fresh = (id: string) => {
       let out = id;
       for (let k = 2; taken.has(out); k++) out = `${id}-${k}`;
