@@ -6,7 +6,7 @@ import type { PathSink } from './Canvas2D.ts';
  */
 const ARC_JOIN_MIN = 0.3;
 
-/** A closed line turning by more than 120° somewhere is left to the union. */
+/** A line turning by more than 120° somewhere is left to the union. */
 const FOLD_COS = -0.5;
 
 /** Tangent points, reused from stroke to stroke (drawing allocates nothing). */
@@ -26,7 +26,7 @@ let scratch = new Float64Array(1024);
  * union once, translucent or not.
  *
  * Returns false, having added nothing, when a segment has no common tangents
- * (one disc inside its neighbour's), or a closed line folds back sharply: the
+ * (one disc inside its neighbour's), or the line folds back sharply: the
  * caller then traces the union instead.
  */
 export function traceInkContour(
@@ -61,8 +61,9 @@ export function traceInkContour(
     if (!(r1 > 0) || !(r2 > 0) || !(d > Math.abs(r1 - r2))) return false;
     const ux = dx / d;
     const uy = dy / d;
-    // A closed line folding back on itself: its two loops' windings can cancel there.
-    if (loop && i > 0 && ux * px + uy * py < FOLD_COS) return false;
+    // A line folding back on itself: the windings of its sides can cancel there (a
+    // closed line's two loops; an open line's sides crossing at a fold).
+    if (i > 0 && ux * px + uy * py < FOLD_COS) return false;
     if (i === 0) {
       fx = ux;
       fy = uy;
