@@ -1,4 +1,5 @@
 import { describe, expect, it } from 'vitest';
+import fc from 'fast-check';
 import { readFileSync } from 'node:fs';
 import { compileStroke, type StrokeState } from '../src/core/strokeState.ts';
 import { resampleStroke } from '../src/core/resample.ts';
@@ -32,6 +33,39 @@ function kinks(st: StrokeState): number[] {
     if ((ux * vx + uy * vy) / (lu * lv) < COS_KINK) out.push(i);
   }
   return out;
+}
+
+/** The length of the stroke's shortest segment. */
+function shortestSegment(st: StrokeState): number {
+  const { xy } = st.s;
+  let min = Infinity;
+  const segments = st.closed ? st.count : st.count - 1;
+  for (let i = 0; i < segments; i++) {
+    const j = (i + 1) % st.count;
+    min = Math.min(min, Math.hypot(xy[j * 2] - xy[i * 2], xy[j * 2 + 1] - xy[i * 2 + 1]));
+  }
+  return min;
+}
+
+/** The lengths of the stroke's segments (a loop's closing one last). */
+function segmentLengths(st: StrokeState): number[] {
+  const { xy } = st.s;
+  const out: number[] = [];
+  const segments = st.closed ? st.count : st.count - 1;
+  for (let i = 0; i < segments; i++) {
+    const j = (i + 1) % st.count;
+    out.push(Math.hypot(xy[j * 2] - xy[i * 2], xy[j * 2 + 1] - xy[i * 2 + 1]));
+  }
+  return out;
+}
+
+/** The length of the stroke's longest segment. */
+function longestSegment(st: StrokeState): number {
+  const { xy } = st.s;
+  let max = 0;
+  for (let i = 0; i + 1 < st.count; i++)
+    max = Math.max(max, Math.hypot(xy[i * 2 + 2] - xy[i * 2], xy[i * 2 + 3] - xy[i * 2 + 1]));
+  return max;
 }
 
 /** A seeded stand-in for the rounding noise a real flow leaves on a straight line. */
@@ -209,5 +243,130 @@ describe('the turn limit', () => {
     limitTurns(st);
     expect(Array.from(xy.subarray(0, j * 2))).toEqual(fixed);
     expect(kinks(st).filter((i) => i >= j - 1)).toEqual([]);
+  });
+
+  it('opens a hairpin whose tip lies past its neighbours’ chord without collapsing a segment', () => {
+    // The smoke example's cusp: a fold narrower than the spacing, whose tip sample
+    // lies behind the sample before it along the return arm. Moving the tip toward
+    // the chord's nearest end left a segment of a hundredth of a pixel there.
+    const st = compileStroke(
+      stroke({
+        points: [
+          [0, 0],
+          [120, 0],
+        ],
+      }),
+    );
+    const { xy } = st.s;
+    const mid = Math.floor(st.count / 2);
+    // The return arm runs back 1.5 px above the outgoing one, its first sample a
+    // spacing back from the tip, the tip itself 1 px past the sample before it.
+    xy[mid * 2] = xy[(mid - 1) * 2] + 1;
+    xy[mid * 2 + 1] = 0.75;
+    for (let i = mid + 1; i < st.count; i++) {
+      xy[i * 2] = xy[mid * 2] - (i - mid) * 6;
+      xy[i * 2 + 1] = 1.5;
+    }
+    expect(kinks(st).length).toBeGreaterThan(0);
+    limitTurns(st);
+    expect(kinks(st)).toEqual([]);
+    expect(shortestSegment(st)).toBeGreaterThan(1);
+  });
+
+  it('opens a fold that a flow swings back over an anchored run, frame by frame', () => {
+    // The torch's base: an anchored run, and a flow that swings the free line about
+    // the last anchored sample, 10° a frame, until it has folded back by 150°. The
+    // anchored sample cannot move, so at every frame its free neighbours share the
+    // turn: the fold's tip is rounded over several samples, none collapses.
+    const st = compileStroke(
+      stroke({
+        points: [
+          [0, 0],
+          [120, 0],
+        ],
+        anchors: [[0, 0.5]],
+      }),
+    );
+    const { xy, anchored } = st.s;
+    const j = anchored.indexOf(0);
+    const fixed = Array.from(xy.subarray(0, j * 2));
+    const px = xy[(j - 1) * 2];
+    const py = xy[(j - 1) * 2 + 1];
+    const step = (10 * Math.PI) / 180;
+    let turnedTooFar = 0;
+    for (let frame = 1; frame <= 15; frame++) {
+      for (let i = j; i < st.count; i++) {
+        const dx = xy[i * 2] - px;
+        const dy = xy[i * 2 + 1] - py;
+        xy[i * 2] = px + dx * Math.cos(step) - dy * Math.sin(step);
+        xy[i * 2 + 1] = py + dx * Math.sin(step) + dy * Math.cos(step);
+      }
+      if (kinks(st).length > 0) turnedTooFar++;
+      limitTurns(st);
+      expect(kinks(st), `frame ${frame}`).toEqual([]);
+      expect(Array.from(xy.subarray(0, j * 2))).toEqual(fixed);
+      expect(shortestSegment(st)).toBeGreaterThan(3);
+      expect(longestSegment(st)).toBeLessThan(9);
+    }
+    // The swings did fold it past 60° at the anchor, frame after frame.
+    expect(turnedTooFar).toBeGreaterThan(5);
+  });
+
+  it('keeps anchors, finite positions and segment lengths on any folded line or loop', () => {
+    // Random lines of 6 px segments turning by up to 180° at each sample, anchored
+    // at either end or not, open or closed into a loop (whose closing segment is
+    // whatever the turns make it): whatever the folds, the limit moves no anchor,
+    // leaves every position finite, and neither collapses a segment (the
+    // tip-to-chord rule left 0.01 px) nor stretches one past four spacings (the
+    // linear step alone, on a fold over 100°, would). It cannot always meet 60°: a
+    // free sample between anchors may have no room.
+    fc.assert(
+      fc.property(
+        fc.array(fc.double({ min: -Math.PI, max: Math.PI, noNaN: true }), {
+          minLength: 3,
+          maxLength: 30,
+        }),
+        fc.nat({ max: 10 }),
+        fc.nat({ max: 10 }),
+        fc.boolean(),
+        (turns, head, tail, closed) => {
+          const n = turns.length + 2;
+          const st = compileStroke(
+            stroke({
+              points: [
+                [0, 0],
+                [6 * (n - 1), 0],
+              ],
+            }),
+          );
+          expect(st.count).toBe(n);
+          st.closed = closed;
+          const { xy, anchored } = st.s;
+          let angle = 0;
+          for (let i = 1; i < n; i++) {
+            xy[i * 2] = xy[(i - 1) * 2] + 6 * Math.cos(angle);
+            xy[i * 2 + 1] = xy[(i - 1) * 2 + 1] + 6 * Math.sin(angle);
+            angle += turns[i - 1] ?? 0;
+          }
+          // Anchored runs at either end, as anchors are brushed, with three free samples at least between.
+          const p = Math.min(head, n - 3);
+          const q = Math.min(tail, n - 3 - p);
+          for (let i = 0; i < n; i++) anchored[i] = i < p || i >= n - q ? 1 : 0;
+          const before = Array.from(xy.subarray(0, n * 2));
+          const lengthsBefore = segmentLengths(st);
+          limitTurns(st);
+          for (let i = 0; i < n; i++) {
+            expect(Number.isFinite(xy[i * 2]) && Number.isFinite(xy[i * 2 + 1])).toBe(true);
+            if (anchored[i])
+              expect([xy[i * 2], xy[i * 2 + 1]]).toEqual([before[i * 2], before[i * 2 + 1]]);
+          }
+          segmentLengths(st).forEach((l, k) => {
+            expect(l).toBeGreaterThan(Math.min(1, lengthsBefore[k]) - 1e-9);
+            expect(l).toBeLessThan(Math.max(24, lengthsBefore[k]) + 1e-9);
+          });
+        },
+      ),
+      { numRuns: 300 },
+    );
   });
 });

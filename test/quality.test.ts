@@ -297,11 +297,7 @@ type Target = 'life' | 'growth' | 'smooth' | 'shape' | 'crossing' | 'mesh';
  * still missed, so a fix that meets one fails here until it is taken off the list:
  * the list can only shrink, and says at every commit what is left.
  */
-const OPEN: Record<string, Target[]> = {
-  // Hairpins narrower than the 6 px spacing, and the hinge at the torch's anchored base.
-  smoke: ['smooth'],
-  torch: ['smooth'],
-};
+const OPEN: Record<string, Target[]> = {};
 
 function expectMet(scene: string, target: Target, found: string[]): void {
   if (OPEN[scene]?.includes(target))
