@@ -1,7 +1,7 @@
 /**
  * The benchmarks (STYLE habit 8): `npm run bench` (about two minutes), or
  * `npm run bench -- --quick` for a smoke test (few steps, particles short of steady
- * state; its figures are not comparable). `--only=paper-size,medium,stress,scaling,render,raster,quality,editor,player`
+ * state; its figures are not comparable). `--only=paper-size,medium,stress,scaling,render,raster,cli,quality,editor,player`
  * runs a part. Run before and after any change that claims to be faster; on a busy
  * machine, `npx tsx bench/compare.ts REV` steps REV's core and this tree's in turns
  * in one process (CPU time), which keeps the ratio when the absolute figures move.
@@ -14,6 +14,7 @@
  *     same data, times and ratio, results checked equal (bench/yardstick.ts; needs cc).
  * 3. The time to draw a 1280×720 frame of each scene with the renderer in Node.
  * 3b. What painting the medium scene's lines costs, by Skia and by WebGL2 (bench/rasterFloor.ts).
+ * 3b'. The command line's 10 s MP4 of smoke, on one thread and pipelined on two (bench/cliRender.ts).
  * 3c. Motion quality of every example and the issue-11 test scenes over 30 s: shape,
  *     life, kinks, growth (bench/quality.ts; about 10 s; --quick runs 10 s of each).
  * 4. The editor in headless Chromium: frame times and a stroke's input-to-paint
@@ -48,6 +49,7 @@ import {
 } from './measure.ts';
 import { timeRender, type RenderTimes } from './renderTime.ts';
 import { editorFrames } from './editorFrames.ts';
+import { cliRender } from './cliRender.ts';
 import { skiaFloor, webglFloor } from './rasterFloor.ts';
 import { playerFrames } from './playerFrames.ts';
 import { qualityReport } from './quality.ts';
@@ -145,6 +147,8 @@ async function main(): Promise<void> {
     );
     summary.push(...rows.map((r) => `raster medium ${r.way}: ${ms(r.time.median)}`));
   }
+
+  if (wanted('cli')) summary.push(...(await cliRender(QUICK, { heading, printTable })));
 
   if (wanted('quality')) summary.push(...qualityReport(QUICK, { heading, printTable }));
 

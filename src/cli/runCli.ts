@@ -26,6 +26,7 @@ const OPTIONS = {
   width: { type: 'string' },
   height: { type: 'string' },
   spacing: { type: 'string' },
+  threads: { type: 'string' },
 } as const;
 
 type OptionName = keyof typeof OPTIONS;
@@ -34,7 +35,7 @@ type OptionName = keyof typeof OPTIONS;
 const COMMAND_OPTIONS: Record<CommandName, readonly OptionName[]> = {
   validate: [],
   simulate: ['frames', 'every', 'out', 'force'],
-  render: ['out', 'frames', 'fps', 'scale', 'loop', 'force'],
+  render: ['out', 'frames', 'fps', 'scale', 'loop', 'force', 'threads'],
   examples: [],
   import: ['out', 'width', 'height', 'spacing', 'force'],
 };
@@ -163,6 +164,7 @@ async function dispatch(argv: readonly string[], io: Io): Promise<void> {
         );
       }
       const { render } = await import('./commands/render.ts');
+      const { defaultThreads } = await import('./renderPipeline.ts');
       return render(io, path, {
         out: values.out,
         frames: values.frames === undefined ? null : parseIntegerFlag('frames', values.frames, 1),
@@ -173,6 +175,10 @@ async function dispatch(argv: readonly string[], io: Io): Promise<void> {
         scale: values.scale === undefined ? 1 : parsePositiveFlag('scale', values.scale, 16),
         loop: values.loop === true,
         force: values.force === true,
+        threads:
+          values.threads === undefined
+            ? defaultThreads()
+            : parseIntegerFlag('threads', values.threads, 1, 64),
       });
     }
     case 'import': {

@@ -2,7 +2,8 @@
 export const COMMAND_USAGE = {
   validate: 'validate FILE',
   simulate: 'simulate FILE --frames N [--every K] [--out trace.json] [--force]',
-  render: 'render FILE --out OUT [--frames N] [--fps F] [--scale S] [--loop] [--force]',
+  render:
+    'render FILE --out OUT [--frames N] [--fps F] [--scale S] [--loop] [--threads T] [--force]',
   examples: 'examples [NAME]',
   import: 'import FILE.svg [--out scene.json] [--width W] [--height H] [--spacing S] [--force]',
 } as const;
@@ -34,6 +35,9 @@ const DETAILS: Record<CommandName, string[]> = {
     '--loop makes a seamless loop: after a warm-up, whole periods of the brushes',
     '(N rounded up to them), the last frames blended into the first; prints the',
     'jump at the seam beside the typical frame-to-frame step.',
+    '--threads 1 does all the work on one thread; with 2 (the default where the',
+    'machine has two cores) a second thread simulates and draws the frames while',
+    'the first encodes them. The output is the same either way.',
     ...OUTPUT_SAFETY,
   ],
   examples: ['Lists the bundled example scenes, or prints the one called NAME.'],

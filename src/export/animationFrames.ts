@@ -1,4 +1,7 @@
-import { compile, frameOf, step, type Frame, type Scene } from '../core/index.ts';
+// From the files, not core/index.ts: the render worker loads this, and the index
+// brings the scene loader (zod), a third of a second to load in a worker.
+import { compile, frameOf, step } from '../core/world.ts';
+import type { Frame, Scene } from '../core/index.ts';
 import { blendFrame } from './blendFrame.ts';
 import { captureShape, type FrameShape } from './frameShape.ts';
 import type { LoopPlan } from './planLoop.ts';

@@ -1,4 +1,5 @@
-import { parseHexColor, type Rgba } from '../core/index.ts';
+// Not core/index.ts, which brings the scene loader into the render worker.
+import { parseHexColor, type Rgba } from '../core/parseColor.ts';
 import type { Canvas2D } from './Canvas2D.ts';
 
 const RGBA = /^rgba?\(\s*([\d.]+)\s*,\s*([\d.]+)\s*,\s*([\d.]+)\s*(?:,\s*([\d.]+)\s*)?\)$/;

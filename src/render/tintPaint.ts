@@ -1,4 +1,6 @@
-import { TINT_STRIDE, type StrokeView } from '../core/index.ts';
+// Not core/index.ts, which brings the scene loader into the render worker.
+import { TINT_STRIDE } from '../core/tint.ts';
+import type { StrokeView } from '../core/index.ts';
 import { canvasColor } from './canvasColor.ts';
 import type { Canvas2D } from './Canvas2D.ts';
 

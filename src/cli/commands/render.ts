@@ -1,20 +1,20 @@
 import { mkdir, readdir, stat } from 'node:fs/promises';
 import { dirname, join, resolve } from 'node:path';
-import { createCanvas, type Canvas } from '@napi-rs/canvas';
 import { animationFrames } from '../../export/animationFrames.ts';
 import { createGifEncoder } from '../../export/createGifEncoder.ts';
 import { createLottieBuilder } from '../../export/lottie.ts';
-import { createLoopMeter, describeLoopJump } from '../../export/loopMeter.ts';
+import { createLoopMeter, describeLoopJump, type LoopJump } from '../../export/loopMeter.ts';
 import { describeLoop, planLoop } from '../../export/planLoop.ts';
 import { svgFrame } from '../../export/svgFrame.ts';
 import { pngSequenceName } from '../../export/node/writePngSequence.ts';
-import { printable } from '../../core/index.ts';
-import { draw } from '../../render/draw.ts';
+import { printable, type Scene } from '../../core/index.ts';
 import type { Io } from '../Io.ts';
 import { loadTextures } from '../loadTextures.ts';
 import { outputKind, type OutputKind } from '../outputKind.ts';
 import { progressBar } from '../progressBar.ts';
 import { readScene } from '../readScene.ts';
+import { renderPictures, type PictureJob } from '../renderPictures.ts';
+import { startRenderWorker, type RenderWorker } from '../renderPipeline.ts';
 import { refuseDestructiveOutput, writeFileSafely } from '../safeOutput.ts';
 import { fileErrorMessage, UserError } from '../UserError.ts';
 
@@ -29,6 +29,8 @@ export interface RenderOptions {
   loop: boolean;
   /** Overwrite a scene file given as --out. */
   force: boolean;
+  /** 1: all on this thread; 2 or more: frames drawn on a worker while this one encodes. */
+  threads: number;
 }
 
 /** Larger pictures are refused: encoders and memory give out long before. */
@@ -46,13 +48,12 @@ const KIND_NAMES: Record<OutputKind, string> = {
   lottie: 'a Lottie animation',
 };
 
-/** Takes the canvas after a frame is drawn; `finish` writes the file. */
+/** Takes each kept frame's picture (see picturesFor); `finish` writes the file. */
 interface Sink {
   /** Output frame rate (GIF may thin the frames out). */
   fps: number;
-  /** Whether frame i (0-based) goes into the output. */
-  wants(i: number): boolean;
-  add(canvas: Canvas, i: number): Promise<void>;
+  /** Frame i's picture (i 0-based); the bytes are reused once the promise settles. */
+  add(bytes: Uint8Array, i: number): Promise<void>;
   finish(): Promise<void>;
 }
 
@@ -67,6 +68,26 @@ export async function render(io: Io, file: string, options: RenderOptions): Prom
   const { scene, warnings } = await readScene(file);
   for (const w of warnings) io.stderr.write(`warning: ${w}\n`);
   const kind = await outputKind(options.out);
+  // The worker loads while this thread checks the output and sets up the encoder.
+  const worker =
+    options.threads >= 2 && kind !== 'lottie' && kind !== 'svg' ? startRenderWorker() : null;
+  try {
+    await renderTo(io, file, scene, kind, worker, options);
+  } finally {
+    // Stops a worker that was not used (an error, one thread after all); one that
+    // finished has stopped already.
+    await worker?.stop();
+  }
+}
+
+async function renderTo(
+  io: Io,
+  file: string,
+  scene: Scene,
+  kind: OutputKind,
+  worker: RenderWorker | null,
+  options: RenderOptions,
+): Promise<void> {
   const fps = options.fps ?? scene.fps;
   // A GIF above 50 fps keeps every k-th frame; a loop must be a whole number of those.
   const loop = options.loop
@@ -101,23 +122,38 @@ export async function render(io: Io, file: string, options: RenderOptions): Prom
     await renderSvg(io, scene, loop, frames, options.out);
     return;
   }
-  const canvas = createCanvas(width, height);
-  const ctx = canvas.getContext('2d');
-  const sink = await createSink(kind, options.out, width, height, fps, frames);
+  const job: PictureJob = {
+    scene,
+    loop,
+    frames,
+    scale: options.scale,
+    width,
+    height,
+    ...picturesFor(kind, fps),
+  };
+  const sink = await createSink(kind, options.out, width, height, fps);
   const progress = progressBar(io.stderr, 'render', frames);
-  const meter = createLoopMeter();
+  const onFrame = (done: number) => progress.update(done);
   let written = 0;
+  let jump: LoopJump | null;
+  // Without a second thread (or if the worker cannot start), all on this one.
+  const failed = worker && (await worker.start(job, file));
+  if (failed) {
+    io.stderr.write(
+      `note: rendering on one thread: the worker thread did not start (${printable(failed)})\n`,
+    );
+  }
+  const pictures =
+    worker && !failed ? worker.pictures(onFrame) : renderPictures(job, images, onFrame);
   try {
-    let i = 0;
-    for (const frame of animationFrames(scene, loop, frames)) {
-      if (sink.wants(i)) {
-        draw(ctx, frame, { scale: options.scale, images });
-        await sink.add(canvas, i);
-        if (loop) meter.add(frame);
-        written++;
+    for (;;) {
+      const next = await pictures.next();
+      if (next.done) {
+        jump = next.value;
+        break;
       }
-      i++;
-      progress.update(i + 1);
+      await sink.add(next.value.bytes, next.value.index);
+      written++;
       // Native buffers (pixels read back, encoded frames) are freed by finalizers
       // that only run when the event loop turns; a loop of promise continuations
       // alone never lets it, and memory grows by a frame's worth every frame.
@@ -126,6 +162,8 @@ export async function render(io: Io, file: string, options: RenderOptions): Prom
     await sink.finish();
   } finally {
     progress.end();
+    // After a failed write: ends the worker (a finished generator ignores this).
+    await pictures.return(null);
   }
   const what =
     kind === 'png'
@@ -133,8 +171,8 @@ export async function render(io: Io, file: string, options: RenderOptions): Prom
       : `${written} frames at ${round2(sink.fps)} fps (${round2(written / sink.fps)} s` +
         (written < frames ? `; every ${ordinal(Math.round(frames / written))} of ${frames})` : ')');
   io.stderr.write(`wrote ${options.out}: ${what}, ${width}×${height}\n`);
-  if (loop) {
-    io.stderr.write(`${describeLoop(loop, scene.fps)}\n${describeLoopJump(meter.result())}\n`);
+  if (loop && jump) {
+    io.stderr.write(`${describeLoop(loop, scene.fps)}\n${describeLoopJump(jump)}\n`);
   }
 }
 
@@ -215,21 +253,39 @@ function gifFrameStep(fps: number): number {
   return Math.ceil(fps / GIF_MAX_FPS);
 }
 
+/**
+ * The pictures an output takes: PNG files or RGBA pixels, of every frame, every k-th
+ * (a GIF above 50 fps), or only the last (a PNG).
+ */
+function picturesFor(
+  kind: Exclude<OutputKind, 'lottie' | 'svg'>,
+  fps: number,
+): Pick<PictureJob, 'format' | 'keep'> {
+  switch (kind) {
+    case 'png':
+      return { format: 'png', keep: 'last' };
+    case 'png-sequence':
+      return { format: 'png', keep: 1 };
+    case 'gif':
+      return { format: 'rgba', keep: gifFrameStep(fps) };
+    case 'webm':
+    case 'mp4':
+      return { format: 'rgba', keep: 1 };
+  }
+}
+
 async function createSink(
   kind: Exclude<OutputKind, 'lottie' | 'svg'>,
   out: string,
   width: number,
   height: number,
   fps: number,
-  frames: number,
 ): Promise<Sink> {
-  const pixels = (canvas: Canvas) => canvas.getContext('2d').getImageData(0, 0, width, height).data;
   switch (kind) {
     case 'png':
       return {
         fps,
-        wants: (i) => i === frames - 1,
-        add: async (canvas) => writeOut(out, await canvas.encode('png')),
+        add: (png) => writeOut(out, png),
         finish: async () => {},
       };
     case 'png-sequence':
@@ -238,10 +294,7 @@ async function createSink(
       });
       return {
         fps,
-        wants: () => true,
-        add: async (canvas, i) => {
-          await writeOut(join(out, pngSequenceName(i)), await canvas.encode('png'));
-        },
+        add: (png, i) => writeOut(join(out, pngSequenceName(i)), png),
         finish: async () => {},
       };
     case 'gif': {
@@ -250,8 +303,7 @@ async function createSink(
       const gif = createGifEncoder(width, height, fps / keep);
       return {
         fps: fps / keep,
-        wants: (i) => i % keep === 0,
-        add: async (canvas) => gif.addFrame(pixels(canvas)),
+        add: async (rgba) => gif.addFrame(rgba),
         finish: () => writeOut(out, gif.finish()),
       };
     }
@@ -264,8 +316,7 @@ async function createSink(
       const video = await createVideoEncoder(kind, width, height, fps);
       return {
         fps,
-        wants: () => true,
-        add: (canvas) => video.addFrame(pixels(canvas)),
+        add: (rgba) => video.addFrame(rgba),
         finish: async () => writeOut(out, await video.finish()),
       };
     }
