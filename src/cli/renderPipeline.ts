@@ -1,4 +1,4 @@
-import { availableParallelism } from 'node:os';
+import { availableParallelism, loadavg } from 'node:os';
 import { Worker } from 'node:worker_threads';
 import type { LoopJump } from '../export/loopMeter.ts';
 import type { Picture, PictureJob } from './renderPictures.ts';
@@ -17,9 +17,16 @@ export type WorkerMessage =
  */
 const QUEUE_DEPTH = 4;
 
-/** Threads `render` uses when not told: two where the machine has two cores. */
+/**
+ * Threads `render` uses when not told: two where the machine has two cores and,
+ * over the last minute, about one of them idle (load average ≤ cores − 1). With
+ * every core busy the second thread only adds its start-up and the hand-offs:
+ * measured here with two other jobs on both cores (load 5.5–5.9), smoke's 600-frame
+ * MP4 took 10.4 s on two threads and 9.1 s on one.
+ */
 export function defaultThreads(): number {
-  return Math.min(2, availableParallelism());
+  const cores = availableParallelism();
+  return cores >= 2 && loadavg()[0] <= cores - 1 ? 2 : 1;
 }
 
 export interface RenderWorker {
