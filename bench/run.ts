@@ -1,7 +1,7 @@
 /**
  * The benchmarks (STYLE habit 8): `npm run bench` (about two minutes), or
  * `npm run bench -- --quick` for a smoke test (few steps, particles short of steady
- * state; its figures are not comparable). `--only=paper-size,medium,stress,scaling,render,raster,cli,quality,editor,player`
+ * state; its figures are not comparable). `--only=paper-size,medium,stress,scaling,cores,render,raster,cli,quality,editor,player`
  * runs a part. Run before and after any change that claims to be faster; on a busy
  * machine, `npx tsx bench/compare.ts REV` steps REV's core and this tree's in turns
  * in one process (CPU time), which keeps the ratio when the absolute figures move.
@@ -10,6 +10,8 @@
  *    compiled, warmed up to a steady particle count, then stepped; the median and
  *    p10–p90 of the step and of each stage are printed with the issue's target.
  * 2. Scaling, from the medium scene, at equal density (see SCALING_NOTE).
+ * 2b. Each standard scene's step on one core and on two (layers split between the main
+ *     thread and a worker; bench/parallelStep.ts), in turns, with the ratio.
  * 1b. After each, the C yardstick: influence and stretch in JS and in a C -O3 port on the
  *     same data, times and ratio, results checked equal (bench/yardstick.ts; needs cc).
  * 3. The time to draw a 1280×720 frame of each scene with the renderer in Node.
@@ -50,6 +52,7 @@ import {
 import { timeRender, type RenderTimes } from './renderTime.ts';
 import { editorFrames } from './editorFrames.ts';
 import { cliRender } from './cliRender.ts';
+import { parallelStep } from './parallelStep.ts';
 import { skiaFloor, webglFloor } from './rasterFloor.ts';
 import { playerFrames } from './playerFrames.ts';
 import { qualityReport } from './quality.ts';
@@ -116,6 +119,15 @@ async function main(): Promise<void> {
 
   if (wanted('scaling')) summary.push(...scaling());
 
+  if (wanted('cores')) {
+    const scenes = STANDARD_SCENES.map((s) => {
+      const scene = loadStandardScene(s.file, s.spec);
+      const steps = QUICK ? s.quickSteps : s.steps;
+      return { name: s.name, scene, warmup: warmUpFrames(compile(scene), WARM_CAP), steps };
+    });
+    summary.push(...(await parallelStep(scenes, { heading, printTable, ms })));
+  }
+
   if (renders.length > 0) {
     heading(`render — one frame into a @napi-rs/canvas 2D context (Skia, CPU), Node`);
     console.log(
@@ -156,7 +168,7 @@ async function main(): Promise<void> {
   if (wanted('editor')) summary.push(...(await editorFrames(QUICK, { heading, printTable, ms })));
   if (wanted('player')) summary.push(...(await playerFrames(QUICK, { heading, printTable, ms })));
 
-  heading('summary (medians, one core)');
+  heading('summary (medians; one core unless it says two)');
   for (const line of summary) console.log(`  ${line}`);
   printMachine('end');
   console.log(
