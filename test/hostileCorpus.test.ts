@@ -58,13 +58,15 @@ describe('the hostile corpus', () => {
     }, 300_000);
   }
 
-  it('the bombs, the parked brushes and the long winds are refused; the typo warns', async () => {
+  it('the bombs, the parked brushes, the long winds and the worst custom particles are refused; the typo warns', async () => {
     const byName = new Map(files.map((f) => [f.name, f]));
     for (const name of [
       'PNG 30000×30000',
       'PNG 100000×2000',
       '64 layers × 1000 brushes, speed 0.001',
       '100 winds × 10,000 points',
+      '4 particles, 61 key-frames of 64×64 each',
+      '10,000 short strokes',
     ]) {
       const f = byName.get(name) ?? [...hostileCorpus()].find((x) => x.name === name)!;
       const o = await tryHostileFile(f, 1);

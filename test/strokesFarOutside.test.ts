@@ -23,10 +23,10 @@ describe('strokes far outside the canvas', () => {
     const r = parseSceneText(typo(1000));
     expect(r.ok).toBe(true);
     if (!r.ok) return;
-    // And the cost model's: the stroke is 73,000 samples long.
-    expect(r.warnings.map((w) => w.path)).toEqual(['layers[0].strokes[3].points[5]', 'layers[0]']);
-    const [w, heavy] = r.warnings;
-    expect(heavy.message).toMatch(/^the scene is heavy: about 7\d,\d{3} samples/);
+    // The stroke is 73,000 samples long, but a step of them is not heavy (the cost
+    // model: about 46 ms; 19 ms measured): the one warning is the typo's.
+    expect(r.warnings.map((w) => w.path)).toEqual(['layers[0].strokes[3].points[5]']);
+    const [w] = r.warnings;
     expect(formatSceneError(w)).toMatch(
       /stroke "water3" reaches \([\d.]+, \d{5,}\).*800×600 canvas/,
     );
