@@ -393,7 +393,8 @@ test('the standalone build (vite.player.config.ts) plays on a page of its own, w
   // factorization) and the loader's checks of hostile files (≈ 3 kB: image headers,
   // JSON syntax positions), then issue 15's cost model, wind-path grid, colour grammar
   // and far-stroke warning (≈ 2.6 kB), and the flutter of cloth and the fast bend paths
-  // (≈ 0.7 kB). 71.1 kB here; 75 kB keeps headroom and the bound honest.
+  // (≈ 0.7 kB), then the calibrated cost model and the notice of load warnings
+  // (≈ 0.9 kB). 72.6 kB here; 75 kB keeps headroom and the bound honest.
   expect(gzipSync(script, { level: 9 }).length).toBeLessThanOrEqual(75_000);
 
   // Another site, knowing nothing of this project but the script and a scene file.

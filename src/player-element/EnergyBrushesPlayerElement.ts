@@ -17,6 +17,11 @@ export interface PlayerErrorDetail {
   errors: SceneError[];
 }
 
+/** `detail` of the `load` event: what loads but is worth saying (a heavy scene, a far-off stroke). */
+export interface PlayerLoadDetail {
+  warnings: SceneError[];
+}
+
 /** `detail` of the `frame` event. */
 export interface PlayerFrameDetail {
   frame: number;
@@ -41,6 +46,10 @@ template.innerHTML = `
     <output class="readout" part="readout" aria-label="Frame">0</output>
   </div>
   <p class="message" part="message" role="alert" hidden></p>
+  <div class="notice" part="notice" role="status" aria-label="Load warning" hidden>
+    <span class="notice-text"></span>
+    <button type="button" class="dismiss" part="dismiss" aria-label="Dismiss warning">×</button>
+  </div>
 </div>`;
 
 /**
@@ -56,8 +65,10 @@ template.innerHTML = `
  * - `start`: first frame shown (a warm-up, simulated but not shown); default 0.
  * - `controls`: a play/pause button, a scrubber and a frame readout.
  *
- * Events: `load`, `play`, `pause`, `ended`, `frame` (detail.frame), `error` (detail:
- * PlayerErrorDetail). Off screen, a playing element holds still until it is back.
+ * Events: `load` (detail.warnings), `play`, `pause`, `ended`, `frame` (detail.frame),
+ * `error` (detail: PlayerErrorDetail). Off screen, a playing element holds still until
+ * it is back. A scene that loads with warnings (heavy, or a stroke far off the canvas)
+ * plays, with a one-line notice in its top corner that a press dismisses.
  */
 export class EnergyBrushesPlayerElement extends HTMLElement {
   static readonly observedAttributes = ['src', 'loop', 'frames', 'duration', 'start', 'controls'];
@@ -71,12 +82,15 @@ export class EnergyBrushesPlayerElement extends HTMLElement {
   readonly #scrubber: HTMLInputElement;
   readonly #readout: HTMLOutputElement;
   readonly #message: HTMLElement;
+  readonly #notice: HTMLElement;
+  readonly #noticeText: HTMLElement;
   readonly #aspect: HTMLStyleElement;
   #player: Player | null = null;
   #scene: Scene | null = null;
   /** The frame to come back to when the element is put back in a page. */
   #savedFrame = 0;
   #error: PlayerErrorDetail | null = null;
+  #warnings: SceneError[] = [];
   #fetching: AbortController | null = null;
   #loadedSrc: string | null = null;
   #visibility: IntersectionObserver | null = null;
@@ -96,8 +110,13 @@ export class EnergyBrushesPlayerElement extends HTMLElement {
     this.#scrubber = $('.scrubber');
     this.#readout = $('.readout');
     this.#message = $('.message');
+    this.#notice = $('.notice');
+    this.#noticeText = $('.notice-text');
     this.#aspect = $('style.aspect');
     this.#toggle.addEventListener('click', () => this.#togglePlaying());
+    this.#root.querySelector('.dismiss')!.addEventListener('click', () => {
+      this.#notice.hidden = true;
+    });
     // With controls, a click on the picture plays and pauses too, as on a <video>.
     this.#stage.addEventListener('click', () => {
       if (this.controls) this.#togglePlaying();
@@ -194,6 +213,11 @@ export class EnergyBrushesPlayerElement extends HTMLElement {
     return this.#range();
   }
 
+  /** What the loader warned of for the scene shown (it plays regardless); empty if nothing. */
+  get warnings(): readonly SceneError[] {
+    return this.#warnings;
+  }
+
   /** The last load's problem, or null once a scene loaded. */
   get error(): PlayerErrorDetail | null {
     return this.#error;
@@ -227,7 +251,7 @@ export class EnergyBrushesPlayerElement extends HTMLElement {
       this.#fail(result.errors);
       return false;
     }
-    this.#show(result.scene);
+    this.#show(result.scene, result.warnings);
     return true;
   }
 
@@ -271,18 +295,19 @@ export class EnergyBrushesPlayerElement extends HTMLElement {
       const result = await loadSceneFrom(url, request.signal);
       if (this.#fetching !== request) return; // a later src or load() won
       this.#fetching = null;
-      if (result.ok) this.#show(result.scene);
+      if (result.ok) this.#show(result.scene, result.warnings);
       else this.#fail(result.errors);
     } catch {
       // Aborted: a later request took over.
     }
   }
 
-  #show(scene: Scene): void {
+  #show(scene: Scene, warnings: SceneError[]): void {
     this.#scene = scene;
     this.#error = null;
     this.#message.hidden = true;
     this.#message.textContent = '';
+    this.#showWarnings(warnings);
     this.#aspect.textContent = `:host { aspect-ratio: ${scene.width} / ${scene.height}; }`;
     this.#canvas.setAttribute('aria-label', this.#label(scene));
     this.#showControls();
@@ -290,8 +315,26 @@ export class EnergyBrushesPlayerElement extends HTMLElement {
     player.pause();
     player.setRange(this.#range());
     player.setScene(scene);
-    this.dispatchEvent(new CustomEvent('load'));
+    this.dispatchEvent(new CustomEvent<PlayerLoadDetail>('load', { detail: { warnings } }));
     if (this.autoplay && !prefersReducedMotion()) player.play();
+  }
+
+  /**
+   * One line over the picture's top edge, cut with an ellipsis (every warning in full,
+   * with its JSON path, as its tooltip and in `warnings`): an embed stays a picture, and says once why it
+   * may run slowly. It takes no room from the controls and never pauses playback.
+   */
+  #showWarnings(warnings: SceneError[]): void {
+    this.#warnings = warnings;
+    const lines = warnings.map(formatSceneError);
+    const more = lines.length > 1 ? ` (+${lines.length - 1} more)` : '';
+    // What, before where: at 200 px wide the line shows little more than its start.
+    const first = warnings[0]?.message ?? '';
+    this.#noticeText.textContent = first
+      ? `⚠ ${first[0].toUpperCase()}${first.slice(1)}${more}`
+      : '';
+    this.#notice.title = lines.join('\n');
+    this.#notice.hidden = lines.length === 0;
   }
 
   #fail(errors: SceneError[]): void {

@@ -5,7 +5,11 @@
 import { EnergyBrushesPlayerElement } from './EnergyBrushesPlayerElement.ts';
 
 export { EnergyBrushesPlayerElement };
-export type { PlayerErrorDetail, PlayerFrameDetail } from './EnergyBrushesPlayerElement.ts';
+export type {
+  PlayerErrorDetail,
+  PlayerFrameDetail,
+  PlayerLoadDetail,
+} from './EnergyBrushesPlayerElement.ts';
 
 export const TAG_NAME = 'energy-brushes-player';
 

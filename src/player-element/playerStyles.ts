@@ -84,4 +84,32 @@ output {
   overflow: auto;
 }
 .message[hidden] { display: none; }
+.notice {
+  position: absolute;
+  top: 6px;
+  left: 6px;
+  right: 6px;
+  display: flex;
+  align-items: center;
+  gap: 4px;
+  width: fit-content;
+  max-width: calc(100% - 12px);
+  box-sizing: border-box;
+  padding: 2px 2px 2px 8px;
+  border-radius: 4px;
+  font-size: 11px;
+  color: #5c4300;
+  background: rgb(255 248 225 / 92%);
+  border: 1px solid #f0d58a;
+}
+.notice[hidden] { display: none; }
+.notice-text { overflow: hidden; white-space: nowrap; text-overflow: ellipsis; }
+.notice button {
+  width: 20px;
+  height: 20px;
+  font-size: 14px;
+  line-height: 1;
+  background: transparent;
+}
+.notice button:hover { background: rgb(0 0 0 / 8%); }
 `;

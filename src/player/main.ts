@@ -100,7 +100,12 @@ async function open(entry: ExampleEntry): Promise<boolean> {
       picker.value = entry.name;
       canvas.setAttribute('aria-label', `Animation: ${entry.name}`);
       caption.textContent = describe(doc);
-      showMessage('');
+      // It plays either way; a heavy scene or a far-off stroke is said, not hidden.
+      showMessage(
+        result.warnings.length
+          ? `“${entry.name}” opened with a warning: ${result.warnings.map(formatSceneError).join('\n')}`
+          : '',
+      );
       return true;
     }
     failure = result.errors.map(formatSceneError).join('\n');
