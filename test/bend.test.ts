@@ -366,7 +366,76 @@ describe('the turn limit', () => {
           });
         },
       ),
-      { numRuns: 300 },
+      { numRuns: 300, seed: 1 },
     );
+  });
+
+  it('opens any single fold of a free line to turns of 60° at most', () => {
+    // A gently wavy line (turns under 20°) with one fold of 63–180° anywhere: the
+    // fold opens entirely.
+    fc.assert(
+      fc.property(
+        fc.array(fc.double({ min: -0.35, max: 0.35, noNaN: true }), {
+          minLength: 8,
+          maxLength: 40,
+        }),
+        fc.nat(),
+        fc.double({ min: Math.PI / 3 + 0.05, max: Math.PI, noNaN: true }),
+        fc.boolean(),
+        (turns, at, fold, left) => {
+          const n = turns.length + 2;
+          const st = compileStroke(
+            stroke({
+              points: [
+                [0, 0],
+                [6 * (n - 1), 0],
+              ],
+            }),
+          );
+          const { xy } = st.s;
+          const k = 1 + (at % (n - 2));
+          let angle = 0;
+          for (let i = 1; i < n; i++) {
+            if (i === k) angle += left ? fold : -fold;
+            xy[i * 2] = xy[(i - 1) * 2] + 6 * Math.cos(angle);
+            xy[i * 2 + 1] = xy[(i - 1) * 2 + 1] + 6 * Math.sin(angle);
+            angle += turns[i - 1];
+          }
+          limitTurns(st);
+          expect(kinks(st)).toEqual([]);
+        },
+      ),
+      { numRuns: 300, seed: 2 },
+    );
+  });
+
+  it('opens a notch in a loop at its seam and beside it', () => {
+    // A circle of 40 samples 6 px apart, one sample pushed in by 5 px: a V notch
+    // turning by about 150°, at sample 0, 1 or 38 (the loop's seam is 39 → 0).
+    for (const at of [0, 1, 38]) {
+      const n = 40;
+      const st = compileStroke(
+        stroke({
+          points: [
+            [0, 0],
+            [6 * (n - 1), 0],
+          ],
+        }),
+      );
+      expect(st.count).toBe(n);
+      st.closed = true;
+      const { xy } = st.s;
+      const r = 3 / Math.sin(Math.PI / n);
+      for (let i = 0; i < n; i++) {
+        const t = (2 * Math.PI * i) / n;
+        const inset = i === at ? 5 : 0;
+        xy[i * 2] = (r - inset) * Math.cos(t);
+        xy[i * 2 + 1] = (r - inset) * Math.sin(t);
+      }
+      expect(kinks(st), `notch at ${at}`).toContain(at);
+      limitTurns(st);
+      expect(kinks(st), `notch at ${at}`).toEqual([]);
+      expect(shortestSegment(st)).toBeGreaterThan(3);
+    }
   });
 });

@@ -214,10 +214,13 @@ let restLength = new Float64Array(256);
 /**
  * Limit each sample's turn to 60° where the drawn shape has no corner. Position-based,
  * for up to 128 passes over the samples still turning too much (forward and back in
- * turn; after the first, only near the last pass's; in the medium bench scene 4% of
- * the lines have a fold, which takes 6 passes on average): each such sample i gets
- * the projection of "its interior angle α is at least 140°" (α = 180° − turn), then
- * every segment moved gets its length back.
+ * turn; after the first, only near the last pass's, and a last one over the whole
+ * line): each such sample i gets the projection of "its interior angle α is at least
+ * 140°" (α = 180° − turn), then the segments within SPREAD samples of every sample
+ * projected so far get their lengths back. A single fold opens in a dozen passes or
+ * so; a curl (two folds of one sign a sample or two apart, some 360° in all) may not
+ * within the 128, and the next steps go on with it. Rigid samples count as free here
+ * (the next step’s rigidity brings their runs back).
  *
  * With e₁ = a − i, e₂ = b − i (a, b its neighbours) and n₁ ⊥ e₁ toward e₂ (n₂ likewise),
  *   ∇_a α = −n₁/l₁,  ∇_b α = −n₂/l₂,  ∇_i α = n₁/l₁ + n₂/l₂,
@@ -253,8 +256,8 @@ export function limitTurns(st: StrokeState): void {
   // is the whole loop).
   let lo = first;
   let hi = last;
-  // The samples within SPREAD of a projected one, tLo … tHi (or the whole loop, past
-  // its seam): their segments get their lengths back.
+  // The samples within SPREAD of any sample projected so far in this call, tLo … tHi
+  // (or the whole loop, past its seam): their segments get their lengths back.
   let tLo = n;
   let tHi = -1;
   let wholeLoop = false;
@@ -285,9 +288,6 @@ export function limitTurns(st: StrokeState): void {
         for (let k = 0; k < segments; k++) restLength[k] = segmentLength(xy, k, (k + 1) % n);
         measured = true;
       }
-      limited++;
-      if (i < minI) minI = i;
-      if (i > maxI) maxI = i;
       // (Within SPREAD of a loop's seam: its closing segment too, so all of it.)
       if (closed && (i <= SPREAD || i >= n - 1 - SPREAD)) wholeLoop = true;
       if (i - SPREAD < tLo) tLo = Math.max(0, i - SPREAD);
@@ -314,7 +314,11 @@ export function limitTurns(st: StrokeState): void {
       const gb2 = gbx * gbx + gby * gby;
       const gi2 = gix * gix + giy * giy;
       const norm = wa * ga2 + wb * gb2 + wi * gi2;
+      // All three anchored: nothing can move (and nothing to pass on to).
       if (!(norm > 0)) continue;
+      limited++;
+      if (i < minI) minI = i;
+      if (i > maxI) maxI = i;
       const reach = Math.sqrt(Math.max(wa * ga2, wb * gb2, wi * gi2));
       const lambda = Math.min((turn - OPEN_TO) / norm, (MAX_MOVE * Math.min(la, lb)) / reach);
       xy[a * 2] += wa * lambda * gax;
