@@ -5,7 +5,7 @@ import { sceneCost } from '../src/core/sceneCost.ts';
 import { SCENE_LIMITS } from '../src/core/sceneLimits.ts';
 import { compile, step } from '../src/core/world.ts';
 import { COST_SCENES, largestAccepted, verdict } from './support/costScenes.ts';
-import { hostileCorpus } from './support/hostileCorpus.ts';
+import { hostileCorpus, pngClaiming } from './support/hostileCorpus.ts';
 
 /*
  * Issue 15 item 3: limits from a cost model. A scene whose step would take seconds or
@@ -28,6 +28,33 @@ describe('the cost model', () => {
       expect(r.warnings, name).toEqual([]);
       expect(sceneCost(r.scene).seconds, name).toBeLessThan(0.02);
     }
+  });
+
+  it('counts the decoded texture images in the memory, each distinct image once', () => {
+    const r = parseSceneText(
+      readFileSync(new URL('../examples/water.json', import.meta.url), 'utf8'),
+    );
+    if (!r.ok) throw new Error('water.json does not load');
+    const png = (side: number) =>
+      `data:image/png;base64,${Buffer.from(pngClaiming(side, side)).toString('base64')}`;
+    const textured = (images: string[]) => {
+      const scene = structuredClone(r.scene);
+      images.forEach((image, i) => {
+        scene.layers[0].strokes[i].texture = { image, x: 0, y: 0, width: 256, height: 256 };
+      });
+      return scene;
+    };
+    // Against the same strokes textured with tiny images (a textured stroke's own
+    // arrays cost the same whatever its picture):
+    const bytes = (images: string[]) => Math.round(sceneCost(textured(images)).bytes);
+    const big = png(4096);
+    // one 4096×4096 image, on one stroke or on two, is 64 MiB decoded;
+    expect(bytes([big]) - bytes([png(1)])).toBe((4096 * 4096 - 1) * 4);
+    expect(bytes([big, big]) - bytes([png(1), png(2)])).toBe((4096 * 4096 - 5) * 4);
+    // two different ones count both.
+    expect(bytes([big, png(1024)]) - bytes([png(1), png(2)])).toBe(
+      (4096 * 4096 + 1024 * 1024 - 5) * 4,
+    );
   });
 
   it('64 layers of 1000 parked brushes (65 M live particles) are refused, naming the particles', () => {

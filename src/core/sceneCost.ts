@@ -1,3 +1,4 @@
+import { readImageHeader } from './imageHeader.ts';
 import { BUILTIN_PARTICLES, type Layer, type Scene } from './scene.ts';
 import { SCENE_LIMITS as L } from './sceneLimits.ts';
 import type { SceneError } from './sceneError.ts';
@@ -159,7 +160,28 @@ export function sceneCost(scene: Scene): SceneCost {
     if (!cost.heaviest || seconds > cost.heaviest.seconds)
       cost.heaviest = { layer: i, term, seconds };
   });
+  cost.bytes += textureBytes(scene);
   return cost;
+}
+
+/**
+ * The scene's texture images decoded (RGBA), each distinct image once, by their
+ * headers: they share the world's memory (up to 256 MiB by maxTotalImagePixels), so
+ * the 1 GB bound holds for the two together. An image whose header cannot be read
+ * counts nothing here (the loader refuses it).
+ */
+function textureBytes(scene: Scene): number {
+  const seen = new Set<string>();
+  let bytes = 0;
+  for (const layer of scene.layers)
+    for (const s of layer.strokes) {
+      const url = s.texture?.image;
+      if (!url || seen.has(url)) continue;
+      seen.add(url);
+      const header = readImageHeader(url);
+      if (header.ok) bytes += header.width * header.height * 4;
+    }
+  return bytes;
 }
 
 function layerCost(layer: Layer, scene: Scene) {
