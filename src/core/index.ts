@@ -33,6 +33,7 @@ export type { Rgba } from './parseColor.ts';
 export { TINT_STRIDE } from './tint.ts';
 export { compile, step, reset, frameOf, sampleCount, particleCount, STAGES } from './world.ts';
 export { patchWorld } from './patchWorld.ts';
+export { cloneWorld } from './cloneWorld.ts';
 export type { World, Stage } from './world.ts';
 export { projectDivergenceFree, gridDivergence, divergenceNorm } from './projectDivergenceFree.ts';
 export { PARTICLE_COLORS } from './energyBrush.ts';

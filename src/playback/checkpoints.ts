@@ -1,4 +1,4 @@
-import { compile, step, type Scene, type World } from '../core/index.ts';
+import { cloneWorld, compile, step, type Scene, type World } from '../core/index.ts';
 
 /** Frames between two kept snapshots, at first (doubled when the budget is spent). */
 export const CHECKPOINT_EVERY = 120;
@@ -9,7 +9,7 @@ export const MAX_CHECKPOINTS = 24;
  * Snapshots of a world at regular frames, so that a seek does not re-simulate from
  * frame 0 every time. The core is deterministic, so a world cloned at frame k and
  * stepped to n equals one compiled and stepped to n, bit for bit (test/checkpoints);
- * a snapshot is a `structuredClone` of the world (typed arrays, maps and plain data).
+ * a snapshot is a copy of the world's state that shares its documents (cloneWorld).
  */
 export class Checkpoints {
   private snapshots = new Map<number, World>();
@@ -40,7 +40,7 @@ export class Checkpoints {
 
   /** Keeps a snapshot of `world` whatever its frame (e.g. the loop's start). */
   keep(world: World): void {
-    this.snapshots.set(world.frame, structuredClone(world));
+    this.snapshots.set(world.frame, cloneWorld(world));
     if (this.snapshots.size > this.max) this.thin();
   }
 
@@ -55,7 +55,7 @@ export class Checkpoints {
     for (const f of this.snapshots.keys()) if (f <= target && f > best) best = f;
     let world: World;
     if (current && current.frame <= target && current.frame >= best) world = current;
-    else if (best >= 0) world = structuredClone(this.snapshots.get(best)!);
+    else if (best >= 0) world = cloneWorld(this.snapshots.get(best)!);
     else world = compile(this.scene);
     while (world.frame < target) {
       step(world);
