@@ -94,6 +94,44 @@ describe('the cost model', () => {
     );
   });
 
+  it('a refusal for grown lines names the layer whose lines grow, not the one heaviest as drawn', () => {
+    // The 10,000 short strokes (refused once grown: 120,000 samples may become far
+    // more) after a layer of parked brushes, heavier as drawn but with no line to grow.
+    const doc = JSON.parse(corpusFile('10,000 short strokes'));
+    const parked = {
+      id: 'parked',
+      strokes: [],
+      brushes: Array.from({ length: 100 }, (_, b) => ({
+        id: `p${b}`,
+        particle: 'smoke',
+        path: [
+          [0, 20 + b],
+          [800, 20 + b],
+        ],
+        speed: 0.05,
+        interval: 1,
+      })),
+    };
+    doc.layers.unshift(parked);
+    const r = parseSceneText(JSON.stringify(doc));
+    expect(r.ok).toBe(false);
+    if (r.ok) return;
+    // As drawn, the parked layer weighs more than the strokes' (whose refusal alone
+    // says its as-drawn time); grown, the strokes' layer does.
+    const alone = parseSceneText(JSON.stringify({ ...doc, layers: [parked] }));
+    expect(alone.ok).toBe(true);
+    if (!alone.ok) return;
+    const strokesAlone = parseSceneText(corpusFile('10,000 short strokes'));
+    expect(strokesAlone.ok).toBe(false);
+    if (strokesAlone.ok) return;
+    const drawnMs = /about (\d+) ms as drawn/.exec(strokesAlone.errors[0].message);
+    expect(drawnMs).not.toBeNull();
+    expect(sceneCost(alone.scene).seconds * 1000).toBeGreaterThan(Number(drawnMs![1]));
+    expect(formatSceneError(r.errors[0])).toMatch(
+      /^layers\[1\]: the scene is too heavy to simulate: .*most of it is layer 1’s: /,
+    );
+  });
+
   it('custom particles at the field limit (2.3 s a step, measured) are refused, naming their reach', () => {
     const r = parseSceneText(corpusFile('4 particles, 61 key-frames of 64×64 each'));
     expect(r.ok).toBe(false);

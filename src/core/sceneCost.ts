@@ -58,8 +58,10 @@ export interface SceneCost {
   worstSeconds: number;
   /** Estimated memory of the world, bytes. */
   bytes: number;
-  /** The heaviest layer (index) and what weighs most in it. */
+  /** The heaviest layer (index) and what weighs most in it, as drawn. */
   heaviest: { layer: number; term: CostTerm; seconds: number } | null;
+  /** The same once lines have grown (worstSeconds'): the layer a grown refusal names. */
+  heaviestGrown: { layer: number; term: CostTerm; seconds: number } | null;
 }
 
 export type CostTerm = 'samples' | 'particles' | 'influence' | 'forces';
@@ -127,6 +129,7 @@ export function sceneCost(scene: Scene): SceneCost {
     worstSeconds: 0,
     bytes: 0,
     heaviest: null,
+    heaviestGrown: null,
   };
   scene.layers.forEach((layer, i) => {
     const c = layerCost(layer, scene);
@@ -151,14 +154,19 @@ export function sceneCost(scene: Scene): SceneCost {
     // influence and forces over all those samples.
     const grown = c.deforms ? c.capacity / Math.max(1, c.samples + c.meshVertices) : 1;
     const grownLines = c.deforms ? c.lineCapacity : lines;
-    cost.worstSeconds +=
-      grownLines * SECONDS_PER.sample +
-      c.meshSeconds +
-      terms.particles +
-      grown * (terms.influence + terms.forces);
-    const term = (Object.keys(terms) as CostTerm[]).reduce((a, b) => (terms[b] > terms[a] ? b : a));
+    const grownTerms: Record<CostTerm, number> = {
+      samples: grownLines * SECONDS_PER.sample + c.meshSeconds,
+      particles: terms.particles,
+      influence: grown * terms.influence,
+      forces: grown * terms.forces,
+    };
+    const grownSeconds =
+      grownTerms.samples + grownTerms.particles + grownTerms.influence + grownTerms.forces;
+    cost.worstSeconds += grownSeconds;
     if (!cost.heaviest || seconds > cost.heaviest.seconds)
-      cost.heaviest = { layer: i, term, seconds };
+      cost.heaviest = { layer: i, term: weightiest(terms), seconds };
+    if (!cost.heaviestGrown || grownSeconds > cost.heaviestGrown.seconds)
+      cost.heaviestGrown = { layer: i, term: weightiest(grownTerms), seconds: grownSeconds };
   });
   cost.bytes += textureBytes(scene);
   return cost;
@@ -182,6 +190,10 @@ function textureBytes(scene: Scene): number {
       if (header.ok) bytes += header.width * header.height * 4;
     }
   return bytes;
+}
+
+function weightiest(terms: Record<CostTerm, number>): CostTerm {
+  return (Object.keys(terms) as CostTerm[]).reduce((a, b) => (terms[b] > terms[a] ? b : a));
 }
 
 function layerCost(layer: Layer, scene: Scene) {
@@ -520,9 +532,17 @@ const TERM_WORDS: Record<CostTerm, string> = {
 export function costMessages(cost: SceneCost): { errors: SceneError[]; warnings: SceneError[] } {
   const errors: SceneError[] = [];
   const warnings: SceneError[] = [];
-  const where = cost.heaviest ? `layers[${cost.heaviest.layer}]` : 'layers';
-  const why = cost.heaviest
-    ? `; most of it is layer ${cost.heaviest.layer}’s: ${TERM_WORDS[cost.heaviest.term]}`
+  // The layer named is the heaviest as drawn, unless only the grown estimate is over
+  // its bound: a layer of many short lines under a brush is light as drawn and refused
+  // grown, and naming the drawn-heaviest layer would send the artist to the wrong one.
+  const hard = cost.seconds > L.maxStepSeconds || cost.worstSeconds > L.maxGrownStepSeconds;
+  const grownFirst = hard
+    ? cost.seconds <= L.maxStepSeconds
+    : cost.seconds <= L.softStepSeconds && cost.worstSeconds > L.softGrownStepSeconds;
+  const heaviest = grownFirst ? cost.heaviestGrown : cost.heaviest;
+  const where = heaviest ? `layers[${heaviest.layer}]` : 'layers';
+  const why = heaviest
+    ? `; most of it is layer ${heaviest.layer}’s: ${TERM_WORDS[heaviest.term]}`
     : '';
   const figures = `about ${fmt(cost.samples + cost.meshVertices)} samples, ${fmt(cost.particles)} live flow particles`;
   const time = `about ${secs(cost.seconds)} as drawn, ${secs(cost.worstSeconds)} once its lines have grown`;
