@@ -1,5 +1,6 @@
 import { readFileSync } from 'node:fs';
 import { expect, test, type Locator, type Page } from '@playwright/test';
+import { watchProblems } from './support/canvasPage.ts';
 
 /*
  * Issue 15: a scene over a soft limit loads with a warning naming what makes it heavy.
@@ -49,11 +50,7 @@ type PlayerApi = HTMLElement & {
 let problems: string[] = [];
 
 test.beforeEach(async ({ page }) => {
-  problems = [];
-  page.on('pageerror', (e) => problems.push(e.message));
-  page.on('console', (m) => {
-    if (m.type() === 'error' && !m.text().includes('404')) problems.push(m.text());
-  });
+  problems = watchProblems(page, /404/);
   const heavy = heavyWater();
   await page.route('**/scenes/heavy.json', (route) =>
     route.fulfill({ body: heavy, contentType: 'application/json' }),

@@ -52,15 +52,8 @@ const median = (xs: number[]) => {
   return s.length ? s[Math.floor((s.length - 1) / 2)] : 0;
 };
 
-const SAMPLE_STAGES: Stage[] = [
-  'tint',
-  'elastic',
-  'anchor',
-  'stretch',
-  'rigidity',
-  'resample',
-  'triangulate',
-];
+/** The stages that work per sample: tint onward (STAGES is in step order). */
+const SAMPLE_STAGES: readonly Stage[] = STAGES.slice(STAGES.indexOf('tint'));
 
 interface Measured {
   step: number;

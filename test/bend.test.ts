@@ -35,18 +35,6 @@ function kinks(st: StrokeState): number[] {
   return out;
 }
 
-/** The length of the stroke's shortest segment. */
-function shortestSegment(st: StrokeState): number {
-  const { xy } = st.s;
-  let min = Infinity;
-  const segments = st.closed ? st.count : st.count - 1;
-  for (let i = 0; i < segments; i++) {
-    const j = (i + 1) % st.count;
-    min = Math.min(min, Math.hypot(xy[j * 2] - xy[i * 2], xy[j * 2 + 1] - xy[i * 2 + 1]));
-  }
-  return min;
-}
-
 /** The lengths of the stroke's segments (a loop's closing one last). */
 function segmentLengths(st: StrokeState): number[] {
   const { xy } = st.s;
@@ -59,13 +47,20 @@ function segmentLengths(st: StrokeState): number[] {
   return out;
 }
 
-/** The length of the stroke's longest segment. */
-function longestSegment(st: StrokeState): number {
-  const { xy } = st.s;
-  let max = 0;
-  for (let i = 0; i + 1 < st.count; i++)
-    max = Math.max(max, Math.hypot(xy[i * 2 + 2] - xy[i * 2], xy[i * 2 + 3] - xy[i * 2 + 1]));
-  return max;
+const shortestSegment = (st: StrokeState) => Math.min(...segmentLengths(st));
+const longestSegment = (st: StrokeState) => Math.max(...segmentLengths(st));
+
+/** A straight stroke along x from 0 to `length`, sampled at 6 px, anchored over `anchors`. */
+function straightLine(length: number, anchors: [number, number][] = []): StrokeState {
+  return compileStroke(
+    stroke({
+      points: [
+        [0, 0],
+        [length, 0],
+      ],
+      anchors,
+    }),
+  );
 }
 
 /** A seeded stand-in for the rounding noise a real flow leaves on a straight line. */
@@ -249,14 +244,7 @@ describe('the turn limit', () => {
     // The smoke example's cusp: a fold narrower than the spacing, whose tip sample
     // lies behind the sample before it along the return arm. Moving the tip toward
     // the chord's nearest end left a segment of a hundredth of a pixel there.
-    const st = compileStroke(
-      stroke({
-        points: [
-          [0, 0],
-          [120, 0],
-        ],
-      }),
-    );
+    const st = straightLine(120);
     const { xy } = st.s;
     const mid = Math.floor(st.count / 2);
     // The return arm runs back 1.5 px above the outgoing one, its first sample a
@@ -278,15 +266,7 @@ describe('the turn limit', () => {
     // the last anchored sample, 10° a frame, until it has folded back by 150°. The
     // anchored sample cannot move, so at every frame its free neighbours share the
     // turn: the fold's tip is rounded over several samples, none collapses.
-    const st = compileStroke(
-      stroke({
-        points: [
-          [0, 0],
-          [120, 0],
-        ],
-        anchors: [[0, 0.5]],
-      }),
-    );
+    const st = straightLine(120, [[0, 0.5]]);
     const { xy, anchored } = st.s;
     const j = anchored.indexOf(0);
     const fixed = Array.from(xy.subarray(0, j * 2));
@@ -331,14 +311,7 @@ describe('the turn limit', () => {
         fc.boolean(),
         (turns, head, tail, closed) => {
           const n = turns.length + 2;
-          const st = compileStroke(
-            stroke({
-              points: [
-                [0, 0],
-                [6 * (n - 1), 0],
-              ],
-            }),
-          );
+          const st = straightLine(6 * (n - 1));
           expect(st.count).toBe(n);
           st.closed = closed;
           const { xy, anchored } = st.s;
@@ -384,14 +357,7 @@ describe('the turn limit', () => {
         fc.boolean(),
         (turns, at, fold, left) => {
           const n = turns.length + 2;
-          const st = compileStroke(
-            stroke({
-              points: [
-                [0, 0],
-                [6 * (n - 1), 0],
-              ],
-            }),
-          );
+          const st = straightLine(6 * (n - 1));
           const { xy } = st.s;
           const k = 1 + (at % (n - 2));
           let angle = 0;
@@ -414,14 +380,7 @@ describe('the turn limit', () => {
     // turning by about 150°, at sample 0, 1 or 38 (the loop's seam is 39 → 0).
     for (const at of [0, 1, 38]) {
       const n = 40;
-      const st = compileStroke(
-        stroke({
-          points: [
-            [0, 0],
-            [6 * (n - 1), 0],
-          ],
-        }),
-      );
+      const st = straightLine(6 * (n - 1));
       expect(st.count).toBe(n);
       st.closed = true;
       const { xy } = st.s;

@@ -17,13 +17,14 @@ export interface Pixels {
 
 /**
  * Collects the page's uncaught errors and console errors into the list returned, for
- * a test to expect empty when it ends.
+ * a test to expect empty when it ends; console errors matching `ignore` are not
+ * problems (a player test's missing files log 404s on purpose).
  */
-export function watchProblems(page: Page): string[] {
+export function watchProblems(page: Page, ignore?: RegExp): string[] {
   const problems: string[] = [];
   page.on('pageerror', (e) => problems.push(e.message));
   page.on('console', (m) => {
-    if (m.type() === 'error') problems.push(m.text());
+    if (m.type() === 'error' && !(ignore && ignore.test(m.text()))) problems.push(m.text());
   });
   return problems;
 }
