@@ -31,7 +31,7 @@ describe('copyFrame', () => {
     }
   });
 
-  it('leaves strokes out when asked, and lists each array once for transfer', () => {
+  it('leaves strokes out when asked, and lists each buffer once for transfer', () => {
     const world = compile(loadExample('hair'));
     const light = copyFrame(frameOf(world), false);
     expect(light.layers.every((l) => l.strokes.length === 0)).toBe(true);
@@ -39,6 +39,9 @@ describe('copyFrame', () => {
     const full = copyFrame(frameOf(world));
     const buffers = frameBuffers(full);
     expect(new Set(buffers).size).toBe(buffers.length);
+    // Packed: one buffer per element type, however many strokes (hair has 18).
+    expect(full.layers.flatMap((l) => l.strokes).length).toBeGreaterThan(10);
+    expect(buffers.length).toBeLessThanOrEqual(3);
     // A structured clone that transfers them succeeds (no buffer shared with the world).
     const { port1 } = new MessageChannel();
     expect(() => port1.postMessage(full, buffers as ArrayBuffer[])).not.toThrow();

@@ -622,6 +622,43 @@ describe('draw: layers and scale', () => {
   });
 });
 
+describe('draw: hairlines (the draft)', () => {
+  const line = resample([
+    [20, 100.5],
+    [180, 100.5],
+  ]);
+  /** Pixels of column x touched by the red line (any coverage), within 20 px of y. */
+  const inked = (c: Canvas, x: number, y0 = 100) => {
+    let n = 0;
+    for (let y = y0 - 20; y < y0 + 20; y++) if (pixel(c, x, y)[1] < 250) n++;
+    return n;
+  };
+
+  it('draws a line no wider than the hairline width one device px wide, and wider ones at their width', () => {
+    const frame = (width: number | number[]) =>
+      makeFrame([makeLayer({ strokes: [makeStroke({ points: line, width, color: '#ff0000' })] })]);
+    expect(inked(render(frame(4)), 100)).toBeGreaterThanOrEqual(4);
+    const thin = render(frame(4), { hairline: 4 });
+    expect(inked(thin, 100)).toBeLessThanOrEqual(2);
+    expect(near(pixel(thin, 100, 100), RED, 60)).toBe(true);
+    // At scale 2 the 4 px line is 8 device px: over a hairline of 4, drawn at its width.
+    expect(inked(render(frame(4), { scale: 2, hairline: 4 }), 200, 200)).toBeGreaterThanOrEqual(8);
+    // Pen pressure (widths 1–4) is left out of a hairline.
+    const pressure = line.map((_, i) => 1 + (3 * i) / (line.length - 1));
+    expect(inked(render(frame(pressure), { hairline: 4 }), 170)).toBeLessThanOrEqual(2);
+    expect(inked(render(frame(pressure)), 170)).toBeGreaterThanOrEqual(4);
+  });
+
+  it('draws a line thinner than a device px at its own width, fainter', () => {
+    const frame = makeFrame([
+      makeLayer({ strokes: [makeStroke({ points: line, width: 0.4, color: '#ff0000' })] }),
+    ]);
+    const faint = pixel(render(frame, { hairline: 4 }), 100, 100);
+    expect(faint[1]).toBeGreaterThan(60);
+    expect(faint[1]).toBeLessThan(250);
+  });
+});
+
 describe('offset (the editor’s pan)', () => {
   it('shifts everything by the offset in device px, particles included', () => {
     const stroke = makeStroke({

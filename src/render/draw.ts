@@ -53,6 +53,14 @@ export interface DrawOptions<Image = unknown> {
    * fewer edges to rasterize. Exports and the command line draw every sample.
    */
   tolerance?: number;
+  /**
+   * Lines at most this wide, in device px, are drawn as hairlines: one device px
+   * wide, or their own width if thinner (fainter then), pen pressure left out. 0, the
+   * default, draws every line at its width. Software rasterization fills a hairline
+   * about seven times faster than a line of 2–4 px (the stroker and the coverage of
+   * a thick path are what cost); the editor's draft playback uses it.
+   */
+  hairline?: number;
 }
 
 export const DEFAULT_DRAW_OPTIONS = {
@@ -71,6 +79,7 @@ export const DEFAULT_DRAW_OPTIONS = {
   fieldSpacing: 24,
   fieldScale: 0.3,
   tolerance: 0,
+  hairline: 0,
 } as const satisfies Required<DrawOptions>;
 
 /**
@@ -102,6 +111,7 @@ export function draw<Image>(
     fieldScale = DEFAULT_DRAW_OPTIONS.fieldScale,
     offset = DEFAULT_DRAW_OPTIONS.offset,
     tolerance = DEFAULT_DRAW_OPTIONS.tolerance,
+    hairline = DEFAULT_DRAW_OPTIONS.hairline,
   } = options;
   // A bad scale would make every later transform singular; fall back to 1.
   const s = Number.isFinite(scale) && scale > 0 ? scale : 1;
@@ -110,6 +120,11 @@ export function draw<Image>(
   const oy = Number.isFinite(offset.y) ? offset.y : 0;
   // In scene px, the lines' coordinates; a bad tolerance draws every sample.
   const lineTolerance = Number.isFinite(tolerance) && tolerance > 0 ? tolerance / s : 0;
+  const lines = {
+    tolerance: lineTolerance,
+    hairline: Number.isFinite(hairline) && hairline > 0 ? hairline / s : 0,
+    pixel: 1 / s,
+  };
 
   ctx.save();
   ctx.setTransform(1, 0, 0, 1, 0, 0);
@@ -130,7 +145,7 @@ export function draw<Image>(
         if (image) drawMesh(ctx, stroke, image, s, ox, oy);
       }
     }
-    for (const stroke of layer.strokes) drawStroke(ctx, stroke, lineTolerance);
+    for (const stroke of layer.strokes) drawStroke(ctx, stroke, lines);
   }
 
   if (showField) {

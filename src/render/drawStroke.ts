@@ -20,8 +20,14 @@ let keptWidth = new Float64Array(1024);
  *
  * With a `tolerance` (scene px, > 0), samples whose absence moves the line's edge by
  * less than it are left out (simplifyLine): fewer edges to rasterize, for a live view.
+ * A line no wider than `hairline` (scene px, > 0) is drawn `pixel` wide, or at its
+ * mean width if that is thinner: the rasterizer's hairline, for a draft (see draw).
  */
-export function drawStroke(ctx: Canvas2D, stroke: StrokeView, tolerance = 0): void {
+export function drawStroke(
+  ctx: Canvas2D,
+  stroke: StrokeView,
+  { tolerance = 0, hairline = 0, pixel = 1 }: LineOptions = {},
+): void {
   const opacity = clamp01(stroke.opacity);
   let { xy, width, count } = stroke;
   if (count === 0 || opacity === 0) return;
@@ -44,9 +50,21 @@ export function drawStroke(ctx: Canvas2D, stroke: StrokeView, tolerance = 0): vo
   }
   ctx.globalAlpha = opacity;
   const paint = tintPaint(ctx, stroke, stroke.color) ?? stroke.color;
-  const w = width[0];
+  let w = width[0];
   let uniform = count > 1 && w > 0;
   for (let i = 1; i < count && uniform; i++) uniform = width[i] === w;
+  if (hairline > 0 && count > 1) {
+    let max = 0;
+    let sum = 0;
+    for (let i = 0; i < count; i++) {
+      max = Math.max(max, width[i]);
+      sum += width[i];
+    }
+    if (max <= hairline && sum > 0) {
+      w = Math.min(pixel, sum / count);
+      uniform = true;
+    }
+  }
   ctx.beginPath();
   if (uniform) {
     ctx.strokeStyle = paint;
@@ -65,6 +83,14 @@ export function drawStroke(ctx: Canvas2D, stroke: StrokeView, tolerance = 0): vo
     ctx.fill('nonzero');
   }
   ctx.globalAlpha = 1;
+}
+
+/** Scene px: what drawStroke may leave out or thin; see draw's `tolerance` and `hairline`. */
+export interface LineOptions {
+  tolerance?: number;
+  hairline?: number;
+  /** One device px. */
+  pixel?: number;
 }
 
 function clamp01(v: number): number {

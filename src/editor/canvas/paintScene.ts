@@ -12,6 +12,13 @@ export const PASTEBOARD = '#dfe1e5';
  */
 export const LIVE_TOLERANCE = 0.25;
 
+/**
+ * A draft (draftPlayback.ts) draws lines up to this many device px of its half-size
+ * canvas wide (4 px of the full one) as hairlines: a seventh of their raster time in
+ * software, and blown up to about 2 px, near the 2–4 px of most drawn lines.
+ */
+export const DRAFT_HAIRLINE = 2;
+
 /** What the scene canvas shows besides the frame: the view and the overlays switched on. */
 export interface ScenePaint {
   /** CSS px per scene px, and where the scene's origin is, in CSS px. */
@@ -40,6 +47,7 @@ export function paintScene(
   frame: Frame,
   paint: ScenePaint,
   images: ImageLookup<CanvasImageSource & DrawableImage> | null,
+  draft = false,
 ): void {
   const { canvas } = ctx;
   if (canvas.width === 0 || canvas.height === 0) return;
@@ -74,6 +82,7 @@ export function paintScene(
     selectedForce: paint.selectedForce,
     images,
     tolerance: LIVE_TOLERANCE,
+    hairline: draft ? DRAFT_HAIRLINE : 0,
   });
 
   // What lies outside the scene is not in the picture: veil it, still visible.

@@ -22,21 +22,21 @@ export function drawableFrame(copy: FrameSnapshot): Frame {
   };
 }
 
-/** The typed arrays of a copy, to transfer rather than clone between threads. */
+/** The buffers of a copy's typed arrays (each once), to transfer rather than clone between threads. */
 export function frameBuffers(frame: FrameSnapshot): ArrayBufferLike[] {
-  const out: ArrayBufferLike[] = [];
+  const out = new Set<ArrayBufferLike>();
   for (const l of frame.layers) {
     for (const s of l.strokes) {
-      out.push(s.xy.buffer, s.width.buffer, s.anchored.buffer, s.rigid.buffer);
-      if (s.vertices) out.push(s.vertices.buffer);
-      if (s.texture) out.push(s.texture.uv.buffer);
-      if (s.tint) out.push(s.tint.buffer);
-      if (s.triangles) out.push(s.triangles.buffer);
+      for (const a of [s.xy, s.width, s.anchored, s.rigid]) out.add(a.buffer);
+      if (s.vertices) out.add(s.vertices.buffer);
+      if (s.texture) out.add(s.texture.uv.buffer);
+      if (s.tint) out.add(s.tint.buffer);
+      if (s.triangles) out.add(s.triangles.buffer);
     }
-    for (const b of l.brushes) out.push(b.path.buffer);
-    for (const f of l.forces) out.push(f.path.buffer);
+    for (const b of l.brushes) out.add(b.path.buffer);
+    for (const f of l.forces) out.add(f.path.buffer);
   }
-  return out;
+  return [...out];
 }
 
 /** A frame with nothing in it: what a worker's tools see before its first copy arrives. */
@@ -44,39 +44,78 @@ export function emptyFrame(width: number, height: number): FrameSnapshot {
   return { frame: 0, width, height, background: '#ffffff', layers: [] };
 }
 
-/** With `strokes` false, the layers' strokes are left out (for a brush handle's hit test). */
+/**
+ * With `strokes` false, the layers' strokes are left out (for a brush handle's hit test).
+ * The copy's arrays are views on three buffers, one per element type: a copy of the
+ * medium bench scene is then 3 allocations and, posted, 3 transfers, where an array
+ * of its own per stroke made 2,000 of each and took 7 ms a frame between them.
+ */
 export function copyFrame(frame: Frame, strokes = true): FrameSnapshot {
+  const kept = frame.layers.map((layer) => (strokes ? layer.strokes : []));
+  let doubles = 0;
+  let bytes = 0;
+  let words = 0;
+  frame.layers.forEach((layer, i) => {
+    for (const s of kept[i]) {
+      doubles += 3 * s.count + (s.vertices?.length ?? 0) + (s.texture?.uv.length ?? 0);
+      doubles += s.tint?.length ?? 0;
+      bytes += 2 * s.count;
+      words += s.triangles?.length ?? 0;
+    }
+    for (const b of layer.brushes) doubles += b.path.length;
+    for (const f of layer.forces) doubles += f.path.length;
+  });
+  const f64 = packer(new Float64Array(doubles));
+  const u8 = packer(new Uint8Array(bytes));
+  const u32 = packer(new Uint32Array(words));
   return {
     frame: frame.frame,
     width: frame.width,
     height: frame.height,
     background: frame.background,
-    layers: frame.layers.map((layer) => ({
+    layers: frame.layers.map((layer, i) => ({
       id: layer.id,
       name: layer.name,
       visible: layer.visible,
       running: layer.running,
-      strokes: (strokes ? layer.strokes : []).map((s) => ({
+      strokes: kept[i].map((s) => ({
         id: s.id,
         layer: s.layer,
         dynamic: s.dynamic,
         closed: s.closed,
         count: s.count,
-        xy: s.xy.slice(0, 2 * s.count),
-        width: s.width.slice(0, s.count),
-        anchored: s.anchored.slice(0, s.count),
-        rigid: s.rigid.slice(0, s.count),
+        xy: f64(s.xy, 2 * s.count),
+        width: f64(s.width, s.count),
+        anchored: u8(s.anchored, s.count),
+        rigid: u8(s.rigid, s.count),
         color: s.color,
         opacity: s.opacity,
         fill: s.fill,
-        vertices: s.vertices && s.vertices.slice(),
-        texture: s.texture && { image: s.texture.image, uv: s.texture.uv.slice() },
-        tint: s.tint && s.tint.slice(),
-        triangles: s.triangles && s.triangles.slice(),
+        vertices: s.vertices && f64(s.vertices),
+        texture: s.texture && { image: s.texture.image, uv: f64(s.texture.uv) },
+        tint: s.tint && f64(s.tint),
+        triangles: s.triangles && u32(s.triangles),
       })),
-      brushes: layer.brushes.map((b) => ({ ...b, path: b.path.slice() })),
+      brushes: layer.brushes.map((b) => ({ ...b, path: f64(b.path) })),
       particles: layer.particles.map((p) => ({ ...p })),
-      forces: layer.forces.map((f) => ({ ...f, path: f.path.slice() })),
+      forces: layer.forces.map((f) => ({ ...f, path: f64(f.path) })),
     })),
+  };
+}
+
+type Packed = Float64Array | Uint8Array | Uint32Array;
+interface Source {
+  length: number;
+  subarray(begin: number, end: number): ArrayLike<number>;
+}
+
+/** Copies arrays one after another into `into`, each returned as its own view. */
+function packer<T extends Packed>(into: T): (from: Source, length?: number) => T {
+  let at = 0;
+  return (from, length = from.length) => {
+    const view = into.subarray(at, at + length) as T;
+    view.set(from.subarray(0, length));
+    at += length;
+    return view;
   };
 }

@@ -219,7 +219,7 @@ function paintDraft(
   }
   const dctx = draftCtx;
   if (!dctx) return paintScene(target, frameOf(w), full, images);
-  paintScene(dctx, frameOf(w), { ...full, dpr: full.dpr * DRAFT_SCALE }, images);
+  paintScene(dctx, frameOf(w), { ...full, dpr: full.dpr * DRAFT_SCALE }, images, true);
   target.setTransform(1, 0, 0, 1, 0, 0);
   target.globalAlpha = 1;
   target.imageSmoothingEnabled = true;
