@@ -1,3 +1,4 @@
+import { allocSamples, type Samples, type StrokeState } from './strokeState.ts';
 import type { World } from './world.ts';
 
 type TypedArray =
@@ -22,16 +23,25 @@ type TypedArrayOf = new (buffer: ArrayBuffer, byteOffset: number, length: number
  * the documents, tens of thousands of small arrays of points, was most of a
  * snapshot's time: 200–290 ms for the medium bench scene, a hitch every time the
  * editor kept one (each 60 frames).
+ *
+ * A stroke's samples are copied only as far as they are used: its arrays have room
+ * to grow (STROKE_GROWTH), and its spare buffer is written, by resampling, before it
+ * is read. `trimmed` keeps just the used part (and no spare): a snapshot to keep, not
+ * to step, which a later cloneWorld makes whole again. The medium bench scene holds
+ * 24 MB of such room for 1 MB of samples; allocating it for a snapshot took 25–140 ms.
  */
-export function cloneWorld(world: World): World {
-  return copy(world, new Map(), new Map()) as World;
+export function cloneWorld(world: World, trimmed = false): World {
+  return copy(world, { seen: new Map(), buffers: new Map(), trimmed }) as World;
 }
 
-function copy(
-  x: unknown,
-  seen: Map<object, unknown>,
-  buffers: Map<ArrayBufferLike, ArrayBuffer>,
-): unknown {
+interface Copying {
+  seen: Map<object, unknown>;
+  buffers: Map<ArrayBufferLike, ArrayBuffer>;
+  trimmed: boolean;
+}
+
+function copy(x: unknown, c: Copying): unknown {
+  const { seen, buffers } = c;
   if (typeof x !== 'object' || x === null) return x;
   const known = seen.get(x);
   if (known !== undefined) return known;
@@ -47,12 +57,12 @@ function copy(
   } else if (Array.isArray(x)) {
     const a: unknown[] = new Array(x.length);
     seen.set(x, a);
-    for (let i = 0; i < x.length; i++) a[i] = copy(x[i], seen, buffers);
+    for (let i = 0; i < x.length; i++) a[i] = copy(x[i], c);
     return a;
   } else if (x instanceof Map) {
     const m = new Map();
     seen.set(x, m);
-    for (const [k, v] of x) m.set(k, copy(v, seen, buffers));
+    for (const [k, v] of x) m.set(k, copy(v, c));
     return m;
   } else {
     // Anything else (a Set, a class) would need a branch of its own: said, not lost.
@@ -62,11 +72,51 @@ function copy(
     }
     const o: Record<string, unknown> = {};
     seen.set(x, o);
+    const stroke = isStrokeState(x) ? x : null;
     for (const [k, v] of Object.entries(x)) {
-      o[k] = k === 'doc' || k === 'scene' ? v : copy(v, seen, buffers);
+      if (k === 'doc' || k === 'scene' || (stroke && MADE_AT_COMPILE.has(k))) o[k] = v;
+      else if (stroke && k === 's') o[k] = copySamples(stroke, stroke.s, true, c);
+      else if (stroke && k === 'spare') o[k] = copySamples(stroke, stroke.spare, false, c);
+      else o[k] = copy(v, c);
     }
     return o;
   }
   seen.set(x, out);
   return out;
+}
+
+/**
+ * What a stroke is given when compiled and never changes after, shared as the
+ * documents are: its drawn shape, and the solvers of its mesh and rigid segments
+ * (factorized once; their scratch arrays are written before they are read in every
+ * solve, so worlds stepped in turn may share them). A third of the medium scene's
+ * snapshot time was the 73 meshes' solvers.
+ */
+const MADE_AT_COMPILE = new Set<string>(['drawn', 'drawnArc', 'mesh', 'segments']);
+
+function isStrokeState(x: object): x is StrokeState {
+  return 's' in x && 'spare' in x && 'capacity' in x && 'vertexCount' in x;
+}
+
+/**
+ * A stroke's samples, whose arrays are views on one buffer: whole (room for
+ * `capacity` samples, the used ones copied when `used`), or trimmed to the used ones
+ * (none for the spare). The source may be either.
+ */
+function copySamples(st: StrokeState, from: Samples, used: boolean, c: Copying): Samples {
+  const n = used ? Math.max(st.count, st.vertexCount) : 0;
+  const textured = from.uv !== null;
+  const to = c.trimmed ? allocSamples(n, textured) : allocSamples(st.capacity, textured);
+  // Per sample, each array holds length / capacity numbers (2 for positions).
+  const room = c.trimmed ? n : st.capacity;
+  for (const k of Object.keys(to) as (keyof Samples)[]) {
+    const a = to[k] as TypedArray | null;
+    const b = from[k] as TypedArray | null;
+    if (a && b && a.buffer === to.xy.buffer && room > 0) {
+      a.set(b.subarray(0, n * (a.length / room)));
+    } else if (a === null) {
+      (to as unknown as Record<string, unknown>)[k] = copy(b, c);
+    }
+  }
+  return to;
 }

@@ -96,7 +96,7 @@ export interface StrokeState {
  * and external-memory accounting that brings garbage collections forward; compiling
  * the medium bench scene made ~8,000 of them, a third of its compile time.
  */
-function allocSamples(capacity: number, textured: boolean): Samples {
+export function allocSamples(capacity: number, textured: boolean): Samples {
   const c = capacity;
   const doubles = c * (textured ? 9 : 7);
   const buffer = new ArrayBuffer(doubles * 8 + c * 4 + c * 2);

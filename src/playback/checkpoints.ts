@@ -40,7 +40,7 @@ export class Checkpoints {
 
   /** Keeps a snapshot of `world` whatever its frame (e.g. the loop's start). */
   keep(world: World): void {
-    this.snapshots.set(world.frame, cloneWorld(world));
+    this.snapshots.set(world.frame, cloneWorld(world, true));
     if (this.snapshots.size > this.max) this.thin();
   }
 
