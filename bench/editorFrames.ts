@@ -338,13 +338,14 @@ async function strokeLatency(page: Page, moves: number): Promise<LatencyRecord> 
 function frameNote(version: string, warmMs: number, recordMs: number): string[] {
   return [
     `Chromium ${version}, --disable-gpu (software raster); headless, no display: no vsync,`,
-    "the compositor's frame timer aims at 60 Hz. Per scene and mode (the animation in the scene",
-    'worker, the default; and on the main thread, page /?worker=0): loaded through __ebStore,',
-    `played, warmed up ${warmMs / 1000} s, then ${recordMs / 1000} s recorded. "UI frame": interval between the page's`,
-    'rAF timestamps (the main thread: input, panels, the overlay of the stroke being drawn).',
-    '"animation": interval between painted frames of the animation; "sim": stepping per painted',
-    'frame (the scene\'s fixed step is 1/60 s, up to 4 steps per frame to catch up); "paint": the',
-    "scene's 2D calls (the worker's paint, or the main thread's callback after advance).",
+    "the compositor's frame timer aims at 60 Hz. Per scene and mode (the animation in workers,",
+    'the default: stepped in the scene worker, painted by the painter beside it; and on the main',
+    `thread, page /?worker=0): loaded through __ebStore, played, warmed up ${warmMs / 1000} s, then ${recordMs / 1000} s recorded.`,
+    '"UI frame": interval between the page\'s rAF timestamps (the main thread: input, panels, the',
+    'overlay of the stroke being drawn). "animation": interval between painted frames; "sim": the',
+    "steps taken since the frame before (the scene's fixed step is 1/60 s, up to 4 per animation",
+    'frame to catch up; in workers they go on while a frame is painted); "paint": the scene\'s',
+    "paint (the painter's, or the main thread's callback after advance).",
   ];
 }
 

@@ -36,9 +36,10 @@ test('Playback quality: Draft drafts while playing and not when paused; Full nev
 
   await quality.selectOption({ label: 'Draft' });
   await expect.poll(async () => (await shown(page))?.draft).toBe(true);
-  // Half the resolution: the scene's thin line is softer, but it is still there.
-  const ink = countNear(await pixelsOf(canvas(page)), [0x33, 0x41, 0x55], undefined, 60);
-  expect(ink).toBeGreaterThan(50);
+  // Half the resolution, thin lines as hairlines: the scene's line is fainter and
+  // softer, but it is still there.
+  const ink = countNear(await pixelsOf(canvas(page)), [0x33, 0x41, 0x55], undefined, 100);
+  expect(ink).toBeGreaterThan(150);
 
   await button(page, 'Pause').click();
   await expect.poll(async () => (await shown(page))?.draft).toBe(false);
@@ -48,4 +49,16 @@ test('Playback quality: Draft drafts while playing and not when paused; Full nev
   const from = (await shown(page))!.frame;
   await expect.poll(async () => (await shown(page))!.frame).toBeGreaterThan(from + 30);
   expect((await shown(page))!.draft).toBe(false);
+});
+
+test('the animation is stepped in one worker and painted in another, which reports each frame', async ({
+  page,
+}) => {
+  test.skip((await shown(page)) === null, 'the animation runs on the main thread here');
+  const workers = () => page.workers().map((w) => w.url());
+  await expect.poll(() => workers().filter((u) => /sceneWorker/.test(u)).length).toBe(1);
+  expect(workers().filter((u) => /scenePainter/.test(u))).toHaveLength(1);
+  if (await button(page, 'Play').isVisible()) await button(page, 'Play').click();
+  const from = (await shown(page))!.frame;
+  await expect.poll(async () => (await shown(page))!.frame).toBeGreaterThan(from + 10);
 });

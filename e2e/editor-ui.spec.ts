@@ -167,6 +167,8 @@ test('the animation runs in the scene worker, and on the main thread with ?worke
       () => typeof (window as unknown as { __ebSim: { advance?: unknown } }).__ebSim.advance,
     );
     expect(inWorker === 'undefined').toBe(worker);
+    // The workers paint once they have started: wait for the first picture, not for time.
+    await sceneShows(page);
     const first = await frameNumber(page);
     const before = await stagePixels(page);
     expect(countNear(before, FILAMENT)).toBeGreaterThan(200);

@@ -1,7 +1,14 @@
 import { describe, expect, it } from 'vitest';
 import { readFileSync } from 'node:fs';
 import { compile, frameOf, parseSceneText, step, type Scene } from '../src/core/index.ts';
-import { copyFrame, frameBuffers } from '../src/editor/live/copyFrame.ts';
+import { createCanvas } from '@napi-rs/canvas';
+import { draw } from '../src/render/index.ts';
+import {
+  copyFrame,
+  drawableFrame,
+  frameBuffers,
+  sampleField,
+} from '../src/editor/live/copyFrame.ts';
 
 function loadExample(name: string): Scene {
   const result = parseSceneText(readFileSync(`examples/${name}.json`, 'utf8'));
@@ -47,5 +54,43 @@ describe('copyFrame', () => {
     expect(() => port1.postMessage(full, buffers as ArrayBuffer[])).not.toThrow();
     port1.close();
     expect(full.layers[0].strokes[0].xy.length).toBe(0); // moved away
+  });
+
+  it('samples the velocity field for the painter: the field view drawn from a copy is the live one', () => {
+    const world = compile(loadExample('smoke'));
+    for (let i = 0; i < 40; i++) step(world);
+    const live = frameOf(world);
+    expect(live.layers.some((l) => l.particles.length > 0)).toBe(true);
+    const field = sampleField(live);
+    const copy = drawableFrame(copyFrame(live), field);
+    // At a cell's centre, and anywhere in the cell, the copy's field is the live one at the centre.
+    const a = { x: 0, y: 0 };
+    const b = { x: 0, y: 0 };
+    let moving = 0;
+    for (let r = 0; r < field.rows; r += 3) {
+      for (let c = 0; c < field.cols; c += 3) {
+        const x = (c + 0.5) * field.spacing;
+        const y = (r + 0.5) * field.spacing;
+        live.velocityAt(0, x, y, a);
+        copy.velocityAt(0, x + 0.4 * field.spacing, y - 0.4 * field.spacing, b);
+        expect(b).toEqual(a);
+        if (Math.hypot(a.x, a.y) > 1e-3) moving++;
+      }
+    }
+    expect(moving).toBeGreaterThan(0);
+    // Off the grid it is still.
+    copy.velocityAt(0, -5, 10, b);
+    expect(b).toEqual({ x: 0, y: 0 });
+    const paint = (frame: typeof live) => {
+      const canvas = createCanvas(live.width, live.height);
+      draw(canvas.getContext('2d'), frame, { showField: true });
+      return canvas.getContext('2d').getImageData(0, 0, live.width, live.height).data;
+    };
+    const fromCopy = paint(copy);
+    expect(Buffer.from(fromCopy).equals(Buffer.from(paint(live)))).toBe(true);
+    // Without the samples, no arrows: the pictures differ.
+    expect(Buffer.from(paint(drawableFrame(copyFrame(live)))).equals(Buffer.from(fromCopy))).toBe(
+      false,
+    );
   });
 });

@@ -1,9 +1,9 @@
 /** Issue 13 item 4: when the scene worker paints a draft while playing. */
 import { describe, expect, it } from 'vitest';
-import { DraftChooser, PAINT_BUDGET_MS } from '../src/editor/live/draftPlayback.ts';
+import { DraftChooser, frameBudgetMs } from '../src/editor/live/draftPlayback.ts';
 
-const slow = PAINT_BUDGET_MS + 20;
-const fast = PAINT_BUDGET_MS / 2;
+const slow = frameBudgetMs(60) + 20;
+const fast = frameBudgetMs(60) / 2;
 
 /** Paints of `ms` each through the chooser, as the worker makes them; the last choice. */
 function play(c: DraftChooser, quality: 'auto' | 'draft' | 'full', times: number[]): boolean {
@@ -53,5 +53,18 @@ describe('draft playback', () => {
     c.restart();
     expect(c.draft('auto', true)).toBe(false);
     expect(play(c, 'auto', Array(10).fill(fast))).toBe(false);
+  });
+
+  it("judges frames against the scene's own frame period, a 60 Hz display's at most", () => {
+    expect(frameBudgetMs(60)).toBeCloseTo(21.7, 1);
+    expect(frameBudgetMs(120)).toBeCloseTo(21.7, 1);
+    expect(frameBudgetMs(24)).toBeCloseTo(54.2, 1);
+    expect(frameBudgetMs(Number.NaN)).toBeCloseTo(21.7, 1);
+    // A 24 fps scene shown every 42 ms keeps its time: not a miss.
+    const c = new DraftChooser();
+    for (let i = 0; i < 12; i++) c.painted(42, false, true, frameBudgetMs(24));
+    expect(c.draft('auto', true)).toBe(false);
+    for (let i = 0; i < 6; i++) c.painted(42, false, true, frameBudgetMs(60));
+    expect(c.draft('auto', true)).toBe(true);
   });
 });

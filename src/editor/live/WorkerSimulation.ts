@@ -2,7 +2,7 @@ import type { EditorStore } from '../state/editorStore.ts';
 import type { ScenePaint } from '../canvas/paintScene.ts';
 import { emptyFrame, type FrameSnapshot } from './copyFrame.ts';
 import type { FrameNeeds, Simulation } from './Simulation.ts';
-import type { FromWorker, ToWorker } from './workerMessages.ts';
+import type { FromWorker, ToPainter, ToWorker } from './workerMessages.ts';
 
 /** What one worker frame cost, for the benchmark and the curious (`__ebSim.stats`). */
 export interface WorkerFrameStats {
@@ -10,23 +10,25 @@ export interface WorkerFrameStats {
   steps: number;
   simMs: number;
   paintMs: number;
-  /** performance.now() in the worker when the frame was done (same time origin as the page's). */
+  /** performance.now() in the painter when the frame was painted (its own time origin). */
   at: number;
   /** Whether the canvas shows a draft (draftPlayback.ts). */
   draft: boolean;
 }
 
 /**
- * The live animation in a Web Worker (sceneWorker.ts): the main thread keeps the
- * document, the tools and the overlays; the worker steps the world and paints the
- * scene canvas it is handed (`attach`). The document and play state are sent on
- * every change of the store.
+ * The live animation in two Web Workers: the main thread keeps the document, the
+ * tools and the overlays; the scene worker (sceneWorker.ts) steps the world, and the
+ * painter (scenePainter.ts) paints its frames on the scene canvas it is handed
+ * (`attach`). The document and play state are sent on every change of the store;
+ * frames are reported by the painter, once painted.
  */
 export class WorkerSimulation implements Simulation {
   frameNumber = 0;
   /** Called for each frame the worker reports (the benchmark listens here). */
   onStats: ((stats: WorkerFrameStats) => void) | null = null;
   private readonly worker: Worker;
+  private readonly painter: Worker;
   private readonly listeners = new Set<() => void>();
   private readonly snapshots = new Map<number, (frame: FrameSnapshot) => void>();
   private nextSnapshot = 1;
@@ -47,10 +49,21 @@ export class WorkerSimulation implements Simulation {
       type: 'module',
       name: 'Energy Brushes scene',
     });
-    this.worker.onmessage = (e: MessageEvent<FromWorker>) => this.receive(e.data);
-    this.worker.onerror = (e) => {
-      store.getState().notify('error', `The animation stopped: ${e.message || 'worker error'}`);
-    };
+    this.painter = new Worker(new URL('./scenePainter.ts', import.meta.url), {
+      type: 'module',
+      name: 'Energy Brushes painter',
+    });
+    const channel = new MessageChannel();
+    this.worker.postMessage({ type: 'port', port: channel.port1 } satisfies ToWorker, [
+      channel.port1,
+    ]);
+    this.toPainter({ type: 'port', port: channel.port2 }, [channel.port2]);
+    for (const w of [this.worker, this.painter]) {
+      w.onmessage = (e: MessageEvent<FromWorker>) => this.receive(e.data);
+      w.onerror = (e) => {
+        store.getState().notify('error', `The animation stopped: ${e.message || 'worker error'}`);
+      };
+    }
     const s = store.getState();
     this.latest = emptyFrame(s.doc.width, s.doc.height);
     this.send({ type: 'doc', doc: s.doc, revision: ++this.revision, fresh: true });
@@ -76,11 +89,11 @@ export class WorkerSimulation implements Simulation {
   /** Hand the scene canvas to the worker (once per canvas element). */
   attach(canvas: HTMLCanvasElement): void {
     const offscreen = canvas.transferControlToOffscreen();
-    this.worker.postMessage({ type: 'canvas', canvas: offscreen } satisfies ToWorker, [offscreen]);
+    this.toPainter({ type: 'canvas', canvas: offscreen }, [offscreen]);
   }
 
   detach(): void {
-    this.send({ type: 'detach' });
+    this.toPainter({ type: 'detach' });
   }
 
   /** The backing store's size in device px, the view and the overlays to paint. */
@@ -152,10 +165,15 @@ export class WorkerSimulation implements Simulation {
   dispose(): void {
     this.unsubscribe();
     this.worker.terminate();
+    this.painter.terminate();
   }
 
   private send(m: ToWorker): void {
     this.worker.postMessage(m);
+  }
+
+  private toPainter(m: ToPainter, transfer: Transferable[] = []): void {
+    this.painter.postMessage(m, transfer);
   }
 
   private receive(m: FromWorker): void {

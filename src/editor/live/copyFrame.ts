@@ -1,4 +1,5 @@
 import type { Frame } from '../../core/index.ts';
+import { DEFAULT_DRAW_OPTIONS } from '../../render/index.ts';
 
 /**
  * A frame as plain data: its own copies of the arrays (a frame views the world's,
@@ -9,15 +10,61 @@ import type { Frame } from '../../core/index.ts';
 export type FrameSnapshot = Omit<Frame, 'velocityAt'>;
 
 /**
- * A copy as a frame the renderer can draw, for exports that show no velocity field:
- * the field stays with the live world, so it reads as zero here.
+ * The velocity field where the field view draws its arrows: each layer's velocity at
+ * the centre of each `spacing` px cell, [vx, vy, …] row by row (null for a layer the
+ * view skips: hidden, or without particles). The field is a function of the live
+ * world, so the scene worker samples it for the painter.
  */
-export function drawableFrame(copy: FrameSnapshot): Frame {
+export interface FieldSamples {
+  spacing: number;
+  cols: number;
+  rows: number;
+  layers: (Float64Array | null)[];
+}
+
+/** Samples the frame's field on the field view's grid (drawField's, at its default spacing). */
+export function sampleField(
+  frame: Frame,
+  spacing = DEFAULT_DRAW_OPTIONS.fieldSpacing,
+): FieldSamples {
+  const cols = Math.max(1, Math.floor(frame.width / spacing));
+  const rows = Math.max(1, Math.floor(frame.height / spacing));
+  const v = { x: 0, y: 0 };
+  const layers = frame.layers.map((layer, index) => {
+    if (!layer.visible || layer.particles.length === 0) return null;
+    const out = new Float64Array(2 * cols * rows);
+    for (let r = 0; r < rows; r++) {
+      for (let c = 0; c < cols; c++) {
+        v.x = 0;
+        v.y = 0;
+        frame.velocityAt(index, (c + 0.5) * spacing, (r + 0.5) * spacing, v);
+        out[2 * (r * cols + c)] = v.x;
+        out[2 * (r * cols + c) + 1] = v.y;
+      }
+    }
+    return out;
+  });
+  return { spacing, cols, rows, layers };
+}
+
+/**
+ * A copy as a frame the renderer can draw. Its velocity field is `field`'s samples
+ * (the value of the cell a point falls in), or zero without them: exports that show
+ * no field, and the painter when the field view is off.
+ */
+export function drawableFrame(copy: FrameSnapshot, field: FieldSamples | null = null): Frame {
   return {
     ...copy,
-    velocityAt(_layer, _x, _y, out) {
+    velocityAt(layer, x, y, out) {
       out.x = 0;
       out.y = 0;
+      const v = field?.layers[layer];
+      if (!field || !v) return;
+      const c = Math.floor(x / field.spacing);
+      const r = Math.floor(y / field.spacing);
+      if (c < 0 || r < 0 || c >= field.cols || r >= field.rows) return;
+      out.x = v[2 * (r * field.cols + c)];
+      out.y = v[2 * (r * field.cols + c) + 1];
     },
   };
 }

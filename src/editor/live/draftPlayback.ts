@@ -2,8 +2,9 @@
  * Draft playback (issue 13): on a machine without a GPU the scene canvas is
  * rasterized in software, and a large scene's paint alone outlasts a display frame
  * (42 ms for the medium benchmark scene here). While playing, a draft paints the
- * scene at half the resolution (a quarter of the pixels) and blows it up; paused, the
- * canvas is at full quality again, and exports always are (they draw on their own).
+ * scene at half the resolution (a quarter of the pixels), its thin lines as hairlines,
+ * and the page's compositor blows it up (scenePainter.ts); paused, the canvas is at
+ * full quality again, and exports always are (they draw on their own).
  */
 
 /** `auto`: draft while playing once full-quality paints miss the budget; `draft`, `full`: always. */
@@ -19,22 +20,29 @@ export const PLAYBACK_QUALITIES: { value: PlaybackQuality; label: string }[] = [
 export const DRAFT_SCALE = 0.5;
 
 /**
- * Paint time (ms) above which a frame misses the display period: a 60 Hz frame is
- * 16.7 ms, and the step and the compositor need some of it.
+ * A painted frame that came more than this many of the scene's frame periods (a
+ * 60 Hz display's, at most) after the one before missed the display period. The
+ * time between frames, not a paint's 2D calls, is what says it: software raster
+ * runs when the canvas commits, after the calls return (6 ms of calls for the medium
+ * scene, 40 ms a frame).
  */
-export const PAINT_BUDGET_MS = 12;
+export const FRAME_BUDGET = 1.3;
 
-/** Full-quality paints looked at before Auto decides, and how many of them must be slow. */
+/** FRAME_BUDGET in ms for a scene of `fps`. */
+export function frameBudgetMs(fps: number): number {
+  return (FRAME_BUDGET * 1000) / Math.min(60, Number.isFinite(fps) && fps > 0 ? fps : 60);
+}
+
+/** Full-quality frames looked at before Auto decides, and how many of them must be slow. */
 const WINDOW = 6;
 const SLOW_OF_WINDOW = 4;
 
 /**
- * Chooses, frame by frame, whether the scene worker paints a draft. Auto starts each
- * play at full quality and turns to draft when most of the last few full-quality
- * paints missed the budget; if the drafts then turn out no faster (a draft's own
- * scaling costs something: at dpr 1 here, with a full paint of 6 ms, a draft took
- * 22), it goes back to full quality for the rest of the play. A pause (or a change
- * of canvas size) starts it over.
+ * Chooses, frame by frame, whether the painter paints a draft. Auto starts each play
+ * at full quality and turns to draft when most of the last few full-quality frames
+ * missed the budget; if the drafts then turn out no faster (the stepping, not the
+ * paint, holds the frames back: a heavy scene), it goes back to full quality for the
+ * rest of the play. A pause (or a change of canvas size) starts it over.
  */
 export class DraftChooser {
   private full: number[] = [];
@@ -47,8 +55,11 @@ export class DraftChooser {
     return quality === 'draft' || this.state === 'draft';
   }
 
-  /** A paint took `ms`. Only paints while playing say how slow each quality is. */
-  painted(ms: number, draft: boolean, playing: boolean): void {
+  /**
+   * A frame came `ms` after the one before, against a budget of `budgetMs`. Only
+   * frames while playing say how slow each quality is.
+   */
+  painted(ms: number, draft: boolean, playing: boolean, budgetMs = frameBudgetMs(60)): void {
     if (!playing || this.state === 'full') return;
     if (draft) {
       if (this.state !== 'draft') return;
@@ -60,7 +71,7 @@ export class DraftChooser {
     if (this.state !== 'judging') return;
     this.full.push(ms);
     if (this.full.length > WINDOW) this.full.shift();
-    const slow = this.full.filter((t) => t > PAINT_BUDGET_MS).length;
+    const slow = this.full.filter((t) => t > budgetMs).length;
     if (this.full.length === WINDOW && slow >= SLOW_OF_WINDOW) this.state = 'draft';
   }
 

@@ -1,7 +1,22 @@
 import type { Scene } from '../../core/index.ts';
-import type { FrameSnapshot } from './copyFrame.ts';
+import type { FieldSamples, FrameSnapshot } from './copyFrame.ts';
 import type { ScenePaint } from '../canvas/paintScene.ts';
 import type { FrameNeeds } from './Simulation.ts';
+
+/**
+ * The editor's animation runs on two workers (WorkerSimulation): the scene worker
+ * (sceneWorker.ts) keeps the world and steps it; the painter (scenePainter.ts) owns
+ * the scene canvas and paints the frames the scene worker sends it, one at a time,
+ * over a MessageChannel of their own. Stepping and painting then take a core each.
+ */
+
+/** The backing store's size in device px and what to paint; `id` numbers the paints sent. */
+export interface PaintSettings {
+  id: number;
+  width: number;
+  height: number;
+  paint: ScenePaint;
+}
 
 /** Main thread → scene worker. */
 export type ToWorker =
@@ -15,19 +30,52 @@ export type ToWorker =
   | { type: 'step' }
   /** Show this frame of the document, simulated from its start (the timeline's scrub). */
   | { type: 'seek'; frame: number }
-  /** The scene canvas, transferred; the worker paints it from then on. */
-  | { type: 'canvas'; canvas: OffscreenCanvas }
-  | { type: 'detach' }
-  /** Backing store size in device px, and what to paint. */
-  /** `id` numbers the paints sent, so a frame can say which one it shows. */
-  | { type: 'paint'; id: number; width: number; height: number; paint: ScenePaint }
+  /** What to paint; passed on to the painter with the next frame. */
+  | ({ type: 'paint' } & PaintSettings)
   | { type: 'snapshot'; id: number }
   /** Whether each frame's report carries a copy of the frame, and how much of it. */
-  | { type: 'needs'; needs: FrameNeeds };
+  | { type: 'needs'; needs: FrameNeeds }
+  /** The scene worker's end of the channel to the painter. */
+  | { type: 'port'; port: MessagePort };
 
-/** Scene worker → main thread. */
+/** Main thread → painter. */
+export type ToPainter =
+  /** The scene canvas, transferred; the painter paints it from then on. */
+  | { type: 'canvas'; canvas: OffscreenCanvas }
+  | { type: 'detach' }
+  /** The painter's end of the channel to the scene worker. */
+  | { type: 'port'; port: MessagePort };
+
+/** Scene worker → painter: a frame to paint, and what to report of it. */
+export interface FrameToPaint {
+  type: 'frame';
+  frame: number;
+  /** Steps taken, and their time, since the last frame sent. */
+  steps: number;
+  simMs: number;
+  /** The revision of the document the frame is of. */
+  revision: number;
+  /** The paint settings, when they changed since the last frame sent. */
+  settings: PaintSettings | null;
+  needs: FrameNeeds;
+  playing: boolean;
+  /** The scene's frame rate: how often frames are due (draft playback's budget). */
+  fps: number;
+  copy: FrameSnapshot;
+  /** The velocity field at the field view's grid points, when the view shows it. */
+  field: FieldSamples | null;
+}
+
+/** Painter → scene worker. */
+export type FromPainter =
+  /** The frame sent was painted (or dropped): the next may come. */
+  | { type: 'painted' }
+  /** The canvas or a texture arrived: send the current frame again. */
+  | { type: 'again' };
+
+/** Scene worker or painter → main thread. */
 export type FromWorker =
-  /** After each painted or stepped frame: where the animation is, and what it cost. */
+  /** From the painter, after each frame it was sent: where the animation is, what it cost. */
   | {
       type: 'frame';
       frame: number;
