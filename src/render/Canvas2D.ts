@@ -8,8 +8,8 @@
  */
 export interface Canvas2D<Image = unknown> {
   // Styles are `unknown` because implementations type them as unions of their own
-  // gradient/pattern classes; the renderer assigns CSS colour strings and gradients
-  // it made with createLinearGradient.
+  // gradient/pattern classes; the renderer assigns CSS colour strings, gradients it
+  // made with createLinearGradient and patterns it made with createPattern.
   fillStyle: unknown;
   strokeStyle: unknown;
   lineWidth: number;
@@ -31,6 +31,8 @@ export interface Canvas2D<Image = unknown> {
   clearRect(x: number, y: number, w: number, h: number): void;
   drawImage(image: Image, dx: number, dy: number): void;
   createLinearGradient(x0: number, y0: number, x1: number, y1: number): CanvasGradientLike;
+  /** The image as a fill, in the current user space (a textured mesh's triangles). */
+  createPattern(image: Image, repetition: 'no-repeat'): unknown;
 }
 
 export interface CanvasGradientLike {

@@ -6,10 +6,14 @@ const SEAM_GROWTH = 0.5;
 
 /**
  * Draws a stroke's texture over its triangles. Each triangle gets the affine map
- * that takes its texture coordinates (in image pixels) to its current positions,
- * and the image is drawn through a clip of the triangle. Clipping each triangle
- * separately leaves antialiased seams on shared edges, so the clip is grown by
- * about half a device pixel.
+ * that takes its texture coordinates (in image pixels) to its current positions;
+ * the triangle is filled, in image coordinates under that map, with the image as a
+ * pattern. Filling each triangle separately leaves antialiased seams on shared
+ * edges, so each is grown by about half a device pixel.
+ *
+ * Why a pattern fill: the clip and drawImage per triangle it replaced cost a clip
+ * mask and a save/restore each, 20 ms a frame for cloth's 1,588 triangles in
+ * software raster (a 60 Hz frame is 16.7).
  */
 export function drawMesh<Image>(
   ctx: Canvas2D<Image>,
@@ -27,7 +31,11 @@ export function drawMesh<Image>(
   const ih = image.height;
   const grow = SEAM_GROWTH / scale;
   const clip = new Float64Array(6);
+  const pattern = ctx.createPattern(image, 'no-repeat');
+  if (!pattern) return;
+  ctx.save();
   ctx.globalAlpha = stroke.opacity > 0 ? Math.min(1, stroke.opacity) : 0;
+  ctx.fillStyle = pattern;
   for (let t = 0; t + 2 < triangles.length; t += 3) {
     const i = 2 * triangles[t];
     const j = 2 * triangles[t + 1];
@@ -53,21 +61,26 @@ export function drawMesh<Image>(
     const d = (p2y * s1x - p1y * s2x) / det;
     const e = xy[i] - a * s0x - c * s0y;
     const f = xy[i + 1] - b * s0x - d * s0y;
+    // A triangle squashed flat on the canvas shows nothing (and has no inverse map).
+    const m = a * d - b * c;
+    if (!(Math.abs(m) > 1e-12)) continue;
     if (!growTriangle(xy, i, j, k, grow, clip)) continue;
-
-    ctx.save();
-    ctx.setTransform(scale, 0, 0, scale, ox, oy);
+    // The grown corners, taken back to image pixels by the map's inverse.
+    for (let v = 0; v < 6; v += 2) {
+      const x = clip[v] - e;
+      const y = clip[v + 1] - f;
+      clip[v] = (d * x - c * y) / m;
+      clip[v + 1] = (a * y - b * x) / m;
+    }
+    ctx.setTransform(scale * a, scale * b, scale * c, scale * d, scale * e + ox, scale * f + oy);
     ctx.beginPath();
     ctx.moveTo(clip[0], clip[1]);
     ctx.lineTo(clip[2], clip[3]);
     ctx.lineTo(clip[4], clip[5]);
     ctx.closePath();
-    ctx.clip();
-    ctx.setTransform(scale * a, scale * b, scale * c, scale * d, scale * e + ox, scale * f + oy);
-    ctx.drawImage(image, 0, 0);
-    ctx.restore();
+    ctx.fill();
   }
-  ctx.globalAlpha = 1;
+  ctx.restore();
 }
 
 /**
