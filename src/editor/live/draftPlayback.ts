@@ -38,16 +38,26 @@ const WINDOW = 6;
 const SLOW_OF_WINDOW = 4;
 
 /**
+ * Frames not judged at the start of a play, and after turning to draft: they carry
+ * the start's costs (a compile, the first paints of a path, a canvas resized), 100–300
+ * ms where the frames after take 20–40, and Auto judged by them went either way.
+ */
+export const WARM_UP_FRAMES = 10;
+export const SETTLE_FRAMES = 3;
+
+/**
  * Chooses, frame by frame, whether the painter paints a draft. Auto starts each play
  * at full quality and turns to draft when most of the last few full-quality frames
  * missed the budget; if the drafts then turn out no faster (the stepping, not the
  * paint, holds the frames back: a heavy scene), it goes back to full quality for the
- * rest of the play. A pause (or a change of canvas size) starts it over.
+ * rest of the play. A pause (or a change of canvas size) starts
+ * it over.
  */
 export class DraftChooser {
   private full: number[] = [];
   private drafts: number[] = [];
   private state: 'judging' | 'draft' | 'full' = 'judging';
+  private skip = WARM_UP_FRAMES;
 
   /** Whether the next paint is a draft. */
   draft(quality: PlaybackQuality, playing: boolean): boolean {
@@ -61,6 +71,10 @@ export class DraftChooser {
    */
   painted(ms: number, draft: boolean, playing: boolean, budgetMs = frameBudgetMs(60)): void {
     if (!playing || this.state === 'full') return;
+    if (this.skip > 0) {
+      this.skip--;
+      return;
+    }
     if (draft) {
       if (this.state !== 'draft') return;
       this.drafts.push(ms);
@@ -72,7 +86,10 @@ export class DraftChooser {
     this.full.push(ms);
     if (this.full.length > WINDOW) this.full.shift();
     const slow = this.full.filter((t) => t > budgetMs).length;
-    if (this.full.length === WINDOW && slow >= SLOW_OF_WINDOW) this.state = 'draft';
+    if (this.full.length === WINDOW && slow >= SLOW_OF_WINDOW) {
+      this.state = 'draft';
+      this.skip = SETTLE_FRAMES;
+    }
   }
 
   /** Play started or stopped, or the canvas changed size: judge afresh. */
@@ -80,6 +97,7 @@ export class DraftChooser {
     this.full = [];
     this.drafts = [];
     this.state = 'judging';
+    this.skip = WARM_UP_FRAMES;
   }
 }
 
