@@ -186,6 +186,26 @@ test('Home, ← and → step through frames while paused; the shortcuts list say
   }
 });
 
+test('keys pressed faster than frames are reported still count from each other: Home → → ← is frame 1', async ({
+  page,
+}) => {
+  await button(page, 'Pause').click();
+  await page.keyboard.press('End');
+  await expect(counter(page)).toHaveText('Frame 119');
+  // No waiting between the keys: the worker may report the seek and the steps as one
+  // frame, or not yet at all, when the next key comes.
+  await page.keyboard.press('Home');
+  await page.keyboard.press('ArrowRight');
+  await page.keyboard.press('ArrowRight');
+  await page.keyboard.press('ArrowLeft');
+  await expect(counter(page)).toHaveText('Frame 1');
+  await page.keyboard.press('Shift+ArrowRight');
+  await page.keyboard.press('Period');
+  await page.keyboard.press('ArrowLeft');
+  await expect(counter(page)).toHaveText('Frame 11');
+  await expect.poll(async () => Number(await strip(page).getAttribute('aria-valuenow'))).toBe(11);
+});
+
 test('an edit at a scrubbed frame applies there, as when paused at it', async ({ page }) => {
   await page.mouse.click(...(await xOf(page, 150)));
   await expect(counter(page)).toHaveText('Frame 150');

@@ -67,6 +67,9 @@ export class LiveSimulation implements Simulation {
     this.changed();
   }
 
+  /** On this thread what is asked is done at once. */
+  readonly frameAsked = null;
+
   seek(frame: number): void {
     this.world = this.checkpoints.seek(this.world, this.store.getState().doc, clampFrame(frame));
     restartClock(this.clock);

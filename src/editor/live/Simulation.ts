@@ -22,6 +22,14 @@ export interface Simulation {
    */
   seek(frame: number): void;
   /**
+   * The frame the simulation will show once it has done what it was asked (a seek to
+   * f and k steps after it: f + k), or null once the frame reported (`frameNumber`)
+   * reflects all of it. A worker reports frames of its own choosing (a seek and the
+   * steps after it may come as one), so what moves on from the current frame (the
+   * timeline's keys) starts from here.
+   */
+  readonly frameAsked: number | null;
+  /**
    * The frame as the tools see it: the live one on the main thread; from a worker,
    * the latest copy it sent, with what `needFrames` asked for (nothing until asked).
    */

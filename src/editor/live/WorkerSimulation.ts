@@ -3,6 +3,7 @@ import type { ScenePaint } from '../canvas/paintScene.ts';
 import { emptyFrame, type FrameSnapshot } from './copyFrame.ts';
 import type { FrameNeeds, Simulation } from './Simulation.ts';
 import type { FromWorker, ToPainter, ToWorker } from './workerMessages.ts';
+import { clampFrame } from '../../playback/playbackRange.ts';
 
 /** What one worker frame cost, for the benchmark and the curious (`__ebSim.stats`). */
 export interface WorkerFrameStats {
@@ -43,6 +44,13 @@ export class WorkerSimulation implements Simulation {
   private shownPaintId = 0;
   private shownDraft = false;
   private readonly unsubscribe: () => void;
+  /**
+   * Seeks, steps and resets asked for (numbered), how many of them the last frame
+   * reported reflects, and the frame they lead to.
+   */
+  private asks = 0;
+  private asksShown = 0;
+  private asked = 0;
 
   constructor(private readonly store: EditorStore) {
     this.worker = new Worker(new URL('./sceneWorker.ts', import.meta.url), {
@@ -138,15 +146,22 @@ export class WorkerSimulation implements Simulation {
   }
 
   reset(): void {
-    this.send({ type: 'reset' });
+    this.asked = 0;
+    this.send({ type: 'reset', serial: ++this.asks });
   }
 
   stepOnce(): void {
-    this.send({ type: 'step' });
+    this.asked = (this.frameAsked ?? this.frameNumber) + 1;
+    this.send({ type: 'step', serial: ++this.asks });
   }
 
   seek(frame: number): void {
-    this.send({ type: 'seek', frame });
+    this.asked = clampFrame(frame);
+    this.send({ type: 'seek', frame, serial: ++this.asks });
+  }
+
+  get frameAsked(): number | null {
+    return this.asksShown >= this.asks ? null : this.asked;
   }
 
   snapshot(): Promise<FrameSnapshot> {
@@ -179,6 +194,7 @@ export class WorkerSimulation implements Simulation {
   private receive(m: FromWorker): void {
     if (m.type === 'frame') {
       this.frameNumber = m.frame;
+      this.asksShown = m.asks;
       if (m.copy) this.latest = m.copy;
       const paint = this.paintsInFlight.get(m.paintId);
       if (paint) {

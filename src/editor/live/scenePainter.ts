@@ -125,6 +125,7 @@ function paintFrame(m: FrameToPaint): void {
       revision: paintedRevision,
       paintId: paintedId,
       draft: paintedDraft,
+      asks: m.asks,
       copy,
     },
     // The copy is this message's alone: moved, not cloned.
@@ -150,6 +151,8 @@ function decode(url: string): void {
   bitmaps.set(url, 'pending');
   decodeBitmap(url).then(
     (bitmap) => {
+      const before = bitmaps.get(url);
+      if (typeof before === 'object') before.close();
       bitmaps.set(url, bitmap);
       again();
     },
@@ -166,7 +169,8 @@ function forgetUnused(frame: FrameSnapshot): void {
   const used = new Set<string>();
   for (const l of frame.layers) for (const s of l.strokes) if (s.texture) used.add(s.texture.image);
   for (const [url, entry] of bitmaps) {
-    if (used.has(url)) continue;
+    // A decode under way stays: the frame after may use it again.
+    if (used.has(url) || entry === 'pending') continue;
     if (typeof entry === 'object') entry.close();
     bitmaps.delete(url);
   }

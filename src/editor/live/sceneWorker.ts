@@ -43,6 +43,9 @@ let doc: Scene | null = null;
 const checkpoints = new LiveCheckpoints();
 /** A seek not done yet: of several in a row (a scrub), only the latest is computed. */
 let seekTo: number | null = null;
+/** The serial of the pending seek, and of the last seek, step or reset done. */
+let seekSerial = 0;
+let asksDone = 0;
 let playing = false;
 const clock = createClock();
 let scheduled = false;
@@ -102,14 +105,17 @@ function receive(m: ToWorker): void {
         checkpoints.compiled(world);
       }
       restartClock(clock);
+      asksDone = m.serial;
       break;
     case 'step':
       seekNow();
       if (world) stepWorld(world);
       steps++;
+      asksDone = m.serial;
       break;
     case 'seek':
       seekTo = clampFrame(m.frame);
+      seekSerial = m.serial;
       break;
     case 'paint':
       settings = { id: m.id, width: m.width, height: m.height, paint: m.paint };
@@ -135,7 +141,11 @@ function receive(m: ToWorker): void {
 function fromPainter(m: FromPainter): void {
   if (m.type === 'painted') inFlight = false;
   else dirty = true;
-  sendFrame();
+  try {
+    sendFrame();
+  } catch (error) {
+    post({ type: 'error', message: error instanceof Error ? error.message : String(error) });
+  }
 }
 
 /** How long the last frame's work took, ms. */
@@ -172,9 +182,10 @@ function frameWork(now: number): void {
 
 /** Sends the painter the current frame, if anything changed and it is not busy. */
 function sendFrame(): void {
-  if (!world || !painter || inFlight || !dirty) return;
-  dirty = false;
-  inFlight = true;
+  if (!world || !painter || inFlight) return;
+  // A seek asked for since the last frame is done first: its frame is the one to show.
+  seekNow();
+  if (!dirty) return;
   const frame = frameOf(world);
   const copy = copyFrame(frame);
   const m: FrameToPaint = {
@@ -183,6 +194,7 @@ function sendFrame(): void {
     steps,
     simMs,
     revision,
+    asks: asksDone,
     settings,
     needs,
     playing,
@@ -190,10 +202,13 @@ function sendFrame(): void {
     copy,
     field: showField ? sampleField(frame) : null,
   };
+  // Marked sent once it is: a copy that failed leaves the next frame free to go.
+  painter.postMessage(m, frameBuffers(copy) as Transferable[]);
+  dirty = false;
+  inFlight = true;
   steps = 0;
   simMs = 0;
   settings = null;
-  painter.postMessage(m, frameBuffers(copy) as Transferable[]);
 }
 
 function stepWorld(w: World): void {
@@ -206,6 +221,7 @@ function seekNow(): boolean {
   if (seekTo === null || !world || !doc) return false;
   world = checkpoints.seek(world, doc, seekTo);
   seekTo = null;
+  asksDone = seekSerial;
   restartClock(clock);
   dirty = true;
   return true;

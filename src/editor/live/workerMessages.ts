@@ -26,10 +26,14 @@ export type ToWorker =
    */
   | { type: 'doc'; doc: Scene; revision: number; fresh: boolean }
   | { type: 'playing'; playing: boolean }
-  | { type: 'reset' }
-  | { type: 'step' }
-  /** Show this frame of the document, simulated from its start (the timeline's scrub). */
-  | { type: 'seek'; frame: number }
+  /**
+   * Back to frame 0; one step; show a frame of the document, simulated from its start
+   * (the timeline's scrub). `serial` numbers these requests, so that a frame can say
+   * up to which one it reflects.
+   */
+  | { type: 'reset'; serial: number }
+  | { type: 'step'; serial: number }
+  | { type: 'seek'; frame: number; serial: number }
   /** What to paint; passed on to the painter with the next frame. */
   | ({ type: 'paint' } & PaintSettings)
   | { type: 'snapshot'; id: number }
@@ -55,6 +59,8 @@ export interface FrameToPaint {
   simMs: number;
   /** The revision of the document the frame is of. */
   revision: number;
+  /** The serial of the last seek, step or reset done before the frame (0: none). */
+  asks: number;
   /** The paint settings, when they changed since the last frame sent. */
   settings: PaintSettings | null;
   needs: FrameNeeds;
@@ -89,6 +95,8 @@ export type FromWorker =
       paintId: number;
       /** Whether the canvas shows a draft (draftPlayback.ts). */
       draft: boolean;
+      /** The serial of the last seek, step or reset the frame reflects. */
+      asks: number;
       copy: FrameSnapshot | null;
     }
   | { type: 'snapshot'; id: number; frame: FrameSnapshot }

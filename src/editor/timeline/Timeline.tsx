@@ -65,8 +65,8 @@ export function Timeline({ store, sim }: Props) {
   /** When it was asked for (performance.now()). */
   const targetAt = useRef(0);
 
-  /** The frame shown, or about to be (a seek on its way to the worker). */
-  const current = () => target.current ?? sim.frameNumber;
+  /** The frame shown, or about to be (a seek or steps on their way to the worker). */
+  const current = () => target.current ?? sim.frameAsked ?? sim.frameNumber;
 
   // The latest values, for the listeners installed once.
   const latest = useRef({ span, width, fps, range, rangeLast, playing });
@@ -88,9 +88,12 @@ export function Timeline({ store, sim }: Props) {
     const show = () => {
       queued = false;
       const frame = sim.frameNumber;
-      // Shown; or overtaken (a step or playing went on from it), once the drag is over.
+      // Shown, or gone on from (a worker may report the seek and the steps after it as
+      // one frame); or, once the drag is over, overtaken by time.
       const stale = drag.current === null && performance.now() - targetAt.current > TARGET_MS;
-      if (target.current === frame || stale) target.current = null;
+      if (target.current === frame || sim.frameAsked === null || stale) {
+        target.current = null;
+      }
       if (counter.current) counter.current.value = `Frame ${frame}`;
       if (time.current) time.current.textContent = formatTime(frame, latest.current.fps);
       if (target.current === null) placeHead(frame);
