@@ -824,6 +824,22 @@ describe('MotionTool', () => {
     expect(store.getState().history.past.map((e) => e.label)).toEqual(['Record motion']);
   });
 
+  it('keeps the press as the start when the first moves come in its frame', () => {
+    const { store, ctx } = setup(sceneWith([defaultLayer('l1', 'A')]));
+    let now = 1000;
+    const tool = new MotionTool(ctx, () => now);
+    tool.down(at(100, 100));
+    now += 2;
+    tool.move(at(108, 98));
+    tool.move(at(110, 97));
+    now += 1000 / 60;
+    tool.up(at(116, 95));
+    const pts = store.getState().doc.layers[0].motion!.points;
+    expect(pts[0]).toEqual([0, 0, 0]);
+    expect(pts[1]).toEqual([1, 16, -5]);
+    expect(pts).toHaveLength(2);
+  });
+
   it('needs a layer and a drag', () => {
     const { store, ctx } = setup(sceneWith([]));
     expect(new MotionTool(ctx).down(at(0, 0))).toBe(false);

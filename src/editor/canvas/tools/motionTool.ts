@@ -43,14 +43,18 @@ export class MotionTool implements CanvasTool {
     const s = this.state;
     if (s.kind !== 'recording') return;
     const fps = this.ctx.store.getState().doc.fps;
-    const frame = Math.round(((this.now() - s.t0) / 1000) * fps);
-    const point: [number, number, number] = [
-      frame,
-      Math.round((p.x - s.start.x) * 100) / 100,
-      Math.round((p.y - s.start.y) * 100) / 100,
-    ];
+    const dx = Math.round((p.x - s.start.x) * 100) / 100;
+    const dy = Math.round((p.y - s.start.y) * 100) / 100;
+    const last = s.points[s.points.length - 1];
+    // The press is the path's start, at frame 0: a move away from it in that same
+    // frame (a busy page hands the press and the first moves over together) counts
+    // for the next frame rather than replacing it. Frames never go back.
+    const start = s.points.length === 1;
+    if (start && dx === 0 && dy === 0) return;
+    const frame = Math.max(start ? 1 : last[0], Math.round(((this.now() - s.t0) / 1000) * fps));
+    const point: [number, number, number] = [frame, dx, dy];
     // Frames must increase: several events within one frame keep the latest.
-    if (s.points[s.points.length - 1][0] === frame) s.points[s.points.length - 1] = point;
+    if (last[0] === frame) s.points[s.points.length - 1] = point;
     else s.points.push(point);
     s.trail.push({ x: p.x, y: p.y });
   }
