@@ -65,8 +65,12 @@ export function Timeline({ store, sim }: Props) {
   /** When it was asked for (performance.now()). */
   const targetAt = useRef(0);
 
-  /** The frame shown, or about to be (a seek or steps on their way to the worker). */
-  const current = () => target.current ?? sim.frameAsked ?? sim.frameNumber;
+  /**
+   * The frame shown, or about to be: the seeks and steps on their way to the worker
+   * first (they include the last seek asked for, and the steps after it), then the
+   * frame a drag or key asked for, then the one reported.
+   */
+  const current = () => sim.frameAsked ?? target.current ?? sim.frameNumber;
 
   // The latest values, for the listeners installed once.
   const latest = useRef({ span, width, fps, range, rangeLast, playing });
