@@ -50,8 +50,7 @@ export const SETTLE_FRAMES = 3;
  * at full quality and turns to draft when most of the last few full-quality frames
  * missed the budget; if the drafts then turn out no faster (the stepping, not the
  * paint, holds the frames back: a heavy scene), it goes back to full quality for the
- * rest of the play. A pause (or a change of canvas size) starts
- * it over.
+ * rest of the play. A pause (or a change of canvas size) starts it over.
  */
 export class DraftChooser {
   private full: number[] = [];
