@@ -292,14 +292,28 @@ function versusC(name: string, world: World): string[] {
       `${agrees(r) ? 'yes' : 'NO'} (${r.worst.toExponential(1)})`,
     ]),
   );
+  // The step's own influence loop where WebAssembly runs (influenceKernel.ts).
+  const wasm = result.find((r) => r.wasm)?.wasm;
+  const influence = result.find((r) => r.stage === 'influence');
+  if (wasm && influence) {
+    console.log(
+      `  influence in WebAssembly SIMD (the step's loop here): ${ms(wasm.ms)}, ` +
+        `×${(wasm.ms / influence.c).toFixed(2)} of C, ×${(influence.js / wasm.ms).toFixed(2)} faster than JS; ` +
+        `${wasm.sameBits ? 'the same bits as JS' : 'NOT the same bits as JS'}`,
+    );
+  }
   const bad = result.filter((r) => !agrees(r));
   if (bad.length > 0) {
     console.log(`  C and JS DISAGREE on ${bad.map((r) => r.stage).join(', ')} (tolerance 1e-9)`);
   }
-  return result.map(
-    (r) =>
-      `${name.padEnd(12)} ${r.stage.padEnd(9)} JS ${ms(r.js).padStart(9)}  C ${ms(r.c).padStart(9)}  ×${(r.js / r.c).toFixed(2)}${agrees(r) ? '' : ' (DISAGREE)'}`,
-  );
+  return result.flatMap((r) => [
+    `${name.padEnd(12)} ${r.stage.padEnd(9)} JS ${ms(r.js).padStart(9)}  C ${ms(r.c).padStart(9)}  ×${(r.js / r.c).toFixed(2)}${agrees(r) ? '' : ' (DISAGREE)'}`,
+    ...(r.wasm
+      ? [
+          `${name.padEnd(12)} ${r.stage.padEnd(9)} WASM ${ms(r.wasm.ms).padStart(7)}  C ${ms(r.c).padStart(9)}  ×${(r.wasm.ms / r.c).toFixed(2)}${r.wasm.sameBits ? ' (same bits as JS)' : ' (NOT the same bits as JS)'}`,
+        ]
+      : []),
+  ]);
 }
 
 function verdict(median: number, target: number): string {

@@ -20,6 +20,7 @@ import type { World } from '../src/core/index.ts';
 import type { LayerState } from '../src/core/world.ts';
 import type { StrokeState } from '../src/core/strokeState.ts';
 import { addVelocities } from '../src/core/influence.ts';
+import { influenceKernel } from '../src/core/influenceKernel.ts';
 import { applyStretch } from '../src/core/stretch.ts';
 import { applyBend } from '../src/core/bend.ts';
 import { stretchMesh } from '../src/core/strokeMesh.ts';
@@ -39,6 +40,11 @@ export interface YardstickStage {
   c: number;
   /** Largest |c − js| / (|js| + 1e-6·max|js|) over the stage's outputs. */
   worst: number;
+  /**
+   * The WebAssembly kernel the step uses (influence only; influenceKernel.ts): its
+   * median, ms, and whether its results equal the JS loop's to the bit.
+   */
+  wasm?: { ms: number; sameBits: boolean };
 }
 
 let binary: string | null | undefined;
@@ -99,13 +105,19 @@ export function yardstick(world: World, repeats: number): YardstickStage[] | str
   writeFileSync(input, serialize(layers, entries));
 
   // JS and C in turns, so that a busy spell of the machine slows both alike.
-  const times = { jsInfluence: [] as number[], jsStretch: [] as number[] };
+  const times = {
+    jsInfluence: [] as number[],
+    jsStretch: [] as number[],
+    wasmInfluence: [] as number[],
+  };
   const cInfluence: number[] = [];
   const cStretch: number[] = [];
   const perRound = Math.max(1, Math.ceil(repeats / ROUNDS));
   let jsStretched: Float64Array[] = [];
+  let wasmVel: Float64Array[] | null = null;
   for (let round = 0; round < ROUNDS; round++) {
     jsStretched = timeJs(entries, perRound, times);
+    wasmVel = timeWasm(layers, perRound, times.wasmInfluence);
     const lines = execFileSync(built.exe, [input, output, String(perRound)], { encoding: 'utf8' });
     for (const line of lines.trim().split('\n')) {
       const [a, b] = line.split(/\s+/).map(Number);
@@ -127,6 +139,15 @@ export function yardstick(world: World, repeats: number): YardstickStage[] | str
         entries.map((e) => e.vel),
         cVel,
       ),
+      wasm: wasmVel
+        ? {
+            ms: stats(times.wasmInfluence).median,
+            sameBits: sameBits(
+              entries.map((e) => e.vel),
+              wasmVel,
+            ),
+          }
+        : undefined,
     },
     {
       stage: 'stretch',
@@ -172,6 +193,43 @@ function timeJs(
   const stretched = entries.map((e) => e.st.s.xy.slice(0, e.st.vertexCount * 2));
   for (const e of entries) e.st.s.xy.set(e.xy);
   return stretched;
+}
+
+/**
+ * Time the WebAssembly kernel `repeats` times on the snapshot (one call a layer, as
+ * the step makes), appending to `times`; returns its velocities a stroke at a time
+ * in the entries' order, or null where it cannot run.
+ */
+function timeWasm(layers: LayerState[], repeats: number, times: number[]): Float64Array[] | null {
+  const kernel = influenceKernel();
+  if (!kernel) return null;
+  const out: Float64Array[] = [];
+  for (let r = 0; r < repeats; r++) {
+    const t = cpuMs();
+    for (const l of layers) kernel.layerVelocities(l.brushes, l.particles, l.grid, l.strokes);
+    times.push(cpuMs() - t);
+  }
+  for (const l of layers) {
+    const vel = kernel.layerVelocities(l.brushes, l.particles, l.grid, l.strokes);
+    let at = 0;
+    for (const st of l.strokes) {
+      if (!st.dynamic) continue;
+      out.push(vel.slice(at, (at += st.vertexCount * 2)));
+    }
+  }
+  return out;
+}
+
+/** Whether two lists of arrays hold the same values to the bit. */
+function sameBits(a: Float64Array[], b: Float64Array[]): boolean {
+  if (a.length !== b.length) return false;
+  return a.every((x, k) => {
+    const y = b[k];
+    if (x.length !== y.length) return false;
+    const ux = new BigUint64Array(x.buffer, x.byteOffset, x.length);
+    const uy = new BigUint64Array(y.buffer, y.byteOffset, y.length);
+    return ux.every((v, i) => v === uy[i]);
+  });
 }
 
 /**

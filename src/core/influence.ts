@@ -71,6 +71,11 @@ export function packParticleItems(g: ParticleGrid, p: FlowParticles): void {
   }
 }
 
+/** The particle of grid item k if it is a custom one (a key-framed grid field), else −1. */
+export function customParticleOf(g: ParticleGrid, k: number): number {
+  return g.data[k * STRIDE + KIND] === CUSTOM ? g.data[k * STRIDE + INDEX] : -1;
+}
+
 /**
  * v(s) = Σᵢ e(qᵢ)·F(qᵢ, s) for every sample s of a stroke not marked in `skip`: the
  * velocity at (xy[2s], xy[2s + 1]) from the particles listed in the grid cell there,

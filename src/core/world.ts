@@ -12,6 +12,7 @@ import {
 import { createFlowParticles, type FlowParticles } from './flowParticles.ts';
 import { buildParticleGrid, createParticleGrid, type ParticleGrid } from './particleGrid.ts';
 import { addVelocities, addVelocity, packParticleItems, TIME_STEP } from './influence.ts';
+import { influenceKernel } from './influenceKernel.ts';
 import { applyStretch } from './stretch.ts';
 import { solveRigidSegment } from './rigidity.ts';
 import { resampleStroke } from './resample.ts';
@@ -147,24 +148,34 @@ function stepLayer(layer: LayerState, t: number, probe?: (stage: Stage) => void)
   if (particles.count > 0 || forces.length > 0) {
     const v: Vec = { x: 0, y: 0 };
     const tg = TIME_STEP;
+    // The WebAssembly kernel sums the whole layer at once (vel: its strokes end to
+    // end, from `base`); the JS loop, a stroke at a time. The same bits either way.
+    const kernel = influenceKernel();
+    const layerVel = kernel?.layerVelocities(brushes, particles, grid, strokes);
+    let at = 0;
     for (const st of strokes) {
       if (!st.dynamic) continue;
       const { xy, anchored } = st.s;
       const n = st.vertexCount;
-      const vel = velocityScratch(n);
-      addVelocities(brushes, particles, grid, xy, anchored, n, vel);
+      let vel: Float64Array;
+      let base = 0;
+      if (layerVel) {
+        vel = layerVel;
+        base = at;
+        at += n * 2;
+      } else addVelocities(brushes, particles, grid, xy, anchored, n, (vel = velocityScratch(n)));
       if (forces.length === 0) {
         for (let i = 0; i < n * 2; i += 2) {
           if (anchored[i >> 1]) continue;
-          xy[i] += tg * vel[i];
-          xy[i + 1] += tg * vel[i + 1];
+          xy[i] += tg * vel[base + i];
+          xy[i + 1] += tg * vel[base + i + 1];
         }
         continue;
       }
       for (let i = 0; i < n; i++) {
         if (anchored[i]) continue;
-        v.x = vel[i * 2];
-        v.y = vel[i * 2 + 1];
+        v.x = vel[base + i * 2];
+        v.y = vel[base + i * 2 + 1];
         addForceVelocity(forces, xy[i * 2], xy[i * 2 + 1], offset.x, offset.y, v);
         xy[i * 2] += tg * v.x;
         xy[i * 2 + 1] += tg * v.y;
