@@ -15,7 +15,12 @@ import {
   type Scene,
   type World,
 } from '../../core/index.ts';
-import { createClock, restartClock, tick } from '../../playback/fixedStep.ts';
+import {
+  createClock,
+  MAX_STEPS_PER_FRAME,
+  restartClock,
+  tick,
+} from '../../playback/fixedStep.ts';
 import { clampFrame } from '../../playback/playbackRange.ts';
 import { copyFrame, frameBuffers, sampleField } from './copyFrame.ts';
 import { LiveCheckpoints } from './LiveCheckpoints.ts';
@@ -68,6 +73,22 @@ let showField = false;
 /** Steps, and their time, since the last frame sent. */
 let steps = 0;
 let simMs = 0;
+/**
+ * Steps real time asked for and not taken yet. They are taken one a task, the next
+ * after a message to self, so that the painter's ask for a frame is answered after
+ * the step under way, not after all of an animation frame's steps (up to 4 of them:
+ * 20–30 ms on the medium scene, that the painter sat idle).
+ */
+let owed = 0;
+const nextStep = new MessageChannel();
+nextStep.port1.onmessage = () => {
+  try {
+    takeStep();
+    sendFrame();
+  } catch (error) {
+    post({ type: 'error', message: error instanceof Error ? error.message : String(error) });
+  }
+};
 
 scope.onmessage = (e: MessageEvent<ToWorker>) => {
   try {
@@ -92,11 +113,13 @@ function receive(m: ToWorker): void {
         world = compile(m.doc);
         checkpoints.compiled(world);
         restartClock(clock);
+        owed = 0;
       }
       break;
     case 'playing':
       playing = m.playing;
       restartClock(clock);
+      owed = 0;
       break;
     case 'reset':
       seekTo = null;
@@ -105,6 +128,7 @@ function receive(m: ToWorker): void {
         checkpoints.compiled(world);
       }
       restartClock(clock);
+      owed = 0;
       asksDone = m.serial;
       break;
     case 'step':
@@ -168,16 +192,24 @@ function frameWork(now: number): void {
   const t0 = performance.now();
   if (seekNow()) simMs += performance.now() - t0;
   if (playing) {
-    const due = tick(clock, now, world.scene.fps);
-    const t0 = performance.now();
-    for (let i = 0; i < due; i++) stepWorld(world);
-    simMs += performance.now() - t0;
-    steps += due;
-    if (due > 0) dirty = true;
+    owed = Math.min(owed + tick(clock, now, world.scene.fps), MAX_STEPS_PER_FRAME);
+    takeStep();
     // Keep the clock running while playing, even through frames without a step.
     schedule();
   }
   sendFrame();
+}
+
+/** One of the steps owed, if any; the next one after the messages waiting. */
+function takeStep(): void {
+  if (!world || !playing || owed === 0) return;
+  const t0 = performance.now();
+  stepWorld(world);
+  simMs += performance.now() - t0;
+  steps++;
+  owed--;
+  dirty = true;
+  if (owed > 0) nextStep.port2.postMessage(null);
 }
 
 /** Sends the painter the current frame, if anything changed and it is not busy. */
@@ -223,6 +255,7 @@ function seekNow(): boolean {
   seekTo = null;
   asksDone = seekSerial;
   restartClock(clock);
+  owed = 0;
   dirty = true;
   return true;
 }
