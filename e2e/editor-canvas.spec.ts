@@ -508,6 +508,69 @@ test('Select: click a stroke, restyle it, drag it, delete it; each one undo step
   expect(await editorState(page, 'selectedStrokeId')).toBeNull();
 });
 
+test('the overlay is left alone while nothing is marked on it, and shows a selection at once', async ({
+  page,
+}) => {
+  await startEmpty(page);
+  await pickInk(page);
+  await button(page, 'Static').click();
+  await drag(page, line([200, 300], [600, 300], 20));
+  // The scene plays with the Draw tool: the overlay is asked for every frame, and
+  // with nothing to mark it is not cleared (a clear costs a composite of the page).
+  const clearsOver = (frames: number) =>
+    page.evaluate(
+      (frames) =>
+        new Promise<number>((resolve) => {
+          const overlay = document.querySelector<HTMLCanvasElement>('canvas.editor-canvas');
+          const ctx = overlay!.getContext('2d')!;
+          const clear = ctx.clearRect;
+          let clears = 0;
+          ctx.clearRect = function (...args) {
+            clears++;
+            return clear.apply(this, args);
+          };
+          let left = frames;
+          const tick = () => {
+            if (--left > 0) requestAnimationFrame(tick);
+            else {
+              ctx.clearRect = clear;
+              resolve(clears);
+            }
+          };
+          requestAnimationFrame(tick);
+        }),
+      frames,
+    );
+  // The overlay's own pixels: any not transparent?
+  const marked = () =>
+    page.evaluate(() => {
+      const overlay = document.querySelector<HTMLCanvasElement>('canvas.editor-canvas')!;
+      const data = overlay.getContext('2d')!.getImageData(0, 0, overlay.width, overlay.height).data;
+      let n = 0;
+      for (let i = 3; i < data.length; i += 4) if (data[i] > 0) n++;
+      return n;
+    });
+  expect(await editorState(page, 'playing')).toBe(true);
+  // The pointer away from the canvas (over it, the Draw tool marks where it would
+  // draw). The line drawn stays on the overlay until the frame after the press ends:
+  // cleared then, once; from there on, untouched.
+  const away = async () => {
+    const box = await page.getByRole('heading', { name: 'Layers' }).boundingBox();
+    await page.mouse.move(box!.x + 10, box!.y + 5);
+  };
+  await away();
+  await expect.poll(marked).toBe(0);
+  expect(await clearsOver(30)).toBe(0);
+  await button(page, 'Select').click();
+  await drag(page, [[400, 302]]);
+  await expect.poll(marked).toBeGreaterThan(100);
+  // Deselected, the overlay is cleared once, then left alone again.
+  await drag(page, [[400, 150]]);
+  await away();
+  await expect.poll(marked).toBe(0);
+  expect(await clearsOver(30)).toBe(0);
+});
+
 test('pan with Space-drag and the middle button, zoom with the wheel around the pointer', async ({
   page,
 }) => {

@@ -14,6 +14,7 @@ import { MotionTool } from './tools/motionTool.ts';
 import { SelectTool } from './tools/selectTool.ts';
 import { StrokeTool } from './tools/strokeTool.ts';
 import { TextureTool } from './tools/textureTool.ts';
+import { drawsAnything } from './drawsAnything.ts';
 import {
   fitView,
   panView,
@@ -85,6 +86,8 @@ export class CanvasController {
   private readonly touches = new Map<number, Vec>();
   private spaceHeld = false;
   private hover: ToolPointer | null = null;
+  /** Whether the overlay canvas holds nothing (cleared, and nothing drawn since). */
+  private overlayBlank = false;
 
   constructor(
     private readonly canvas: HTMLCanvasElement,
@@ -260,16 +263,24 @@ export class CanvasController {
   /** The gesture in progress and the tool's own marks, in scene coordinates, over the scene. */
   private drawOverlay(): void {
     const { canvas, ctx } = this;
-    ctx.setTransform(1, 0, 0, 1, 0, 0);
-    ctx.clearRect(0, 0, canvas.width, canvas.height);
-    if (canvas.width === 0 || canvas.height === 0) return;
     const dpr = this.size.dpr;
     const scale = this.view.zoom * dpr;
+    const current = this.currentTool();
+    const draw = (ctx: CanvasRenderingContext2D) => {
+      if (current && current !== this.gesture?.tool) current.drawOverlay(ctx, scale);
+      this.gesture?.tool.drawOverlay(ctx, scale);
+    };
+    // A blank overlay that stays blank is left alone (see drawsAnything): while a scene
+    // plays with the Draw tool, the overlay is redrawn every frame, mostly with nothing.
+    if (this.overlayBlank && !drawsAnything(ctx, draw)) return;
+    ctx.setTransform(1, 0, 0, 1, 0, 0);
+    ctx.clearRect(0, 0, canvas.width, canvas.height);
+    this.overlayBlank = true;
+    if (canvas.width === 0 || canvas.height === 0) return;
     ctx.save();
     ctx.setTransform(scale, 0, 0, scale, this.view.x * dpr, this.view.y * dpr);
-    const current = this.currentTool();
-    if (current && current !== this.gesture?.tool) current.drawOverlay(ctx, scale);
-    this.gesture?.tool.drawOverlay(ctx, scale);
+    this.overlayBlank = !drawsAnything(ctx, draw);
+    if (!this.overlayBlank) draw(ctx);
     ctx.restore();
   }
 

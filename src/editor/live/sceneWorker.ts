@@ -15,12 +15,7 @@ import {
   type Scene,
   type World,
 } from '../../core/index.ts';
-import {
-  createClock,
-  MAX_STEPS_PER_FRAME,
-  restartClock,
-  tick,
-} from '../../playback/fixedStep.ts';
+import { createClock, MAX_STEPS_PER_FRAME, restartClock, tick } from '../../playback/fixedStep.ts';
 import { clampFrame } from '../../playback/playbackRange.ts';
 import { copyFrame, frameBuffers, sampleField } from './copyFrame.ts';
 import { LiveCheckpoints } from './LiveCheckpoints.ts';
