@@ -211,6 +211,7 @@ function timeWasm(layers: LayerState[], repeats: number, times: number[]): Float
   }
   for (const l of layers) {
     const vel = kernel.layerVelocities(l.brushes, l.particles, l.grid, l.strokes);
+    if (!vel) return null;
     let at = 0;
     for (const st of l.strokes) {
       if (!st.dynamic) continue;

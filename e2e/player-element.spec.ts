@@ -376,7 +376,7 @@ test('autoplay waits for a press when the reader asks for reduced motion', async
   await playedTo(el, 5);
 });
 
-test('the standalone build (vite.player.config.ts) plays on a page of its own, within 75 kB gz', async ({
+test('the standalone build (vite.player.config.ts) plays on a page of its own, within 80 kB gz', async ({
   page,
 }) => {
   test.setTimeout(90_000);
@@ -394,8 +394,10 @@ test('the standalone build (vite.player.config.ts) plays on a page of its own, w
   // JSON syntax positions), then issue 15's cost model, wind-path grid, colour grammar
   // and far-stroke warning (≈ 2.6 kB), and the flutter of cloth and the fast bend paths
   // (≈ 0.7 kB), then the calibrated cost model and the notice of load warnings
-  // (≈ 0.9 kB). 72.6 kB here; 75 kB keeps headroom and the bound honest.
-  expect(gzipSync(script, { level: 9 }).length).toBeLessThanOrEqual(75_000);
+  // (≈ 0.9 kB), then issue 13's WebAssembly influence loop (≈ 4 kB: a 2.5 kB module
+  // as base64, which compresses little, and its loader). 76.8 kB here; 80 kB keeps
+  // headroom and the bound honest.
+  expect(gzipSync(script, { level: 9 }).length).toBeLessThanOrEqual(80_000);
 
   // Another site, knowing nothing of this project but the script and a scene file.
   const site = 'https://embed.test/';

@@ -56,6 +56,18 @@ describe('drawsAnything', () => {
     }
   });
 
+  it('reads a style back as the drawing set it, and leaves the real one as it was', () => {
+    const { ctx, log } = loggingContext();
+    let seen: unknown = null;
+    drawsAnything(ctx, (c) => {
+      c.lineWidth = 5;
+      seen = c.lineWidth;
+    });
+    expect(seen).toBe(5);
+    expect(ctx.lineWidth).toBe(1);
+    expect(log).toEqual([]);
+  });
+
   it('answers queries from the real context: a tool can measure before it draws', () => {
     const { ctx } = loggingContext();
     let width = 0;

@@ -24,7 +24,7 @@ function bits(w: World): string[] {
 function bothVelocities(l: LayerState): { wasm: Float64Array; js: Float64Array } {
   const kernel = influenceKernel();
   if (!kernel) throw new Error('no kernel');
-  const wasm = kernel.layerVelocities(l.brushes, l.particles, l.grid, l.strokes).slice();
+  const wasm = kernel.layerVelocities(l.brushes, l.particles, l.grid, l.strokes)!.slice();
   const parts: number[] = [];
   for (const st of l.strokes) {
     if (!st.dynamic) continue;

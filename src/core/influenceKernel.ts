@@ -7,9 +7,12 @@ import { INFLUENCE_WASM } from './wasm/influenceWasm.ts';
 
 /**
  * The influence loop of influence.ts run as WebAssembly SIMD (wasm/influence.ts),
- * two samples at a time: the same velocities to the bit, in less time. Where
- * WebAssembly or its SIMD is missing, influenceKernel() is null and the JS loop runs;
- * tests and benchmarks turn the kernel off with useInfluenceKernel(false) to compare.
+ * two samples at a time: the same velocities to the bit, in less time. (To the bit
+ * where Math.exp is fdlibm's, as in V8 (Chromium, Node) and SpiderMonkey; an engine
+ * with another exp differs from V8 in its JS loop already.) Where WebAssembly or its
+ * SIMD is missing, or a page's policy forbids compiling it, influenceKernel() is null
+ * and the JS loop runs, with nothing said: only the speed differs. Tests and
+ * benchmarks turn the kernel off with useInfluenceKernel(false) to compare.
  *
  * A layer's grid and its dynamic strokes' samples, end to end, are copied into the
  * kernel's memory, and one call sums them all: calls and copies per stroke cost more
@@ -19,14 +22,15 @@ export interface InfluenceKernel {
   /**
    * The velocities [vx, vy, …] of the samples of the layer's dynamic strokes, end to
    * end in the strokes' order (xy[0 .. 2·vertexCount) each), 0 at anchored samples.
-   * A view of the kernel's memory, valid until the next call.
+   * A view of the kernel's memory, valid until the next call; null if the memory
+   * could not grow to hold the layer (the JS loop then sums it).
    */
   layerVelocities(
     brushes: BrushState[],
     p: FlowParticles,
     g: ParticleGrid,
     strokes: readonly StrokeState[],
-  ): Float64Array;
+  ): Float64Array | null;
 }
 
 interface Exports {
@@ -103,7 +107,10 @@ function createKernel(wasm: Exports): InfluenceKernel {
   let data = start;
   const fieldAt = new Map<Float64Array, number>();
 
-  /** At least `bytes` of memory; views made again if it grew. */
+  /**
+   * At least `bytes` of memory; views made again if it grew. Throws a RangeError
+   * where it cannot grow (layerVelocities then answers null).
+   */
   function reserve(bytes: number): void {
     const have = memory.buffer.byteLength;
     if (bytes <= have) return;
@@ -120,8 +127,8 @@ function createKernel(wasm: Exports): InfluenceKernel {
     data = align(start + (cells + 1) * 4);
     let free = data + items * STRIDE_BYTES;
     reserve(free);
-    i32.set(g.start.subarray(0, cells + 1), start >> 2);
-    f64.set(g.data.subarray(0, items * ITEM), data >> 3);
+    i32.set(g.start.subarray(0, cells + 1), start >>> 2);
+    f64.set(g.data.subarray(0, items * ITEM), data >>> 3);
     // A custom item's key-frame grid: copied once a step, its offset in the item.
     fieldAt.clear();
     for (let k = 0; k < items; k++) {
@@ -129,7 +136,7 @@ function createKernel(wasm: Exports): InfluenceKernel {
       if (i < 0) continue;
       const cp = brushes[p.brush[i]]?.custom;
       const field = cp?.grids[p.keyframe[i]];
-      const o = (data >> 3) + k * ITEM;
+      const o = (data >>> 3) + k * ITEM;
       if (!cp || !field) {
         f64[o + ITEM_KIND] = -1; // as the JS loop: adds nothing until the move stage
         continue;
@@ -139,8 +146,8 @@ function createKernel(wasm: Exports): InfluenceKernel {
         at = free + 16;
         free = align(at + field.length * 8);
         reserve(free);
-        f64[(at >> 3) - 1] = cp.n;
-        f64.set(field, at >> 3);
+        f64[(at >>> 3) - 1] = cp.n;
+        f64.set(field, at >>> 3);
         fieldAt.set(field, at);
       }
       f64[o + ITEM_FIELD] = at;
@@ -152,33 +159,50 @@ function createKernel(wasm: Exports): InfluenceKernel {
     layerVelocities(brushes, p, g, strokes) {
       let count = 0;
       for (const st of strokes) if (st.dynamic) count += st.vertexCount;
-      const cells = g.cols * g.rows;
-      const xyAt = cells === 0 ? start : loadGrid(brushes, p, g);
-      const velAt = xyAt + count * 16;
-      const skipAt = velAt + count * 16;
-      reserve(skipAt + count);
-      const vel = f64.subarray(velAt >> 3, (velAt >> 3) + count * 2);
-      if (cells === 0) return vel.fill(0);
-      // Copied by hand: typed-array set() and subarray() cost more for a short stroke.
-      let x = xyAt >> 3;
-      let k = skipAt;
-      for (const st of strokes) {
-        if (!st.dynamic) continue;
-        const { xy, anchored } = st.s;
-        const n = st.vertexCount;
-        for (let i = 0; i < n * 2; i++) f64[x++] = xy[i];
-        for (let i = 0; i < n; i++) u8[k++] = anchored[i];
+      if (count === 0) return new Float64Array(0);
+      try {
+        return velocities(brushes, p, g, strokes, count);
+      } catch (error) {
+        // No room to grow (the memory's maximum, or the machine's): the JS loop sums.
+        if (error instanceof RangeError) return null;
+        throw error;
       }
-      const { minX, minY, invCell, cols, rows } = g;
-      wasm.addVelocities(xyAt, skipAt, count, velAt, minX, minY, invCell, cols, rows, start, data);
-      return vel;
     },
   };
+
+  function velocities(
+    brushes: BrushState[],
+    p: FlowParticles,
+    g: ParticleGrid,
+    strokes: readonly StrokeState[],
+    count: number,
+  ): Float64Array {
+    const cells = g.cols * g.rows;
+    const xyAt = cells === 0 ? start : loadGrid(brushes, p, g);
+    const velAt = xyAt + count * 16;
+    const skipAt = velAt + count * 16;
+    reserve(skipAt + count);
+    const vel = f64.subarray(velAt >>> 3, (velAt >>> 3) + count * 2);
+    if (cells === 0) return vel.fill(0);
+    // Copied by hand: typed-array set() and subarray() cost more for a short stroke.
+    let x = xyAt >>> 3;
+    let k = skipAt;
+    for (const st of strokes) {
+      if (!st.dynamic) continue;
+      const { xy, anchored } = st.s;
+      const n = st.vertexCount;
+      for (let i = 0; i < n * 2; i++) f64[x++] = xy[i];
+      for (let i = 0; i < n; i++) u8[k++] = anchored[i];
+    }
+    const { minX, minY, invCell, cols, rows } = g;
+    wasm.addVelocities(xyAt, skipAt, count, velAt, minX, minY, invCell, cols, rows, start, data);
+    return vel;
+  }
 }
 
 /** Up to the next multiple of 16 bytes (a v128). */
 function align(bytes: number): number {
-  return (bytes + 15) & ~15;
+  return Math.ceil(bytes / 16) * 16;
 }
 
 const BASE64 = 'ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/';

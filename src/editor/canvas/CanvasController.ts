@@ -267,20 +267,20 @@ export class CanvasController {
     const scale = this.view.zoom * dpr;
     const current = this.currentTool();
     const draw = (ctx: CanvasRenderingContext2D) => {
+      ctx.setTransform(scale, 0, 0, scale, this.view.x * dpr, this.view.y * dpr);
       if (current && current !== this.gesture?.tool) current.drawOverlay(ctx, scale);
       this.gesture?.tool.drawOverlay(ctx, scale);
     };
     // A blank overlay that stays blank is left alone (see drawsAnything): while a scene
     // plays with the Draw tool, the overlay is redrawn every frame, mostly with nothing.
-    if (this.overlayBlank && !drawsAnything(ctx, draw)) return;
+    const draws = canvas.width > 0 && canvas.height > 0 && drawsAnything(ctx, draw);
+    if (this.overlayBlank && !draws) return;
     ctx.setTransform(1, 0, 0, 1, 0, 0);
     ctx.clearRect(0, 0, canvas.width, canvas.height);
-    this.overlayBlank = true;
-    if (canvas.width === 0 || canvas.height === 0) return;
+    this.overlayBlank = !draws;
+    if (!draws) return;
     ctx.save();
-    ctx.setTransform(scale, 0, 0, scale, this.view.x * dpr, this.view.y * dpr);
-    this.overlayBlank = !drawsAnything(ctx, draw);
-    if (!this.overlayBlank) draw(ctx);
+    draw(ctx);
     ctx.restore();
   }
 

@@ -1,7 +1,8 @@
 /**
  * Whether `draw` would put anything on `ctx`: it runs against a stand-in that reads
  * from the real context and answers its queries (measureText, getTransform, …) but
- * draws nothing and changes none of its state. The overlay canvas uses it to leave a
+ * draws nothing and changes none of its state (a style set is read back as set,
+ * from the stand-in: code that sets a colour and reads it back sees its own). The overlay canvas uses it to leave a
  * blank overlay untouched: even a clear makes the page hand the canvas over and
  * composite it again, a few ms a frame of a 2-core machine's time while a scene plays.
  */
@@ -10,6 +11,8 @@ export function drawsAnything(
   draw: (ctx: CanvasRenderingContext2D) => void,
 ): boolean {
   let drew = false;
+  // Styles, widths, fonts set by `draw`: kept here, and read back from here.
+  const set = new Map<string | symbol, unknown>();
   const dryRun = new Proxy(ctx, {
     get(target, key) {
       if (typeof key === 'string' && DRAWING.has(key)) {
@@ -18,11 +21,14 @@ export function drawsAnything(
         };
       }
       if (typeof key === 'string' && STATE.has(key)) return () => {};
+      if (set.has(key)) return set.get(key);
       const value = Reflect.get(target, key, target) as unknown;
       return typeof value === 'function' ? (value as () => unknown).bind(target) : value;
     },
-    // Styles, widths, fonts: set on the stand-in, nowhere.
-    set: () => true,
+    set(_target, key, value) {
+      set.set(key, value);
+      return true;
+    },
   });
   draw(dryRun);
   return drew;

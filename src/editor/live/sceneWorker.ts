@@ -78,6 +78,8 @@ let owed = 0;
 const nextStep = new MessageChannel();
 nextStep.port1.onmessage = () => {
   try {
+    // A seek that came in meanwhile first: it drops what is owed, as the clock restarts.
+    seekNow();
     takeStep();
     sendFrame();
   } catch (error) {
