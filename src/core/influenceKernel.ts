@@ -104,7 +104,6 @@ function createKernel(wasm: Exports): InfluenceKernel {
   // After the kernel's own data: the grid's start and data, the custom particles'
   // key-frame grids, then the stroke of the moment.
   const start = align(wasm.heapBase());
-  let data = start;
   const fieldAt = new Map<Float64Array, number>();
 
   /**
@@ -120,11 +119,14 @@ function createKernel(wasm: Exports): InfluenceKernel {
     u8 = new Uint8Array(memory.buffer);
   }
 
-  /** Copy the grid (after packParticleItems); returns the first free byte after it. */
-  function loadGrid(brushes: BrushState[], p: FlowParticles, g: ParticleGrid): number {
+  /**
+   * Copy the grid (after packParticleItems) from `start`: its cells' item ranges, its
+   * items from `data` on, then the custom items' key-frame grids up to `free`.
+   */
+  function loadGrid(brushes: BrushState[], p: FlowParticles, g: ParticleGrid) {
     const cells = g.cols * g.rows;
     const items = g.start[cells];
-    data = align(start + (cells + 1) * 4);
+    const data = align(start + (cells + 1) * 4);
     let free = data + items * STRIDE_BYTES;
     reserve(free);
     i32.set(g.start.subarray(0, cells + 1), start >>> 2);
@@ -152,7 +154,7 @@ function createKernel(wasm: Exports): InfluenceKernel {
       }
       f64[o + ITEM_FIELD] = at;
     }
-    return free;
+    return { data, free };
   }
 
   return {
@@ -178,7 +180,8 @@ function createKernel(wasm: Exports): InfluenceKernel {
     count: number,
   ): Float64Array {
     const cells = g.cols * g.rows;
-    const xyAt = cells === 0 ? start : loadGrid(brushes, p, g);
+    const { data, free: xyAt } =
+      cells === 0 ? { data: start, free: start } : loadGrid(brushes, p, g);
     const velAt = xyAt + count * 16;
     const skipAt = velAt + count * 16;
     reserve(skipAt + count);

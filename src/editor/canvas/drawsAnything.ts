@@ -1,10 +1,11 @@
 /**
  * Whether `draw` would put anything on `ctx`: it runs against a stand-in that reads
  * from the real context and answers its queries (measureText, getTransform, …) but
- * draws nothing and changes none of its state (a style set is read back as set,
- * from the stand-in: code that sets a colour and reads it back sees its own). The overlay canvas uses it to leave a
- * blank overlay untouched: even a clear makes the page hand the canvas over and
- * composite it again, a few ms a frame of a 2-core machine's time while a scene plays.
+ * draws nothing and changes none of its state. A style set is read back as set, from
+ * the stand-in: code that sets a colour and reads it back sees its own. The overlay
+ * canvas uses it to leave a blank overlay untouched: even a clear makes the page hand
+ * the canvas over and composite it again, a few ms a frame of a 2-core machine's time
+ * while a scene plays.
  */
 export function drawsAnything(
   ctx: CanvasRenderingContext2D,

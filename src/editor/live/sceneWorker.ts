@@ -109,14 +109,12 @@ function receive(m: ToWorker): void {
         seekTo = null;
         world = compile(m.doc);
         checkpoints.compiled(world);
-        restartClock(clock);
-        owed = 0;
+        restartSteps();
       }
       break;
     case 'playing':
       playing = m.playing;
-      restartClock(clock);
-      owed = 0;
+      restartSteps();
       break;
     case 'reset':
       seekTo = null;
@@ -124,8 +122,7 @@ function receive(m: ToWorker): void {
         reset(world);
         checkpoints.compiled(world);
       }
-      restartClock(clock);
-      owed = 0;
+      restartSteps();
       asksDone = m.serial;
       break;
     case 'step':
@@ -197,6 +194,12 @@ function frameWork(now: number): void {
   sendFrame();
 }
 
+/** Real time counts from now: what the clock had, and the steps owed, are dropped. */
+function restartSteps(): void {
+  restartClock(clock);
+  owed = 0;
+}
+
 /** One of the steps owed, if any; the next one after the messages waiting. */
 function takeStep(): void {
   if (!world || !playing || owed === 0) return;
@@ -251,8 +254,7 @@ function seekNow(): boolean {
   world = checkpoints.seek(world, doc, seekTo);
   seekTo = null;
   asksDone = seekSerial;
-  restartClock(clock);
-  owed = 0;
+  restartSteps();
   dirty = true;
   return true;
 }
