@@ -366,6 +366,8 @@ function describe(stage: Stage, m: number, w: Workload): string {
       return `${w.layers} layers`;
     case 'tint':
     case 'elastic':
+    case 'inertia':
+    case 'velocity':
       return `${num(w.dynamicSamples)} samples of dynamic strokes, ${per(w.dynamicSamples)} per sample`;
   }
 }

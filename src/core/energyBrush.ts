@@ -63,6 +63,9 @@ export interface BrushState {
   live: number;
   /** How its particles change colour: its own tint, else its custom particle's, else none. */
   tint: CompiledTint | null;
+  /** The phases (radians) and angular rates (per frame) of its gust's two swells. */
+  gustPhase: Float64Array;
+  gustRate: Float64Array;
 }
 
 export function compileParticle(p: CustomParticle): CompiledParticle {
@@ -130,6 +133,7 @@ export function compileBrush(
     emitted: 0,
     live: 0,
     tint: brushTint(doc, custom),
+    ...gustSwells(doc.id, scene),
     field: custom
       ? FIELD_CUSTOM
       : doc.particle === 'wind'
@@ -165,7 +169,9 @@ export function emitParticles(
       // Speed, strength and size are kept as factors of the brush's own values, so a
       // change to the brush applies at once to the particles already on their way.
       const speed = Math.max(0, jitter(br.rng, 1, rnd.speed));
-      const strength = jitter(br.rng, 1, rnd.strength);
+      let strength = jitter(br.rng, 1, rnd.strength);
+      const gust = d.gust ?? 0;
+      if (gust > 0) strength *= gustFactor(br, gust, br.nextEmit);
       const size = Math.max(1e-6, jitter(br.rng, 1, rnd.size));
       const late = frame - br.nextEmit;
       br.nextEmit += interval;
@@ -185,6 +191,37 @@ export function emitParticles(
       br.live++;
     }
   }
+}
+
+/** The periods of a gust's two swells, in seconds: incommensurate, so it never quite repeats. */
+const GUST_PERIODS = [2.9, 4.7];
+
+/**
+ * A brush's gust swells: their phases from its id and the scene's seed (not from its
+ * random stream, which stays as it was), their rates from the scene's frame rate.
+ */
+function gustSwells(id: string, scene: Scene): { gustPhase: Float64Array; gustRate: Float64Array } {
+  const h = hashString(id, scene.seed ^ 0x9e3779b9);
+  const gustPhase = Float64Array.of(
+    ((h & 0xffff) / 0x10000) * 2 * Math.PI,
+    ((h >>> 16) / 0x10000) * 2 * Math.PI,
+  );
+  const fps = scene.fps > 0 ? scene.fps : 60;
+  const gustRate = Float64Array.from(GUST_PERIODS, (p) => (2 * Math.PI) / (p * fps));
+  return { gustPhase, gustRate };
+}
+
+/**
+ * The gust at a frame: strength × (1 + gust·n(t)), n a smooth swell in [−1, 1] (two
+ * sines of incommensurate periods, weighted 0.6 and 0.4). Applied to each particle
+ * as it is emitted, so a gust travels along the brush with its particles: a wind's
+ * swell reaches the strands near its start first, and a flag's pole before its fly.
+ */
+export function gustFactor(br: BrushState, gust: number, frame: number): number {
+  const n =
+    0.6 * Math.sin(br.gustPhase[0] + br.gustRate[0] * frame) +
+    0.4 * Math.sin(br.gustPhase[1] + br.gustRate[1] * frame);
+  return 1 + gust * n;
 }
 
 /**

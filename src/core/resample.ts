@@ -200,11 +200,15 @@ function copySample(s: Samples, i: number, out: Samples, w: number): void {
     out.uv[w * 2 + 1] = s.uv[i * 2 + 1];
   }
   if (s.tint) copyTint(s, i, out, w);
+  if (s.vel && out.vel) {
+    out.vel[w * 2] = s.vel[i * 2];
+    out.vel[w * 2 + 1] = s.vel[i * 2 + 1];
+  }
 }
 
 /**
  * Write the run's new samples at arc positions j·L/k along its curve, interpolating
- * width, texture coordinates and colour state; returns the new write position.
+ * width, texture coordinates, colour state and velocity; returns the new write position.
  */
 function emitRun(
   st: StrokeState,
@@ -222,7 +226,7 @@ function emitRun(
   const jEnd = run.next >= 0 || wholeLoop ? k - 1 : k;
   const step = run.length / k;
   // The arrays in locals: the loop then loads no property of s or out.
-  const { width, uv, tint } = s;
+  const { width, uv, tint, vel } = s;
   const oxy = out.xy;
   const ohome = out.home;
   const orest = out.rest;
@@ -232,6 +236,7 @@ function emitRun(
   const origid = out.rigid;
   const ogroup = out.group;
   const ouv = uv ? out.uv : null;
+  const ovel = vel ? out.vel : null;
   const seg = segLengths;
   const seg0 = run.seg;
   const runLength = run.length;
@@ -266,6 +271,10 @@ function emitRun(
       ouv[w * 2 + 1] = uv[p * 2 + 1] + (uv[q * 2 + 1] - uv[p * 2 + 1]) * t;
     }
     if (tint) blendTint(s, p, q, t, out, w);
+    if (vel && ovel) {
+      ovel[w * 2] = vel[p * 2] + (vel[q * 2] - vel[p * 2]) * t;
+      ovel[w * 2 + 1] = vel[p * 2 + 1] + (vel[q * 2 + 1] - vel[p * 2 + 1]) * t;
+    }
     w++;
   }
   moveBends(st, run, step, jStart, jEnd, w0, out, wholeLoop);

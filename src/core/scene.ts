@@ -100,6 +100,12 @@ export interface EnergyBrush extends Extra {
   size: number;
   clockwise: boolean;
   randomness: Randomness;
+  /**
+   * Gusts (an extension of v1): how far the strength of the particles it emits
+   * rises and falls over time, a fraction 0..1 of its strength, in swells a few
+   * seconds long (energyBrush.ts, gustFactor). The loader fills it in (0).
+   */
+  gust?: number;
   fade: Partial<Record<FadedParameter, Fade>> & Extra;
   /**
    * Colour influence of its particles; null takes its custom particle's, if any. The
@@ -155,6 +161,20 @@ export interface Layer extends Extra {
    * in (0); code may omit it.
    */
   flutter?: number;
+  /**
+   * Swing (an extension of v1): the share of its last frame's motion each free
+   * dynamic sample keeps, 0..1 (inertia.ts): strands and cloth carry momentum and
+   * overshoot; 1 − swing is the damping. The loader fills it in (0: the paper's
+   * first-order step); code may omit it.
+   */
+  swing?: number;
+  /**
+   * Fold (an extension of v1): how freely a mesh (a filled or textured stroke) folds
+   * inside, 0..1 (strokeMesh.ts, stretchMesh): 0 holds every edge both ways (card),
+   * 1 lets inner edges shorten while each triangle keeps its area (cloth). The loader
+   * fills it in (0); code may omit it.
+   */
+  fold?: number;
   /**
    * The material the layer was set to (an extension of v1): 'smoke', 'water' and
    * 'fire' make its filled strokes flow as outlines; any other ('cloth', 'strand',

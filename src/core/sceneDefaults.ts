@@ -48,6 +48,7 @@ export function defaultBrush(
     size: 60,
     clockwise: true,
     randomness: { interval: 0, speed: 0, strength: 0, size: 0 },
+    gust: 0,
     fade: {},
     tint: null,
   };
@@ -80,6 +81,8 @@ export function defaultLayer(id: string, name: string): Layer {
     rigidity: 0.6,
     elasticity: DEFAULT_ELASTICITY,
     flutter: 0,
+    swing: 0,
+    fold: 0,
     material: 'custom',
     motion: null,
     strokes: [],

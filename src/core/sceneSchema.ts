@@ -222,6 +222,11 @@ export const BrushSchema = z.looseObject({
   size: num({ min: 0, gt: true, max: L.maxBrushSize }).default(60),
   clockwise: z.boolean().default(true),
   randomness: RandomnessSchema.prefault({}).describe('Per-particle jitter, fractions 0..1.'),
+  gust: num(FRACTION)
+    .default(0)
+    .describe(
+      'Gusts: how far the strength of the particles emitted rises and falls over time, a fraction 0..1 of it, over a few seconds (an extension of v1).',
+    ),
   fade: FadesSchema.prefault({}).describe('Fractions of the path over which a parameter ramps.'),
   tint: TintSchema.nullable()
     .default(null)
@@ -266,6 +271,16 @@ export const LayerSchema = z.looseObject({
     .default(0)
     .describe(
       'How far each flow particle tilts its push off its travel, alternately left and right from one particle to the next, as a transverse fraction (1: 45°); makes cloth wave in a wind along it (an extension of v1).',
+    ),
+  swing: num(FRACTION)
+    .default(0)
+    .describe(
+      'Inertia: the share of its last frame’s motion each free sample keeps, so strands and cloth carry momentum and swing past their rest (an extension of v1; 0 is the paper’s step).',
+    ),
+  fold: num(FRACTION)
+    .default(0)
+    .describe(
+      'How freely filled and textured shapes fold inside, like cloth rather than card: inner edges may shorten while each triangle keeps its area (an extension of v1; 0 holds every edge).',
     ),
   material: z
     .enum([...MATERIAL_NAMES, 'custom'])

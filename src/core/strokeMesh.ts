@@ -11,18 +11,25 @@ import { createMeshRigidity, solveMeshRigidity, type MeshRigidity } from './mesh
  * Shape keeping acts on the mesh: stretch over its edges (each edge toward its rest
  * length, as the paper's stretch does for a line's pairs), and rigidity as Igarashi
  * et al. 2005 over its triangles (meshRigidity.ts), both set up from the rest shape.
+ * The layer's fold (an extension) makes it cloth rather than card: see stretchMesh.
  */
 export interface StrokeMesh {
   /** Unique edges of the triangles, [a, b, …] with a < b. */
   edges: Uint32Array;
   edgeRest: Float64Array;
+  /** 1 for an edge inside the shape, 0 for one of its outline (fold leaves those whole). */
+  edgeInner: Uint8Array;
+  /** The triangles [a, b, c, …] and their signed rest areas, for fold's area constraint. */
+  triangles: Uint32Array;
+  restArea: Float64Array;
   /** The as-rigid-as-possible solver, factorized once; null with no free vertex. */
   rigidity: MeshRigidity | null;
 }
 
 /**
  * Edges and solver for `vertexCount` vertices at rest positions `rest`, with
- * `triangleCount` triangles; `anchored` vertices are the rigidity's controls.
+ * `triangleCount` triangles; `anchored` vertices are the rigidity's controls. The
+ * first `outlineCount` vertices are the outline, in order around it (a closed loop).
  */
 export function createStrokeMesh(
   rest: Float64Array,
@@ -30,6 +37,7 @@ export function createStrokeMesh(
   triangles: Uint32Array,
   triangleCount: number,
   anchored: Uint8Array,
+  outlineCount = 0,
 ): StrokeMesh {
   const seen = new Set<number>();
   const edges: number[] = [];
@@ -54,27 +62,52 @@ export function createStrokeMesh(
   }
   let free = 0;
   for (let i = 0; i < vertexCount; i++) if (!anchored[i]) free++;
+  const edgeInner = new Uint8Array(edgeRest.length);
+  for (let e = 0; e < edgeRest.length; e++) {
+    const a = edgeArr[e * 2];
+    const b = edgeArr[e * 2 + 1];
+    const outline = b < outlineCount && (b - a === 1 || (a === 0 && b === outlineCount - 1));
+    edgeInner[e] = outline ? 0 : 1;
+  }
+  const tris = triangles.slice(0, triangleCount * 3);
+  const restArea = new Float64Array(triangleCount);
+  for (let t = 0; t < triangleCount; t++)
+    restArea[t] = signedArea(rest, tris[t * 3], tris[t * 3 + 1], tris[t * 3 + 2]);
   const rigidity =
     free > 0 && triangleCount > 0
       ? createMeshRigidity(rest, vertexCount, triangles, triangleCount, anchored)
       : null;
-  return { edges: edgeArr, edgeRest, rigidity };
+  return { edges: edgeArr, edgeRest, edgeInner, triangles: tris, restArea, rigidity };
 }
 
 /**
  * Stretch over the mesh's edges: for `iterations` sweeps, each edge's ends move
  * toward or away from each other by 0.5·(l′ − l) (all of it on the free end when
  * the other is anchored), as for a line's adjacent samples (stretch.ts).
+ *
+ * Fold (0..1, the layer's): cloth, not card. With every edge held both ways a mesh
+ * cannot bend in its own plane (one side of the bend would have to stretch and the
+ * other shrink), so a flag only turns about its pole as a stiff board. Drawn, a
+ * waving flag's cloth folds and is foreshortened: its inner edges shorten freely. So
+ * with fold f an inner edge that is shorter than its rest takes only (1 − f) of its
+ * correction (outline edges and stretched inner edges keep all of theirs), and every
+ * other sweep each triangle is taken f of the way back to its rest area, the
+ * position-based area constraint C = A − A₀ (∇ₐA = ½·(p_c − p_b)⊥, and so on round
+ * the triangle; Müller et al. 2007), so nothing that shortens can collapse or flip.
+ * Fold 0 is the stretch above, bit for bit.
  */
 export function stretchMesh(
   mesh: StrokeMesh,
   xy: Float64Array,
   anchored: Uint8Array,
   iterations: number,
+  fold = 0,
 ): void {
-  const { edges, edgeRest } = mesh;
+  const { edges, edgeRest, edgeInner } = mesh;
   const m = edgeRest.length;
+  const give = 1 - fold;
   for (let it = 0; it < iterations; it++) {
+    if (fold > 0 && it % 2 === 1) keepAreas(mesh, xy, anchored, fold);
     for (let e = 0; e < m; e++) {
       const i = edges[e * 2];
       const j = edges[e * 2 + 1];
@@ -86,7 +119,8 @@ export function stretchMesh(
       const dy = xy[j * 2 + 1] - xy[i * 2 + 1];
       const d = Math.sqrt(dx * dx + dy * dy);
       if (d < 1e-12) continue;
-      const c = (d - edgeRest[e]) / (d * w);
+      let c = (d - edgeRest[e]) / (d * w);
+      if (fold > 0 && edgeInner[e] && d < edgeRest[e]) c *= give;
       xy[i * 2] += dx * c * wi;
       xy[i * 2 + 1] += dy * c * wi;
       xy[j * 2] -= dx * c * wj;
@@ -98,4 +132,47 @@ export function stretchMesh(
 /** Rigidity over the mesh's triangles, blended with the flow-moved positions by `strength`. */
 export function stiffenMesh(mesh: StrokeMesh, xy: Float64Array, strength: number): void {
   if (mesh.rigidity && strength > 0) solveMeshRigidity(mesh.rigidity, xy, strength);
+}
+
+/** The signed area of triangle (a, b, c) of the points xy. */
+function signedArea(xy: ArrayLike<number>, a: number, b: number, c: number): number {
+  return (
+    ((xy[b * 2] - xy[a * 2]) * (xy[c * 2 + 1] - xy[a * 2 + 1]) -
+      (xy[b * 2 + 1] - xy[a * 2 + 1]) * (xy[c * 2] - xy[a * 2])) /
+    2
+  );
+}
+
+/**
+ * One sweep of the area constraint (see stretchMesh): each triangle's free vertices
+ * move along the area's gradient, Δpₖ = −k·C·∇ₖA / Σ|∇A|² over the free ones.
+ */
+function keepAreas(mesh: StrokeMesh, xy: Float64Array, anchored: Uint8Array, k: number): void {
+  const { triangles, restArea } = mesh;
+  for (let t = 0; t < restArea.length; t++) {
+    const a = triangles[t * 3];
+    const b = triangles[t * 3 + 1];
+    const c = triangles[t * 3 + 2];
+    const C = signedArea(xy, a, b, c) - restArea[t];
+    // ∇ₐA = ½·(y_b − y_c, x_c − x_b), and round the triangle.
+    const gax = 0.5 * (xy[b * 2 + 1] - xy[c * 2 + 1]);
+    const gay = 0.5 * (xy[c * 2] - xy[b * 2]);
+    const gbx = 0.5 * (xy[c * 2 + 1] - xy[a * 2 + 1]);
+    const gby = 0.5 * (xy[a * 2] - xy[c * 2]);
+    const gcx = 0.5 * (xy[a * 2 + 1] - xy[b * 2 + 1]);
+    const gcy = 0.5 * (xy[b * 2] - xy[a * 2]);
+    const fa = anchored[a] ? 0 : 1;
+    const fb = anchored[b] ? 0 : 1;
+    const fc = anchored[c] ? 0 : 1;
+    const den =
+      fa * (gax * gax + gay * gay) + fb * (gbx * gbx + gby * gby) + fc * (gcx * gcx + gcy * gcy);
+    if (!(den > 1e-12)) continue;
+    const s = (-k * C) / den;
+    xy[a * 2] += fa * s * gax;
+    xy[a * 2 + 1] += fa * s * gay;
+    xy[b * 2] += fb * s * gbx;
+    xy[b * 2 + 1] += fb * s * gby;
+    xy[c * 2] += fc * s * gcx;
+    xy[c * 2 + 1] += fc * s * gcy;
+  }
 }

@@ -42,6 +42,11 @@ export interface Samples {
    */
   tint: Float64Array | null;
   recovery: Float64Array | null;
+  /**
+   * Velocity [vx, vy, …] in px per frame, carried from one frame to the next by the
+   * layer's swing (see inertia.ts); null until a layer with swing steps the stroke.
+   */
+  vel: Float64Array | null;
 }
 
 /** The runtime state of one stroke: typed arrays allocated once, updated in place. */
@@ -116,7 +121,20 @@ export function allocSamples(capacity: number, textured: boolean): Samples {
   at += c * 4;
   const anchored = new Uint8Array(buffer, at, c);
   const rigid = new Uint8Array(buffer, at + c, c);
-  return { xy, home, rest, bend, width, anchored, rigid, group, uv, tint: null, recovery: null };
+  return {
+    xy,
+    home,
+    rest,
+    bend,
+    width,
+    anchored,
+    rigid,
+    group,
+    uv,
+    tint: null,
+    recovery: null,
+    vel: null,
+  };
 }
 
 /**

@@ -25,18 +25,21 @@ import { addForceVelocity, compileForces, type CompiledForce } from './staticFor
 import type { Vec } from './fields.ts';
 import { length } from './length.ts';
 import { applyTint, enableTint, TINT_STRIDE } from './tint.ts';
+import { carryMomentum, measureVelocity } from './inertia.ts';
 
 /** The stages of one step, in order (DESIGN §3). */
 export const STAGES = [
   'motion',
   'emit',
   'move',
+  'inertia',
   'influence',
   'tint',
   'elastic',
   'anchor',
   'stretch',
   'rigidity',
+  'velocity',
   'resample',
   'triangulate',
 ] as const;
@@ -105,7 +108,14 @@ export function compileStrokeAt(doc: Stroke, offset: Vec, meshFills = true): Str
     const interior = st.vertexCount - st.count;
     const { home, anchored } = st.s;
     st.triangleCount = triangulateOutline(home, st.count, st.triangles, interior);
-    st.mesh = createStrokeMesh(home, st.vertexCount, st.triangles, st.triangleCount, anchored);
+    st.mesh = createStrokeMesh(
+      home,
+      st.vertexCount,
+      st.triangles,
+      st.triangleCount,
+      anchored,
+      st.count,
+    );
   }
   placeAnchored(st, offset);
   return st;
@@ -140,6 +150,11 @@ function stepLayer(layer: LayerState, t: number, probe?: (stage: Stage) => void)
   probe?.('emit');
   moveParticles(brushes, particles, true, doc.flutter ?? 0);
   probe?.('move');
+
+  // 3b. Inertia (an extension): free samples keep a share of last frame's motion.
+  const swing = doc.swing ?? 0;
+  if (swing > 0) for (const st of strokes) if (st.dynamic) carryMomentum(st, swing);
+  probe?.('inertia');
 
   // 4. Influence: p′ = p + t_g·v(s) for every free dynamic sample, v from the
   // flow particles and the static forces.
@@ -211,7 +226,7 @@ function stepLayer(layer: LayerState, t: number, probe?: (stage: Stage) => void)
     for (const st of strokes) {
       if (!st.dynamic) continue;
       if (st.mesh) {
-        stretchMesh(st.mesh, st.s.xy, st.s.anchored, doc.stretch);
+        stretchMesh(st.mesh, st.s.xy, st.s.anchored, doc.stretch, doc.fold ?? 0);
         applyBend(st);
       } else applyStretch(st, doc.stretch);
     }
@@ -227,6 +242,10 @@ function stepLayer(layer: LayerState, t: number, probe?: (stage: Stage) => void)
     }
   }
   probe?.('rigidity');
+
+  // 7b. Velocity: what each sample did this frame, constraints included (inertia.ts).
+  if (swing > 0) for (const st of strokes) if (st.dynamic) measureVelocity(st);
+  probe?.('velocity');
 
   // 8. Resample free segments of lines back to the drawn spacing; meshes keep their
   // vertices (their topology and texture coordinates are fixed).
