@@ -965,3 +965,134 @@ export function measureLiveliness(
   }
   return { ...meter.result(), ms: performance.now() - t0 };
 }
+
+// ---- the issue's targets, judged ---------------------------------------------------------
+
+/** The figures of a layer that have a target, as the printout names its columns. */
+export type LivelinessFigure =
+  'rms' | 'flySwing' | 'flagTravel' | 'tipSwing' | 'strandTravel' | 'persistentLoops' | 'stubs';
+
+/** The rms target of a layer's kind; a custom layer of neither flags nor strands has none. */
+export function rmsTarget(kind: LayerKind): number | null {
+  return kind === 'custom' ? null : LIVELINESS_TARGETS[kind].rms;
+}
+
+/** Whether the strand targets apply to a layer's strands: water, smoke and fire have their own. */
+function judgesStrands(kind: LayerKind): boolean {
+  return kind === 'strand' || kind === 'cloth' || kind === 'custom';
+}
+
+/**
+ * The issue's targets a layer misses, each figure with what was found (see
+ * LIVELINESS_TARGETS for which targets apply to which layers).
+ */
+export function missedLiveliness(l: LayerLiveliness): Partial<Record<LivelinessFigure, string>> {
+  const T = LIVELINESS_TARGETS;
+  const out: Partial<Record<LivelinessFigure, string>> = {};
+  const rms = rmsTarget(l.kind);
+  if (rms !== null && !(l.rms >= rms)) out.rms = `rms ${pct(l.rms)} < ${pct(rms)}`;
+  const lowFlags = l.flags.filter((f) => !(f.flySwing >= T.cloth.flySwing));
+  if (lowFlags.length > 0)
+    out.flySwing = `fly swing ${lowFlags.map((f) => pct(f.flySwing)).join(', ')} < ${pct(T.cloth.flySwing)}`;
+  const still = l.flags.filter((f) => f.travel.direction !== T.cloth.travel);
+  if (still.length > 0)
+    out.flagTravel = `flag travel ${still.map((f) => signed(f.travel.direction)).join(', ')}, not +1`;
+  if (judgesStrands(l.kind) && l.tipSwing && !(l.tipSwing.min >= T.strand.tipSwing))
+    out.tipSwing = `tip swing ${pct(l.tipSwing.min)} (least) < ${pct(T.strand.tipSwing)}`;
+  if (judgesStrands(l.kind) && l.persistentLoops > T.strand.persistentLoops)
+    out.persistentLoops = `${l.persistentLoops} persistent loops`;
+  if (judgesStrands(l.kind) && l.stubs > T.strand.stubs) out.stubs = `${l.stubs} stubs`;
+  if (l.kind === 'water' && !(l.travelOutward > T.water.travelOutward))
+    out.strandTravel = `travel +1 in ${pct(l.travelOutward, 0)} of streams, not most`;
+  return out;
+}
+
+/** Whether a scene's rendered ink change misses its target (not measured: no). */
+export function missedInk(live: Liveliness): string | null {
+  const ink = live.inkChange;
+  return ink !== null && !(ink >= LIVELINESS_TARGETS.inkChange)
+    ? `ink change ${pct(ink)} < ${pct(LIVELINESS_TARGETS.inkChange)}`
+    : null;
+}
+
+// ---- the printout --------------------------------------------------------------------------
+
+/** The printout's columns (see livelinessRows). */
+export const LIVELINESS_HEADER = [
+  'scene',
+  'layer',
+  'kind',
+  'rms',
+  'fly swing',
+  'waviness',
+  'flag travel (lag)',
+  'tip swing min/med/max',
+  'strand travel +1',
+  'loops',
+  'stubs',
+  'ink change',
+];
+
+/** A scene's rows of the printout, one per measured layer; a figure that misses its target is marked ✗. */
+export function livelinessRows(name: string, live: Liveliness): string[][] {
+  const inkMiss = missedInk(live) !== null;
+  const ink = live.inkChange === null ? '—' : mark(pct(live.inkChange), inkMiss);
+  if (live.layers.length === 0) return [[name, '—', '', '', '', '', '', '', '', '', '', ink]];
+  return live.layers.map((l, i) => {
+    const miss = missedLiveliness(l);
+    const flags = (figure: (f: FlagLiveliness) => string) =>
+      l.flags.length > 0 ? l.flags.map(figure).join(' ') : '—';
+    const swing = l.tipSwing;
+    return [
+      i === 0 ? name : '',
+      l.id,
+      l.kind,
+      mark(pct(l.rms), !!miss.rms),
+      mark(
+        flags((f) => pct(f.flySwing)),
+        !!miss.flySwing,
+      ),
+      flags((f) => pct(f.waviness)),
+      mark(
+        flags((f) => travelCell(f.travel)),
+        !!miss.flagTravel,
+      ),
+      swing
+        ? mark(`${pct(swing.min)}/${pct(swing.median)}/${pct(swing.max)}`, !!miss.tipSwing)
+        : '—',
+      l.strands.length > 0
+        ? mark(`${pct(l.travelOutward, 0)} of ${l.strands.length}`, !!miss.strandTravel)
+        : '—',
+      mark(`${l.persistentLoops}`, !!miss.persistentLoops),
+      mark(`${l.stubs}`, !!miss.stubs),
+      i === 0 ? ink : '',
+    ];
+  });
+}
+
+/** Every miss of a scene, one line each, as `layer: what`. */
+export function livelinessMisses(live: Liveliness): string[] {
+  const ink = missedInk(live);
+  return [
+    ...live.layers.flatMap((l) => Object.values(missedLiveliness(l)).map((m) => `${l.id}: ${m}`)),
+    ...(ink ? [ink] : []),
+  ];
+}
+
+function travelCell(t: Travel): string {
+  return Number.isNaN(t.lag)
+    ? signed(t.direction)
+    : `${signed(t.direction)} (${t.lag.toFixed(1)} f)`;
+}
+
+function signed(direction: number): string {
+  return direction > 0 ? '+1' : direction < 0 ? '−1' : '0';
+}
+
+function mark(cell: string, missed: boolean): string {
+  return missed ? `${cell} ✗` : cell;
+}
+
+function pct(v: number, digits = 1): string {
+  return Number.isNaN(v) ? '—' : `${(100 * v).toFixed(digits)}%`;
+}

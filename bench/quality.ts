@@ -14,6 +14,8 @@
  *
  * `npx tsx bench/quality.ts [--quick]`, or `npm run bench -- --only=quality`.
  * test/quality.test.ts holds the issue's thresholds (QUALITY_TARGETS) on these figures.
+ * The same runs feed issue 22's liveliness meter (bench/liveliness.ts), whose figures
+ * are printed after these, each that misses LIVELINESS_TARGETS marked ✗.
  */
 import { readFileSync, readdirSync } from 'node:fs';
 import { performance } from 'node:perf_hooks';
@@ -31,6 +33,17 @@ import {
 } from '../src/core/index.ts';
 import { isSimplePolygon } from '../src/core/isSimplePolygon.ts';
 import { polylineDistanceSum } from '../src/export/polylineDistance.ts';
+import {
+  createLivelinessMeter,
+  LIVELINESS_HEADER,
+  LIVELINESS_OPTIONS,
+  LIVELINESS_QUICK,
+  LIVELINESS_TARGETS,
+  livelinessMisses,
+  livelinessRows,
+  type Liveliness,
+  type LivelinessOptions,
+} from './liveliness.ts';
 import { qualityScenes } from './qualityScenes.ts';
 
 // ---- what is measured, and the issue's targets ------------------------------------
@@ -281,6 +294,10 @@ export interface SceneQuality {
   /** Wall time of the run with its measurements. */
   ms: number;
   layers: LayerQuality[];
+  /** Issue 22's figures, when measured on the same run (see measureScene). */
+  liveliness?: Liveliness;
+  /** Of `ms`, the time spent in the liveliness meter. */
+  livelinessMs?: number;
 }
 
 interface StrokeTrack {
@@ -540,22 +557,39 @@ function measureMesh(
   if (flipped) m.firstFlip ??= f;
 }
 
-/** Runs a scene for options.seconds and measures every frame, from frame 0. */
+/**
+ * Runs a scene for options.seconds and measures every frame, from frame 0; with
+ * `liveliness`, the same frames also feed the liveliness meter (its window within
+ * the run).
+ */
 export function measureScene(
   name: string,
   scene: Scene,
   options: QualityOptions = QUALITY_OPTIONS,
+  liveliness?: LivelinessOptions,
 ): SceneQuality {
   const t0 = performance.now();
   const world = compile(scene);
   const meter = createQualityMeter(world, options);
+  const live = liveliness ? createLivelinessMeter(world, liveliness) : null;
+  let liveMs = 0;
+  const add = (frame: Frame) => {
+    meter.add(frame);
+    if (!live) return;
+    const t = performance.now();
+    live.add(frame);
+    liveMs += performance.now() - t;
+  };
   const frames = Math.round(options.seconds * scene.fps);
-  meter.add(frameOf(world));
+  add(frameOf(world));
   for (let f = 0; f < frames; f++) {
     step(world);
-    meter.add(frameOf(world));
+    add(frameOf(world));
   }
   const layers = meter.result();
+  const t = performance.now();
+  const figures = live?.result();
+  liveMs += performance.now() - t;
   return {
     name,
     width: scene.width,
@@ -564,6 +598,7 @@ export function measureScene(
     frames,
     ms: performance.now() - t0,
     layers,
+    ...(figures ? { liveliness: figures, livelinessMs: liveMs } : {}),
   };
 }
 
@@ -616,9 +651,10 @@ export interface ReportTools {
 /** Runs and prints the quality part; returns summary lines (bench/run.ts). */
 export function qualityReport(quick: boolean, tools: ReportTools = defaultTools): string[] {
   const options = quick ? QUICK_OPTIONS : QUALITY_OPTIONS;
+  const live = quick ? LIVELINESS_QUICK : LIVELINESS_OPTIONS;
   const t0 = performance.now();
   const scenes = allQualityScenes();
-  const results = scenes.map(({ name, scene }) => measureScene(name, scene, options));
+  const results = scenes.map(({ name, scene }) => measureScene(name, scene, options, live));
   const totalS = (performance.now() - t0) / 1000;
   tools.heading(
     `quality — every example and the issue-11 test scenes, ${options.seconds} s each${quick ? ' (--quick: not comparable)' : ''}`,
@@ -659,9 +695,49 @@ export function qualityReport(quick: boolean, tools: ReportTools = defaultTools)
   );
   console.log(`  ${results.length} scenes in ${totalS.toFixed(1)} s`);
   for (const m of misses) console.log(`  missed: ${m}`);
+  const liveMisses = livelinessReport(results, live, quick, tools);
   return [
     `quality: ${results.length} scenes, ${misses.length} targets missed${quick ? ' (--quick)' : ''}, ${totalS.toFixed(0)} s`,
+    `liveliness: ${liveMisses} targets missed${quick ? ' (--quick)' : ''}`,
   ];
+}
+
+/** Prints issue 22's liveliness table of the runs; returns the number of targets missed. */
+function livelinessReport(
+  results: SceneQuality[],
+  live: LivelinessOptions,
+  quick: boolean,
+  tools: ReportTools,
+): number {
+  const T = LIVELINESS_TARGETS;
+  tools.heading(
+    `liveliness (issue 22) — the same runs, s ${live.window.join('–')}${quick ? ' (--quick: not comparable)' : ''}`,
+  );
+  console.log(
+    '  rms: points from their mean place, of the layer size; fly/tip swing: peak to peak along the main axis, ' +
+      'of the flag/strand length; waviness: edges off their chords, of the flag height; travel: +1 outward',
+  );
+  console.log(
+    `  targets (✗: missed): cloth rms ≥ ${pct(T.cloth.rms, 1)}, fly swing ≥ ${pct(T.cloth.flySwing)}, travel +1; ` +
+      `strand rms ≥ ${pct(T.strand.rms)}, tip swing ≥ ${pct(T.strand.tipSwing)}, no persistent loops or stubs; ` +
+      `water rms ≥ ${pct(T.water.rms)}, travel +1; smoke rms ≥ ${pct(T.smoke.rms)}; fire rms ≥ ${pct(T.fire.rms)}; ` +
+      `ink change ≥ ${pct(T.inkChange)}`,
+  );
+  const measured = results.filter((r) => r.liveliness);
+  tools.printTable(
+    [...LIVELINESS_HEADER, 'meter'],
+    measured.flatMap((r) =>
+      livelinessRows(r.name, r.liveliness!).map((row, i) => [
+        ...row,
+        i === 0 ? `${((r.livelinessMs ?? 0) / 1000).toFixed(1)} s` : '',
+      ]),
+    ),
+  );
+  const misses = measured.flatMap((r) =>
+    livelinessMisses(r.liveliness!).map((m) => `${r.name}/${m}`),
+  );
+  for (const m of misses) console.log(`  missed: ${m}`);
+  return misses.length;
 }
 
 /**

@@ -18,7 +18,8 @@
  * 3b. What painting the medium scene's lines costs, by Skia and by WebGL2 (bench/rasterFloor.ts).
  * 3b'. The command line's 10 s MP4 of smoke, on one thread and pipelined on two (bench/cliRender.ts).
  * 3c. Motion quality of every example and the issue-11 test scenes over 30 s: shape,
- *     life, kinks, growth (bench/quality.ts; about 10 s; --quick runs 10 s of each).
+ *     life, kinks, growth (bench/quality.ts; --quick runs 10 s of each), and from the
+ *     same runs issue 22's liveliness over s 10–30 (bench/liveliness.ts); about 30 s.
  * 4. The editor in headless Chromium: frame times and a stroke's input-to-paint
  *    latency (bench/editorFrames.ts).
  * 5. The embeddable player on each bundled example, in headless Chromium (bench/playerFrames.ts).
