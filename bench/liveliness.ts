@@ -648,7 +648,7 @@ function layerFigures(t: LayerTrack, frames: number): LayerLiveliness {
         ? strands.filter((s) => s.travel.direction === 1).length / strands.length
         : NaN,
     persistentLoops: t.strokes.filter((s) => s.openLine && persists(s.loopFrames, frames)).length,
-    stubs: strands.filter((s) => s.stubFrames > PERSISTS).length,
+    stubs: t.strokes.filter((s) => s.role === 'strand' && persists(s.stubFrames, frames)).length,
   };
 }
 
