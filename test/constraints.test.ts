@@ -3,7 +3,7 @@ import fc from 'fast-check';
 import { compileStroke, MAX_STROKE_CAPACITY } from '../src/core/strokeState.ts';
 import { resampleStroke } from '../src/core/resample.ts';
 import { applyStretch } from '../src/core/stretch.ts';
-import { createRigidSegment, solveRigidSegment } from '../src/core/rigidity.ts';
+import { solveRigidSegment } from '../src/core/rigidity.ts';
 import { sampleStroke } from '../src/core/sampleStroke.ts';
 import { line, stroke } from './support/makeScene.ts';
 
@@ -259,7 +259,7 @@ describe('rigidity (as-rigid-as-possible)', () => {
     );
   });
 
-  it('treats ends and sharp turns as controls, and blends by the strength', () => {
+  it('treats ends and sharp turns as controls, and blends each step by the strength', () => {
     const st = compileStroke(stroke({ points, rigid: [[0, 1]] }));
     const seg = st.segments[0];
     expect(seg.free[0]).toBe(-1);
@@ -269,10 +269,10 @@ describe('rigidity (as-rigid-as-possible)', () => {
     const xy = st.s.xy;
     const y5 = xy[11];
     xy[11] += 10; // push a free sample off the line
-    const seg2 = createRigidSegment(st.s.xy.slice(), st.s.anchored, 0, st.count - 1);
-    void seg2;
     solveRigidSegment(seg, xy, 0, 0.5);
-    expect(xy[11]).toBeGreaterThan(y5 + 4);
-    expect(xy[11]).toBeLessThan(y5 + 6);
+    // ARAP takes it half way back (5 px), the rigid fit half of the rest (2.5 px, plus
+    // the fit's own shift of ~10/20 px toward the pushed sample).
+    expect(xy[11]).toBeGreaterThan(y5 + 2);
+    expect(xy[11]).toBeLessThan(y5 + 3.5);
   });
 });

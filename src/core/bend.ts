@@ -219,8 +219,10 @@ let restLength = new Float64Array(256);
  * 140°" (α = 180° − turn), then the segments within SPREAD samples of every sample
  * projected so far get their lengths back. A single fold opens in a dozen passes or
  * so; a curl (two folds of one sign a sample or two apart, some 360° in all) may not
- * within the 128, and the next steps go on with it. Rigid samples count as free here
- * (the next step’s rigidity brings their runs back).
+ * within the 128, and the next steps go on with it. Samples of rigid runs move with
+ * the weight 1 − `rigidity` (the layer's strength; an inverse mass): at 1 they hold
+ * like anchors, the shape the rigidity stage gave them, and the free samples next to
+ * them do the opening; at 0 they count as free.
  *
  * With e₁ = a − i, e₂ = b − i (a, b its neighbours) and n₁ ⊥ e₁ toward e₂ (n₂ likewise),
  *   ∇_a α = −n₁/l₁,  ∇_b α = −n₂/l₂,  ∇_i α = n₁/l₁ + n₂/l₂,
@@ -242,10 +244,12 @@ let restLength = new Float64Array(256);
  * stayed; and at an anchor it fought the rule for the anchored sample.)
  * Runs after resampling, so what is drawn is what was limited.
  */
-export function limitTurns(st: StrokeState): void {
+export function limitTurns(st: StrokeState, rigidity = 0): void {
   const n = st.count;
   if (n < 3) return;
-  const { xy, bend, anchored } = st.s;
+  const { xy, bend, anchored, rigid } = st.s;
+  // Weight of a rigid sample: NaN or out of range clamps (rigidity ≥ 1: held).
+  const rw = rigidity > 0 ? Math.max(0, 1 - rigidity) : 1;
   const closed = st.closed;
   const first = closed ? 0 : 1;
   const last = closed ? n - 1 : n - 2;
@@ -292,9 +296,9 @@ export function limitTurns(st: StrokeState): void {
       if (closed && (i <= SPREAD || i >= n - 1 - SPREAD)) wholeLoop = true;
       if (i - SPREAD < tLo) tLo = Math.max(0, i - SPREAD);
       if (i + SPREAD > tHi) tHi = Math.min(n - 1, i + SPREAD);
-      const wi = anchored[i] ? 0 : 1;
-      const wa = anchored[a] ? 0 : 1;
-      const wb = anchored[b] ? 0 : 1;
+      const wi = anchored[i] ? 0 : rigid[i] ? rw : 1;
+      const wa = anchored[a] ? 0 : rigid[a] ? rw : 1;
+      const wb = anchored[b] ? 0 : rigid[b] ? rw : 1;
       const cross = ax * by - ay * bx;
       const turn = Math.atan2(Math.abs(cross), dot);
       // e₂ is e₁ turned by −side·α; n₁ is e₁ turned by −side·90°, n₂ is e₂ turned
@@ -340,11 +344,23 @@ export function limitTurns(st: StrokeState): void {
     // outside moves only the inner end (else restoring it would move the outer one,
     // and lengthen the segment beyond, pass after pass).
     if (wholeLoop) {
-      for (let k = 0; k < n; k++) keepLength(xy, anchored, k, (k + 1) % n, restLength[k], 1, 1);
+      for (let k = 0; k < n; k++) {
+        keepLength(xy, anchored, rigid, rw, k, (k + 1) % n, restLength[k], 1, 1);
+      }
     } else {
       for (let k = Math.max(0, tLo - 1); k <= tHi && k < segments; k++) {
         const j = (k + 1) % n;
-        keepLength(xy, anchored, k, j, restLength[k], k < tLo ? 0 : 1, k === tHi ? 0 : 1);
+        keepLength(
+          xy,
+          anchored,
+          rigid,
+          rw,
+          k,
+          j,
+          restLength[k],
+          k < tLo ? 0 : 1,
+          k === tHi ? 0 : 1,
+        );
       }
     }
     lo = minI - 3;
@@ -369,20 +385,22 @@ function segmentLength(xy: Float64Array, i: number, j: number): number {
 
 /**
  * Samples i and j moved apart or together to `length`: those free and allowed to
- * move (mi, mj: 1 or 0).
+ * move (mi, mj: 1 or 0), a rigid one by its weight rw.
  */
 function keepLength(
   xy: Float64Array,
   anchored: Uint8Array,
+  rigid: Uint8Array,
+  rw: number,
   i: number,
   j: number,
   length: number,
   mi: number,
   mj: number,
 ): void {
-  const wi = anchored[i] ? 0 : mi;
-  const wj = anchored[j] ? 0 : mj;
-  if (wi + wj === 0) return;
+  const wi = anchored[i] ? 0 : rigid[i] ? rw * mi : mi;
+  const wj = anchored[j] ? 0 : rigid[j] ? rw * mj : mj;
+  if (!(wi + wj > 0)) return;
   const dx = xy[j * 2] - xy[i * 2];
   const dy = xy[j * 2 + 1] - xy[i * 2 + 1];
   const d = Math.sqrt(dx * dx + dy * dy);

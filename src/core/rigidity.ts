@@ -8,27 +8,52 @@ import {
 import { length } from './length.ts';
 
 /**
- * The rigidity constraint: as-rigid-as-possible deformation (Igarashi, Moscovich and
- * Hughes 2005) of one rigid segment of a stroke.
+ * The rigidity constraint on one rigid segment (a run of painted samples) of a line:
+ * at strength s = 1 the run keeps its drawn shape as one piece, which the flow may
+ * carry and turn but not bend; below 1 it is blended toward the flow-moved positions.
  *
- * Control points are the segment's ends, its anchored samples, and its sharp turns
- * (more than SHARP_TURN_DEGREES between adjacent edges in the drawn shape). After
- * the flow particles have moved every sample, the free samples are placed where the
- * controls' new positions say the drawn shape should be, in Igarashi's two steps,
- * with a polyline's triples (i − 1, i, i + 1) standing in for a mesh's triangles:
+ * Why not the paper's ARAP alone. Igarashi et al. 2005 place the free samples where
+ * the control points say the drawn shape should be; the paper's controls are the
+ * run's ends and sharp turns, and those the flow moves as freely as any sample, so
+ * ARAP between them bends the run wherever the flow moves its controls apart (a V
+ * under a swirl, anchored at its start: pairwise distances off by 37 %, its second
+ * leg folded over the first). ARAP keeps the detail between the controls; what keeps
+ * the whole is a rigid fit after it. Per step, with f the flow-moved samples:
  *
- * 1. Similarity. In the rest shape, sample i sits at local coordinates (xᵢ, yᵢ) of the
- *    frame of its neighbours: pᵢ = pᵢ₋₁ + xᵢ·e + yᵢ·R·e, e = pᵢ₊₁ − pᵢ₋₁, R the 90°
- *    rotation. Minimizing Σᵢ ‖vᵢ − vᵢ₋₁ − xᵢ·e′ − yᵢ·R·e′‖² over the free v (e′ from v)
- *    keeps every triple similar to its rest shape. Quadratic in v: a fixed matrix.
- * 2. Scale. Each edge of the step-1 result is rescaled to its rest length, tₖ, and
- *    Σₖ ‖vₖ₊₁ − vₖ − tₖ‖² is minimized over the free v: again a fixed matrix.
+ * 1. ARAP, as the paper (Igarashi's two steps, a polyline's triples (i − 1, i, i + 1)
+ *    standing in for a mesh's triangles), controls where the flow left them:
+ *    a. Similarity. In the rest shape, sample i sits at local coordinates (xᵢ, yᵢ) of
+ *       the frame of its neighbours: pᵢ = pᵢ₋₁ + xᵢ·e + yᵢ·R·e, e = pᵢ₊₁ − pᵢ₋₁, R the
+ *       90° rotation. Minimizing Σᵢ ‖vᵢ − vᵢ₋₁ − xᵢ·e′ − yᵢ·R·e′‖² over the free v (e′
+ *       from v) keeps every triple similar to its rest shape: a fixed matrix.
+ *    b. Scale. Each edge of the step-a result is rescaled to its rest length, tₖ, and
+ *       Σₖ ‖vₖ₊₁ − vₖ − tₖ‖² is minimized over the free v: again a fixed matrix.
+ *    Each free sample then moves from fₖ toward its ARAP place by s, giving a.
+ * 2. Rigid fit (2-D Procrustes; the shape matching of Müller et al. 2005). With complex
+ *    numbers (x + iy) and the drawn samples pₖ, the rigid motion g(z) = ā + ρ·(z − p̄)
+ *    minimizing Σ |g(pₖ) − aₖ|² has
+ *      p̄, ā the centroids of p and a,  ρ = c / |c|,  c = Σ conj(pₖ − p̄)·(aₖ − ā)
+ *    (ρ = 1 if c = 0: no turn can be read). Its translation and turn are the flow's
+ *    net push and twist on the run, including the pull of the free line beyond its
+ *    ends (through the stretch stage before this one). Anchored samples must not
+ *    move, so they count infinitely more (the limit of a weight → ∞): p̄ and ā are the
+ *    anchored samples' centroids, and ρ their own fit if they are spread out (then
+ *    ρ = 1: the anchor stage put them at their drawn places, moved with the layer),
+ *    else the fit of all samples turning about them. Every sample that is not
+ *    anchored then moves from aₖ toward g(pₖ) by s.
  *
- * Both matrices depend only on the rest shape and on which samples are controls, so
- * each is factorized once, when the segment is made (banded Cholesky, unknowns in
- * stroke order), and every step costs two banded solves. A tiny pull ε toward the
- * flow-moved positions keeps the systems definite whatever the controls.
- * The result is blended with the flow-moved positions by the rigidity strength.
+ * Both steps blend between two whole shapes (f and ARAP's; a and the rigid one), so
+ * neighbours move alike and the blend never tears an edge. (Blending the controls
+ * toward g and the free samples toward an ARAP of those did: the edges at a control
+ * grew every frame.) At s = 1 the result is g(p) exactly; below 1 a run keeps at
+ * most 1 − s of the bend a frame gives it (less: ARAP has first smoothed it between
+ * the controls); as s → 0 nothing changes.
+ *
+ * Both ARAP matrices depend only on the rest shape and on which samples are controls,
+ * so each is factorized once, when the segment is made (banded Cholesky, unknowns in
+ * stroke order); a step costs two banded solves and the fit, O(m), and allocates
+ * nothing. A tiny pull ε toward the flow-moved positions keeps the systems definite
+ * whatever the controls. A run of one sample has no shape to keep.
  */
 export const SHARP_TURN_DEGREES = 40;
 const EPSILON = 1e-9;
@@ -39,6 +64,12 @@ export interface RigidSegment {
   /** Free-unknown index per sample, or −1 for a control. */
   free: Int32Array;
   freeCount: number;
+  /** The drawn shape about p̄ (its anchored samples' centroid if any, else all's): pₖ − p̄. */
+  restC: Float64Array;
+  /** Anchored samples in the run. */
+  anchoredCount: number;
+  /** Whether those are spread out, so that they alone fix the run's turn. */
+  anchorsTurn: boolean;
   /** Local coordinates (xᵢ, yᵢ) of each interior sample in its triple. */
   lx: Float64Array;
   ly: Float64Array;
@@ -46,6 +77,8 @@ export interface RigidSegment {
   restEdge: Float64Array;
   step1: BandMatrix | null;
   step2: BandMatrix | null;
+  /** Anchored samples, which nothing here moves. */
+  anchored: Uint8Array;
   // Scratch, allocated once.
   v: Float64Array;
   rhs1: Float64Array;
@@ -96,10 +129,34 @@ export function createRigidSegment(
     restEdge[k * 2 + 1] = p[k * 2 + 3] - p[k * 2 + 1];
     restLength[k] = length(restEdge[k * 2], restEdge[k * 2 + 1]);
   }
+  const anchoredHere = anchored.slice(i0, i1 + 1);
+  let anchoredCount = 0;
+  for (let k = 0; k < m; k++) anchoredCount += anchoredHere[k] ? 1 : 0;
+  let cx = 0;
+  let cy = 0;
+  for (let k = 0; k < m; k++) {
+    if (anchoredCount > 0 && !anchoredHere[k]) continue;
+    cx += p[k * 2];
+    cy += p[k * 2 + 1];
+  }
+  cx /= anchoredCount > 0 ? anchoredCount : m;
+  cy /= anchoredCount > 0 ? anchoredCount : m;
+  const restC = new Float64Array(m * 2);
+  let anchorSpread = 0;
+  for (let k = 0; k < m; k++) {
+    restC[k * 2] = p[k * 2] - cx;
+    restC[k * 2 + 1] = p[k * 2 + 1] - cy;
+    if (anchoredHere[k]) anchorSpread += restC[k * 2] ** 2 + restC[k * 2 + 1] ** 2;
+  }
   const seg: RigidSegment = {
     m,
     free,
     freeCount,
+    restC,
+    anchoredCount,
+    // A spread below a millionth of a px² is one point: it fixes no turn.
+    anchorsTurn: anchorSpread > 1e-12,
+    anchored: anchoredHere,
     lx,
     ly,
     restLength,
@@ -189,7 +246,8 @@ function buildStep2(seg: RigidSegment): BandMatrix {
 
 /**
  * Apply the constraint to the segment's samples starting at `start` in `xy`, in
- * place: free samples move toward the as-rigid-as-possible shape by `strength` (0..1).
+ * place: the run moves toward one rigid placement of its drawn shape by `strength`
+ * (0..1); anchored samples stay. Allocates nothing.
  */
 export function solveRigidSegment(
   seg: RigidSegment,
@@ -197,8 +255,16 @@ export function solveRigidSegment(
   start: number,
   strength: number,
 ): void {
-  const { m, free, freeCount, lx, ly, v, rhs1, rhsX, rhsY, t, restLength, restEdge } = seg;
-  if (freeCount === 0 || strength <= 0 || !seg.step1 || !seg.step2) return;
+  if (seg.m < 2 || !(strength > 0)) return;
+  if (strength > 1) strength = 1;
+  if (seg.freeCount > 0) solveArap(seg, xy, start, strength);
+  fitRigid(seg, xy, start, strength);
+}
+
+/** Step 1 of the comment above: the paper's ARAP, blended in xy by `strength`. */
+function solveArap(seg: RigidSegment, xy: Float64Array, start: number, strength: number): void {
+  const { m, free, lx, ly, v, rhs1, rhsX, rhsY, t, restLength, restEdge } = seg;
+  if (!seg.step1 || !seg.step2) return;
   for (let k = 0; k < m * 2; k++) v[k] = xy[start * 2 + k];
 
   // Step 1: similarity. RHS = ε·v_now − Σ Bₐᵀ·B_c·v_c over control vertices c.
@@ -279,5 +345,54 @@ export function solveRigidSegment(
     const i = (start + k) * 2;
     xy[i] += (rhsX[f] - xy[i]) * strength;
     xy[i + 1] += (rhsY[f] - xy[i + 1]) * strength;
+  }
+}
+
+/**
+ * Step 2 of the comment above: the rigid motion g of the drawn run that fits its
+ * samples in xy best (Procrustes, about the anchors if any), and every sample that is
+ * not anchored moved toward g(p) by `strength`.
+ */
+function fitRigid(seg: RigidSegment, xy: Float64Array, start: number, strength: number): void {
+  const { m, restC, anchored, anchoredCount, anchorsTurn } = seg;
+  const o = start * 2;
+  // f̄: the anchored samples' centroid, or all samples'.
+  let fx = 0;
+  let fy = 0;
+  for (let k = 0; k < m; k++) {
+    if (anchoredCount > 0 && !anchored[k]) continue;
+    fx += xy[o + k * 2];
+    fy += xy[o + k * 2 + 1];
+  }
+  fx /= anchoredCount > 0 ? anchoredCount : m;
+  fy /= anchoredCount > 0 ? anchoredCount : m;
+  // c = Σ conj(p − p̄)·(f − f̄), over the anchored samples if they fix the turn.
+  let ca = 0;
+  let cb = 0;
+  for (let k = 0; k < m; k++) {
+    if (anchorsTurn && !anchored[k]) continue;
+    const px = restC[k * 2];
+    const py = restC[k * 2 + 1];
+    const qx = xy[o + k * 2] - fx;
+    const qy = xy[o + k * 2 + 1] - fy;
+    ca += px * qx + py * qy;
+    cb += px * qy - py * qx;
+  }
+  const len = length(ca, cb);
+  const ok = len > 0 && len < Infinity;
+  const ra = ok ? ca / len : 1;
+  const rb = ok ? cb / len : 0;
+  for (let k = 0; k < m; k++) {
+    if (anchored[k]) continue;
+    const px = restC[k * 2];
+    const py = restC[k * 2 + 1];
+    const gx = fx + ra * px - rb * py;
+    const gy = fy + rb * px + ra * py;
+    // Non-finite input (near overflow) is left as it is.
+    if (!Number.isFinite(gx) || !Number.isFinite(gy)) continue;
+    const i = o + k * 2;
+    // At full strength, g itself (f + (g − f)·1 could be off by an ulp).
+    xy[i] = strength === 1 ? gx : xy[i] + (gx - xy[i]) * strength;
+    xy[i + 1] = strength === 1 ? gy : xy[i + 1] + (gy - xy[i + 1]) * strength;
   }
 }

@@ -234,7 +234,7 @@ function stepLayer(layer: LayerState, t: number, probe?: (stage: Stage) => void)
   for (const st of strokes) {
     if (!st.dynamic || st.meshed) continue;
     resampleStroke(st);
-    limitTurns(st);
+    limitTurns(st, doc.rigidity);
   }
   probe?.('resample');
 
