@@ -1,5 +1,6 @@
 import { length } from './length.ts';
 import { createMeshRigidity, solveMeshRigidity, type MeshRigidity } from './meshRigidity.ts';
+import { createRigidRegions, holdRigidRegions, type RigidRegions } from './rigidRegions.ts';
 
 /**
  * The mesh of a filled or textured stroke: its outline samples and interior
@@ -16,13 +17,19 @@ export interface StrokeMesh {
   /** Unique edges of the triangles, [a, b, …] with a < b. */
   edges: Uint32Array;
   edgeRest: Float64Array;
-  /** The as-rigid-as-possible solver, factorized once; null with no free vertex. */
+  /**
+   * The as-rigid-as-possible solver of the whole mesh, factorized once; null with no
+   * free vertex, or where rigidity is painted (then `regions` acts instead).
+   */
   rigidity: MeshRigidity | null;
+  /** The painted rigid regions; null if nothing of the outline is painted rigid. */
+  regions: RigidRegions | null;
 }
 
 /**
  * Edges and solver for `vertexCount` vertices at rest positions `rest`, with
- * `triangleCount` triangles; `anchored` vertices are the rigidity's controls.
+ * `triangleCount` triangles; `anchored` vertices are the rigidity's controls, and the
+ * first `outlineCount` vertices (the outline) are painted rigid where `rigid` says.
  */
 export function createStrokeMesh(
   rest: Float64Array,
@@ -30,6 +37,8 @@ export function createStrokeMesh(
   triangles: Uint32Array,
   triangleCount: number,
   anchored: Uint8Array,
+  rigid: Uint8Array | null = null,
+  outlineCount = 0,
 ): StrokeMesh {
   const seen = new Set<number>();
   const edges: number[] = [];
@@ -52,13 +61,16 @@ export function createStrokeMesh(
     const b = edgeArr[e * 2 + 1];
     edgeRest[e] = length(rest[b * 2] - rest[a * 2], rest[b * 2 + 1] - rest[a * 2 + 1]);
   }
+  const regions = rigid
+    ? createRigidRegions(rest, vertexCount, outlineCount, rigid, anchored, edgeArr)
+    : null;
   let free = 0;
   for (let i = 0; i < vertexCount; i++) if (!anchored[i]) free++;
   const rigidity =
-    free > 0 && triangleCount > 0
+    free > 0 && triangleCount > 0 && !regions
       ? createMeshRigidity(rest, vertexCount, triangles, triangleCount, anchored)
       : null;
-  return { edges: edgeArr, edgeRest, rigidity };
+  return { edges: edgeArr, edgeRest, rigidity, regions };
 }
 
 /**
@@ -95,7 +107,31 @@ export function stretchMesh(
   }
 }
 
-/** Rigidity over the mesh's triangles, blended with the flow-moved positions by `strength`. */
-export function stiffenMesh(mesh: StrokeMesh, xy: Float64Array, strength: number): void {
-  if (mesh.rigidity && strength > 0) solveMeshRigidity(mesh.rigidity, xy, strength);
+/**
+ * Rigidity on the mesh, blended with the flow-moved positions by `strength` (s): its
+ * painted regions held in their drawn form, or with none painted the whole mesh pulled
+ * toward the as-rigid-as-possible shape its anchors give (by s, as the paper blends).
+ *
+ * A painted region is blended by 1 − (1 − s)^n, n the layer's stretch iterations (at
+ * least 1). Why: the stretch stage before this one has just pulled every edge along
+ * the region's border toward the free cloth n times; in position-based dynamics a
+ * constraint of stiffness s projected in each of n iterations has the effect
+ * 1 − (1 − s)^n (Müller et al. 2007), so this lets the region stand against the
+ * stretch as one more constraint of the same solver would. Blended by s alone, a
+ * region on the Cloth recipe (s = 0.1, n = 14) bent more than the same part of a flag
+ * with nothing painted (13.4 against 5.3 px). A line's rigid run feels the stretch at
+ * its two ends only, and keeps the paper's s (rigidity.ts).
+ */
+export function stiffenMesh(
+  mesh: StrokeMesh,
+  xy: Float64Array,
+  strength: number,
+  iterations = 1,
+): void {
+  if (!(strength > 0)) return;
+  if (mesh.regions) {
+    const n = iterations >= 1 ? Math.floor(iterations) : 1;
+    const s = strength >= 1 ? 1 : 1 - (1 - strength) ** n;
+    holdRigidRegions(mesh.regions, xy, s);
+  } else if (mesh.rigidity) solveMeshRigidity(mesh.rigidity, xy, strength);
 }

@@ -213,7 +213,8 @@ export function compileStroke(doc: Stroke, meshFills = true): StrokeState {
     drawn: s.xy.slice(0, n0 * 2),
     drawnArc: arcLengths(s.xy, n0, smp.closed),
   };
-  if (doc.dynamic) findRigidSegments(state);
+  // A mesh's painted rigidity acts on its regions (strokeMesh.ts), not along its outline.
+  if (doc.dynamic && !meshed) findRigidSegments(state);
   return state;
 }
 

@@ -103,9 +103,10 @@ export function compileStrokeAt(doc: Stroke, offset: Vec, meshFills = true): Str
   const st = compileStroke(doc, meshFills);
   if (st.meshed) {
     const interior = st.vertexCount - st.count;
-    const { home, anchored } = st.s;
+    const { home, anchored, rigid } = st.s;
     st.triangleCount = triangulateOutline(home, st.count, st.triangles, interior);
-    st.mesh = createStrokeMesh(home, st.vertexCount, st.triangles, st.triangleCount, anchored);
+    const { vertexCount, triangles, triangleCount, count } = st;
+    st.mesh = createStrokeMesh(home, vertexCount, triangles, triangleCount, anchored, rigid, count);
   }
   placeAnchored(st, offset);
   return st;
@@ -223,7 +224,7 @@ function stepLayer(layer: LayerState, t: number, probe?: (stage: Stage) => void)
     for (const st of strokes) {
       if (!st.dynamic) continue;
       if (st.segments.length > 0) applyRigidity(st, doc.rigidity);
-      if (st.mesh) stiffenMesh(st.mesh, st.s.xy, doc.rigidity);
+      if (st.mesh) stiffenMesh(st.mesh, st.s.xy, doc.rigidity, doc.stretch);
     }
   }
   probe?.('rigidity');
