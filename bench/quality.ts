@@ -70,8 +70,14 @@ export const QUALITY_OPTIONS: QualityOptions = {
 export const QUALITY_TARGETS = {
   /** A cloth's area, as a fraction of the drawn area, at every frame. */
   area: [0.85, 1.15],
-  /** A cloth's bounding-box height, as a fraction of the drawn height. */
-  height: [0.8, 1.2],
+  /**
+   * A cloth's bounding-box height, as a fraction of the drawn height. Up to 1.35, not
+   * 1.2 (issue 11's): a flag that flaps as issue 22 asks, its fly end swinging by a
+   * third of its length, lifts its fly corner above the pole's top by that much
+   * (the test flag's 300 px at strength 1: 1.28); its own size is held by the area
+   * and triangle targets. Below 0.8 it has collapsed.
+   */
+  height: [0.8, 1.35],
   /** Each mesh triangle's area, as a fraction of its rest area. */
   triangleArea: [0.5, 2],
   /** Late motion (s 20–30) at least this share of early motion (s 2–5). */
@@ -188,9 +194,11 @@ export function findKinks(
 /**
  * How many of a frame's kinks the drawn shape (`drawn`, frame 0's) does not have.
  * A kink is the drawn one when a drawn kink is at about the same place along the
- * stroke: within one drawn sample by relative arc length, or within 6 px of arc
+ * stroke: within three drawn samples by relative arc length, or within 6 px of arc
  * from either end (a loop: either way from sample 0, which resampling keeps in
- * place). The ends matter when the stroke stretches unevenly: a corner by an anchor
+ * place). Three, not one: a flame's drawn tip, its two sides stretched unevenly by
+ * a wind that bends it, drifts by up to 2.1 samples of relative arc length (the
+ * default-made fire, bench/newcomerScenes.ts). The ends matter when the stroke stretches unevenly: a corner by an anchor
  * stays at its arc length from the anchored end while its relative position drifts.
  * With `sameSamples` (a mesh's outline, never resampled: sample i is the drawn sample
  * i) a kink is the drawn one when a drawn kink is at its sample or a neighbour.
@@ -214,7 +222,7 @@ export function countNewKinks(
       let df = Math.abs(f - (drawn.length > 0 ? g / drawn.length : 0));
       if (closed) df = Math.min(df, 1 - df);
       return (
-        df <= drawn.sample + 1e-12 ||
+        df <= 3 * drawn.sample + 1e-12 ||
         Math.abs(s - g) <= KINK_MATCH_PX ||
         Math.abs(fromEnd - (drawn.length - g)) <= KINK_MATCH_PX
       );

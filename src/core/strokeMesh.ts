@@ -24,6 +24,12 @@ export interface StrokeMesh {
   triangles: Uint32Array;
   restArea: Float64Array;
   /**
+   * Tethers (fold's), per vertex: the anchored vertex nearest it at rest, or −1, and
+   * how far from it the vertex may get (its rest distance × TETHER_SLACK).
+   */
+  tetherTo: Int32Array;
+  tetherLength: Float64Array;
+  /**
    * The as-rigid-as-possible solver of the whole mesh, factorized once; null with no
    * free vertex, or where rigidity is painted (then `regions` acts instead).
    */
@@ -84,11 +90,22 @@ export function createStrokeMesh(
   const restArea = new Float64Array(triangleCount);
   for (let t = 0; t < triangleCount; t++)
     restArea[t] = signedArea(rest, tris[t * 3], tris[t * 3 + 1], tris[t * 3 + 2]);
+  const { tetherTo, tetherLength } = createTethers(rest, vertexCount, anchored);
   const rigidity =
     free > 0 && triangleCount > 0 && !regions
       ? createMeshRigidity(rest, vertexCount, triangles, triangleCount, anchored)
       : null;
-  return { edges: edgeArr, edgeRest, edgeInner, triangles: tris, restArea, rigidity, regions };
+  return {
+    edges: edgeArr,
+    edgeRest,
+    edgeInner,
+    triangles: tris,
+    restArea,
+    tetherTo,
+    tetherLength,
+    rigidity,
+    regions,
+  };
 }
 
 /**
@@ -101,10 +118,14 @@ export function createStrokeMesh(
  * other shrink), so a flag only turns about its pole as a stiff board. Drawn, a
  * waving flag's cloth folds and is foreshortened: its inner edges shorten freely. So
  * with fold f an inner edge that is shorter than its rest takes only (1 − f) of its
- * correction (outline edges and stretched inner edges keep all of theirs), and every
- * other sweep each triangle is taken f of the way back to its rest area, the
+ * correction (outline edges and stretched inner edges keep all of theirs), and each
+ * sweep begins by taking every triangle f of the way back to its rest area, the
  * position-based area constraint C = A − A₀ (∇ₐA = ½·(p_c − p_b)⊥, and so on round
- * the triangle; Müller et al. 2007), so nothing that shortens can collapse or flip.
+ * the triangle; Müller et al. 2007), so nothing that shortens can collapse or flip
+ * (taken every other sweep, a wind of strength 1 flipped 158 triangles of the test
+ * flag in 20 s and its outline crossed itself). And every fourth sweep each vertex is held on its tether (holdTethers): a cloth
+ * of few sweeps keeps its length, so its parts can move on their own and waves run
+ * along it instead of the whole flag turning about its pole.
  * Fold 0 is the stretch above, bit for bit.
  */
 export function stretchMesh(
@@ -118,7 +139,8 @@ export function stretchMesh(
   const m = edgeRest.length;
   const give = 1 - fold;
   for (let it = 0; it < iterations; it++) {
-    if (fold > 0 && it % 2 === 1) keepAreas(mesh, xy, anchored, fold);
+    if (fold > 0) keepAreas(mesh, xy, anchored, fold);
+    if (fold > 0 && it % 4 === 0) holdTethers(mesh, xy);
     for (let e = 0; e < m; e++) {
       const i = edges[e * 2];
       const j = edges[e * 2 + 1];
@@ -209,5 +231,61 @@ function keepAreas(mesh: StrokeMesh, xy: Float64Array, anchored: Uint8Array, k: 
     xy[b * 2 + 1] += fb * s * gby;
     xy[c * 2] += fc * s * gcx;
     xy[c * 2 + 1] += fc * s * gcy;
+  }
+}
+
+/** A tethered vertex may get this much farther from its anchor than at rest. */
+export const TETHER_SLACK = 1.02;
+
+/**
+ * Each free vertex's tether: the anchored vertex nearest it at rest (straight-line
+ * distance; a mesh with no anchor has none), and the length it may reach.
+ */
+function createTethers(
+  rest: Float64Array,
+  vertexCount: number,
+  anchored: Uint8Array,
+): { tetherTo: Int32Array; tetherLength: Float64Array } {
+  const tetherTo = new Int32Array(vertexCount).fill(-1);
+  const tetherLength = new Float64Array(vertexCount);
+  const anchors: number[] = [];
+  for (let i = 0; i < vertexCount; i++) if (anchored[i]) anchors.push(i);
+  if (anchors.length === 0) return { tetherTo, tetherLength };
+  for (let i = 0; i < vertexCount; i++) {
+    if (anchored[i]) continue;
+    let best = -1;
+    let bestD = Infinity;
+    for (const a of anchors) {
+      const d = length(rest[i * 2] - rest[a * 2], rest[i * 2 + 1] - rest[a * 2 + 1]);
+      if (d < bestD) {
+        bestD = d;
+        best = a;
+      }
+    }
+    tetherTo[i] = best;
+    tetherLength[i] = bestD * TETHER_SLACK;
+  }
+  return { tetherTo, tetherLength };
+}
+
+/**
+ * Long-range attachments (Kim, Chentanez and Müller 2012): a vertex farther from its
+ * anchor than its tether's length is put back on the tether's circle. Stretch needs
+ * many sweeps to carry an anchor's hold across a mesh; a tether holds at once, so few
+ * sweeps keep a flag its length while its parts still move on their own.
+ */
+function holdTethers(mesh: StrokeMesh, xy: Float64Array): void {
+  const { tetherTo, tetherLength } = mesh;
+  for (let i = 0; i < tetherTo.length; i++) {
+    const a = tetherTo[i];
+    if (a < 0) continue;
+    const dx = xy[i * 2] - xy[a * 2];
+    const dy = xy[i * 2 + 1] - xy[a * 2 + 1];
+    const d = length(dx, dy);
+    const l = tetherLength[i];
+    if (!(d > l)) continue;
+    const k = l / d;
+    xy[i * 2] = xy[a * 2] + dx * k;
+    xy[i * 2 + 1] = xy[a * 2 + 1] + dy * k;
   }
 }

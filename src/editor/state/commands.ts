@@ -88,7 +88,18 @@ export const clearLayer =
   };
 
 export const setLayer =
-  <K extends 'name' | 'visible' | 'running' | 'stretch' | 'rigidity' | 'elasticity' | 'flutter'>(
+  <
+    K extends
+      | 'name'
+      | 'visible'
+      | 'running'
+      | 'stretch'
+      | 'rigidity'
+      | 'elasticity'
+      | 'flutter'
+      | 'swing'
+      | 'fold',
+  >(
     id: string,
     key: K,
     value: Layer[K],
@@ -100,7 +111,7 @@ export const setLayer =
 
 /**
  * A layer's material, and with a recipe (null for Custom) its stretch, rigidity,
- * elastic pull and flutter, in one edit.
+ * elastic pull, flutter, swing and fold, in one edit.
  */
 export const setMaterial =
   (id: string, material: string, settings: MaterialSettings | null) =>
@@ -113,6 +124,8 @@ export const setMaterial =
     l.rigidity = settings.rigidity;
     l.elasticity = settings.elasticity;
     l.flutter = settings.flutter;
+    l.swing = settings.swing;
+    l.fold = settings.fold;
   };
 
 export const moveLayer =
@@ -182,7 +195,11 @@ export const translateBrush =
 export type BrushNumber = 'interval' | 'speed' | 'strength' | 'size';
 
 export const setBrush =
-  <K extends BrushNumber | 'clockwise' | 'particle'>(id: string, key: K, value: EnergyBrush[K]) =>
+  <K extends BrushNumber | 'clockwise' | 'particle' | 'gust'>(
+    id: string,
+    key: K,
+    value: EnergyBrush[K],
+  ) =>
   (d: D): void => {
     const found = findBrush(d, id);
     if (found) (found.brush as EnergyBrush)[key] = value;

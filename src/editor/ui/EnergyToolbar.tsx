@@ -112,6 +112,7 @@ interface BrushTarget {
   setRandomness(key: BrushNumber, value: number, committing: boolean): void;
   setFade(key: FadedParameter, end: 'in' | 'out', value: number, committing: boolean): void;
   setClockwise(value: boolean): void;
+  setGust(value: number, committing: boolean): void;
   setTint(tint: Tint | null, label: string, key: string, committing: boolean): void;
 }
 
@@ -132,6 +133,7 @@ function brushTarget(store: EditorStore, brush: EnergyBrush): BrushTarget {
       edit(`Change ${key} fade ${end}`, setFade(id, key, end, v), `${key}-fade-${end}`, c),
     setClockwise: (v) =>
       store.getState().edit('Change swirl direction', setBrush(id, 'clockwise', v)),
+    setGust: (v, c) => edit('Change brush gust', setBrush(id, 'gust', v), 'gust', c),
     setTint: (t, label, key, c) => edit(label, setBrushTint(id, t), `tint-${key}`, c),
   };
 }
@@ -148,6 +150,7 @@ function defaultsTarget(settings: BrushSettings, particle: string): BrushTarget 
       update({ fade: { ...settings.fade, [key]: { ...fade, [end]: v } } });
     },
     setClockwise: (clockwise) => update({ clockwise }),
+    setGust: (gust) => update({ gust }),
     setTint: (tint) => update({ tint }),
   };
 }
@@ -309,6 +312,18 @@ function BrushParameters({ store, target, selectedName, selectedId, colour }: Pa
         <span className="params-colour">{colour}</span>
         {/* On the Colour row, so a swirl brush's extra option adds no row: a taller
             toolbar would move the canvas. */}
+        <span className="params-rest">
+          <Slider
+            label="Gust"
+            title="Gusts: how far the brush's strength swells and ebbs over a few seconds; keeps flags, hair and water moving"
+            min={0}
+            max={1}
+            step={0.05}
+            value={settings.gust ?? 0}
+            format={(v) => `${Math.round(v * 100)}%`}
+            onChange={(v, c) => target.setGust(v, c)}
+          />
+        </span>
         {target.particle === 'swirl' && (
           <label className="check params-rest" title="Which way swirl particles turn">
             <input
@@ -393,8 +408,8 @@ function ParameterRowView({
 }
 
 /**
- * The active layer's material (a recipe for the three settings below it) and its
- * stretch, rigidity strength (Figure 12f, g; Figure 15) and elastic pull.
+ * The active layer's material (a recipe for the settings below it) and its stretch,
+ * rigidity strength (Figure 12f, g; Figure 15), elastic pull, flutter, swing and fold.
  */
 function LayerConstraints({ store }: { store: EditorStore }) {
   const layer = useStore(store, (s) =>
@@ -403,7 +418,7 @@ function LayerConstraints({ store }: { store: EditorStore }) {
   const id = layer?.id ?? null;
   const change = (
     label: string,
-    key: 'stretch' | 'rigidity' | 'elasticity' | 'flutter',
+    key: 'stretch' | 'rigidity' | 'elasticity' | 'flutter' | 'swing' | 'fold',
     value: number,
     committing: boolean,
   ) => {
@@ -421,7 +436,7 @@ function LayerConstraints({ store }: { store: EditorStore }) {
     <Section title={layer ? `Layer · ${layer.name}` : 'Layer'} className="constraints">
       <label
         className="material"
-        title="Sets stretch, rigidity, elasticity and flutter for this layer. Cloth and Custom make filled shapes meshes that keep their form; Smoke, Water and Fire make them flow"
+        title="Sets stretch, rigidity, elasticity, flutter, swing and fold for this layer. Cloth and Custom make filled shapes meshes that keep their form; Smoke, Water and Fire make them flow"
       >
         <span>Material</span>
         <select
@@ -480,6 +495,28 @@ function LayerConstraints({ store }: { store: EditorStore }) {
         disabled={!layer}
         format={(v) => v.toFixed(2)}
         onChange={(v, c) => change('Change flutter', 'flutter', v, c)}
+      />
+      <Slider
+        label="Swing"
+        title="How much of its motion a stroke carries into the next frame: pushed strands and cloth swing past their rest and back"
+        min={0}
+        max={0.98}
+        step={0.01}
+        value={layer?.swing ?? 0}
+        disabled={!layer}
+        format={(v) => v.toFixed(2)}
+        onChange={(v, c) => change('Change swing', 'swing', v, c)}
+      />
+      <Slider
+        label="Fold"
+        title="How freely filled shapes fold inside, like cloth rather than card: 0 holds them flat, 1 lets them ripple and fold while keeping their area"
+        min={0}
+        max={1}
+        step={0.05}
+        value={layer?.fold ?? 0}
+        disabled={!layer}
+        format={(v) => v.toFixed(2)}
+        onChange={(v, c) => change('Change fold', 'fold', v, c)}
       />
     </Section>
   );

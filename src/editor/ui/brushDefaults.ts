@@ -9,7 +9,7 @@ import { defaultBrush, type EnergyBrush } from '../../core/index.ts';
 
 export type BrushSettings = Pick<
   EnergyBrush,
-  'interval' | 'speed' | 'size' | 'strength' | 'clockwise' | 'randomness' | 'fade' | 'tint'
+  'interval' | 'speed' | 'size' | 'strength' | 'clockwise' | 'randomness' | 'gust' | 'fade' | 'tint'
 >;
 
 /**
@@ -19,9 +19,26 @@ export type BrushSettings = Pick<
  */
 const NEW_BRUSH_STRENGTH = 0.3;
 
+/**
+ * A new brush's strength swells and ebbs by half over a few seconds (the file's
+ * default is a steady 0): a steady push settles a flag, hair or a stream into one
+ * pose, while gusts keep swinging them, as wind does.
+ */
+const NEW_BRUSH_GUST = 0.5;
+
 function initialSettings(): BrushSettings {
   const { interval, speed, size, clockwise, randomness, fade, tint } = defaultBrush('', []);
-  return { interval, speed, size, strength: NEW_BRUSH_STRENGTH, clockwise, randomness, fade, tint };
+  return {
+    interval,
+    speed,
+    size,
+    strength: NEW_BRUSH_STRENGTH,
+    clockwise,
+    randomness,
+    gust: NEW_BRUSH_GUST,
+    fade,
+    tint,
+  };
 }
 
 /** Replaced immutably (never mutated), so a brush made from it shares nothing it could change. */
