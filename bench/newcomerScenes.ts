@@ -136,20 +136,29 @@ export function newcomerSmoke(): Scene {
 
 export function newcomerFire(): Scene {
   const layer = layerOf('fire');
+  // Drawn as a hand draws a flame: curved sides and a round tip, not a corner.
   const flame = defaultStroke('flame', [
     [600, 520],
-    [580, 460],
-    [600, 400],
-    [630, 330],
-    [650, 400],
-    [690, 450],
+    [584, 480],
+    [583, 440],
+    [594, 400],
+    [609, 366],
+    [620, 346],
+    [628, 336],
+    [636, 333],
+    [643, 338],
+    [650, 356],
+    [662, 396],
+    [682, 440],
+    [690, 480],
     [680, 520],
   ]);
   flame.closed = true;
   flame.fill = '#dc2626';
   flame.color = '#b91c1c';
-  // The base, the closing side from the last point back to the first.
-  flame.anchors = [[0.88, 1]];
+  // The base (the closing side from the last point back to the first) and the foot
+  // of the right side, so the corner between them is held with its neighbours.
+  flame.anchors = [[0.82, 1]];
   layer.strokes = [flame];
   layer.brushes = [
     brushOf('wind', 'wind', [

@@ -194,11 +194,9 @@ export function findKinks(
 /**
  * How many of a frame's kinks the drawn shape (`drawn`, frame 0's) does not have.
  * A kink is the drawn one when a drawn kink is at about the same place along the
- * stroke: within three drawn samples by relative arc length, or within 6 px of arc
+ * stroke: within one drawn sample by relative arc length, or within 6 px of arc
  * from either end (a loop: either way from sample 0, which resampling keeps in
- * place). Three, not one: a flame's drawn tip, its two sides stretched unevenly by
- * a wind that bends it, drifts by up to 2.1 samples of relative arc length (the
- * default-made fire, bench/newcomerScenes.ts). The ends matter when the stroke stretches unevenly: a corner by an anchor
+ * place). The ends matter when the stroke stretches unevenly: a corner by an anchor
  * stays at its arc length from the anchored end while its relative position drifts.
  * With `sameSamples` (a mesh's outline, never resampled: sample i is the drawn sample
  * i) a kink is the drawn one when a drawn kink is at its sample or a neighbour.
@@ -222,7 +220,7 @@ export function countNewKinks(
       let df = Math.abs(f - (drawn.length > 0 ? g / drawn.length : 0));
       if (closed) df = Math.min(df, 1 - df);
       return (
-        df <= 3 * drawn.sample + 1e-12 ||
+        df <= drawn.sample + 1e-12 ||
         Math.abs(s - g) <= KINK_MATCH_PX ||
         Math.abs(fromEnd - (drawn.length - g)) <= KINK_MATCH_PX
       );

@@ -15,6 +15,7 @@ import {
   projectDivergenceFree,
   saveScene,
   formatSceneError,
+  MATERIALS,
   type CustomParticle,
   type EnergyBrush,
   type Layer,
@@ -24,6 +25,12 @@ import {
 } from '../src/core/index.ts';
 
 type XY = [number, number];
+
+/** A material recipe's settings, as the Material menu sets them (without its label). */
+function recipe(name: keyof typeof MATERIALS): Partial<Layer> {
+  const { label: _, ...settings } = MATERIALS[name];
+  return { material: name, ...settings };
+}
 const r1 = (v: number) => Math.round(v * 10) / 10;
 
 function polyline(n: number, f: (t: number) => XY): XY[] {
@@ -172,11 +179,12 @@ function flagBreeze(prefix: string, x: number, top: number, w: number, h: number
         [x + w + 260, top + h / 2],
       ],
       {
-        interval: 14,
-        speed: 4,
-        strength: 0.05,
+        interval: 15,
+        speed: 6,
+        strength: 0.14,
         size: 130,
         randomness: { interval: 0.2, speed: 0, strength: 0.2, size: 0.1 },
+        gust: 0.5,
       },
     ),
     brush(
@@ -186,7 +194,7 @@ function flagBreeze(prefix: string, x: number, top: number, w: number, h: number
         [x - 20, top + 10],
         [x + w + 260, top + 10],
       ],
-      { interval: 30, speed: 4, strength: 0.5, size: 70, clockwise: true },
+      { interval: 30, speed: 6, strength: 0.5, size: 70, clockwise: true },
     ),
     brush(
       id('ripple2'),
@@ -195,18 +203,18 @@ function flagBreeze(prefix: string, x: number, top: number, w: number, h: number
         [x - 20, top + h - 10],
         [x + w + 260, top + h - 10],
       ],
-      { interval: 30, speed: 4, strength: 0.5, size: 70, clockwise: false },
+      { interval: 30, speed: 6, strength: 0.5, size: 70, clockwise: false },
     ),
   ];
 }
 
-// Figure 15: a flag anchored to its pole, strong stretch so it keeps its length and waves.
+// Figure 15: a flag anchored to its pole flaps in a gusting wind, waves running to its fly.
 const flagTop = 140;
 const flagH = 180;
 const flagW = 300;
 const poleX = 200;
 const flag = scene(
-  'Figure 15: a flag fixed to its pole waves in the wind; strong stretch keeps its size.',
+  'Figure 15: a flag fixed to its pole flaps in a gusting wind; it folds, yet keeps its size.',
   {
     width: 800,
     height: 600,
@@ -225,12 +233,8 @@ const flag = scene(
         ],
       }),
       layer('flag', 'Flag', {
-        material: 'cloth',
-        // A mesh: stretch over its edges keeps its area, a light rigidity its form.
-        stretch: 14,
-        rigidity: 0.1,
-        elasticity: 0.005,
-        flutter: 0.8,
+        // A mesh: its triangles keep their area and tethers its length while it folds.
+        ...recipe('cloth'),
         strokes: [
           // Drawn from the top at the pole, along the top, down the fly end, back along the bottom, up the pole.
           stroke(
@@ -283,9 +287,7 @@ const water = scene(
     seed: 7,
     layers: [
       layer('water', 'Water', {
-        material: 'water',
-        stretch: 6,
-        rigidity: 0,
+        ...recipe('water'),
         strokes: strands,
         brushes: [
           brush(
@@ -295,7 +297,7 @@ const water = scene(
               [400, 40],
               [400, 300],
             ],
-            { interval: 10, speed: 4, strength: 0.15, size: 80 },
+            { interval: 10, speed: 4, strength: 0.15, size: 80, gust: 0.5 },
           ),
           brush(
             'left',
@@ -311,6 +313,7 @@ const water = scene(
               strength: 0.18,
               size: 60,
               randomness: { interval: 0.2, speed: 0.1, strength: 0.2, size: 0.2 },
+              gust: 0.5,
             },
           ),
           brush(
@@ -327,6 +330,7 @@ const water = scene(
               strength: 0.18,
               size: 60,
               randomness: { interval: 0.2, speed: 0.1, strength: 0.2, size: 0.2 },
+              gust: 0.5,
             },
           ),
           brush(
@@ -336,7 +340,7 @@ const water = scene(
               [400, 120],
               [400, 420],
             ],
-            { interval: 40, speed: 3, strength: 0.15, size: 40, clockwise: true },
+            { interval: 36, speed: 3, strength: 0.15, size: 40, clockwise: true },
           ),
         ],
       }),
@@ -376,9 +380,9 @@ const fire = scene(
     particles: [explosion],
     layers: [
       layer('fire', 'Fire', {
-        material: 'fire',
+        // More stretch than the recipe's: the bursts would tear the outline apart.
+        ...recipe('fire'),
         stretch: 8,
-        rigidity: 0,
         strokes: [
           stroke('flame', fireOutline(400, 480, 110, 220), {
             closed: true,
@@ -541,34 +545,47 @@ const hair = scene(
     seed: 1,
     layers: [
       layer('back', 'Back hair', {
-        material: 'strand',
-        stretch: 8,
-        rigidity: 0.6,
+        ...recipe('strand'),
         strokes: hairStrands('back', 10, 260, 540, '#78350f', 3),
         brushes: [
           brush(
             'breeze',
             'wind',
             [
-              [200, 300],
-              [700, 360],
+              [200, 340],
+              [700, 400],
             ],
             {
               interval: 18,
               speed: 3,
-              strength: 0.03,
+              strength: 0.05,
               size: 150,
               randomness: { interval: 0.3, speed: 0.1, strength: 0.3, size: 0.1 },
+              gust: 0.5,
             },
           ),
         ],
       }),
       layer('front', 'Front hair', {
-        material: 'strand',
-        stretch: 8,
-        rigidity: 0.6,
+        ...recipe('strand'),
         strokes: hairStrands('front', 8, 290, 510, '#b45309', 11),
         brushes: [
+          brush(
+            'sway',
+            'wind',
+            [
+              [660, 360],
+              [140, 460],
+            ],
+            {
+              interval: 20,
+              speed: 3,
+              strength: 0.05,
+              size: 150,
+              randomness: { interval: 0.3, speed: 0.1, strength: 0.3, size: 0.1 },
+              gust: 0.6,
+            },
+          ),
           brush(
             'twirl',
             'swirl',
@@ -577,16 +594,7 @@ const hair = scene(
               [420, 380],
               [560, 520],
             ],
-            { interval: 30, speed: 2, strength: 0.15, size: 110, clockwise: true },
-          ),
-          brush(
-            'lift',
-            'smoke',
-            [
-              [400, 600],
-              [400, 300],
-            ],
-            { interval: 26, speed: 2.5, strength: 0.12, size: 100 },
+            { interval: 30, speed: 2, strength: 0.08, size: 110, clockwise: true, gust: 0.5 },
           ),
         ],
       }),
@@ -674,9 +682,7 @@ const banner = scene(
         ],
       }),
       layer('banner', 'Banner', {
-        material: 'cloth',
-        stretch: 30,
-        rigidity: 0,
+        ...recipe('cloth'),
         strokes: [
           // From the rod's left end along the top, down the right side, back along the bottom, up.
           stroke(
@@ -711,11 +717,12 @@ const banner = scene(
               [760, 290],
             ],
             {
-              interval: 50,
+              interval: 54,
               speed: 5,
               strength: 0.07,
               size: 150,
               randomness: { interval: 0.3, speed: 0.2, strength: 0.3, size: 0.1 },
+              gust: 0.6,
             },
           ),
           brush(
@@ -725,7 +732,7 @@ const banner = scene(
               [120, 330],
               [720, 330],
             ],
-            { interval: 40, speed: 4, strength: 0.5, size: 60, clockwise: false },
+            { interval: 36, speed: 4, strength: 0.2, size: 60, clockwise: false },
           ),
         ],
         forces: [
@@ -783,11 +790,7 @@ function texturedFlag(id: string, x: number, top: number, w: number, h: number):
       ],
     }),
     layer(id, 'Cloth', {
-      material: 'cloth',
-      stretch: 14,
-      rigidity: 0.1,
-      elasticity: 0.005,
-      flutter: 0.8,
+      ...recipe('cloth'),
       strokes: [
         stroke(
           id,
@@ -841,7 +844,7 @@ const split = (id: string, side: number) =>
       [200 + 40 * side, 390],
       [200 + 150 * side, 530],
     ],
-    { interval: 12, speed: 4, strength: 0.3, size: 70 },
+    { interval: 12, speed: 4, strength: 0.3, size: 70, gust: 0.5 },
   );
 const exercise = scene(
   'Figure 24, the exercise task: water split in the middle, and a cloth made from a given texture.',
@@ -851,9 +854,7 @@ const exercise = scene(
     seed: 2424,
     layers: [
       layer('water', 'Water', {
-        material: 'water',
-        stretch: 6,
-        rigidity: 0,
+        ...recipe('water'),
         strokes: exerciseStrands,
         brushes: [
           brush(
@@ -863,7 +864,7 @@ const exercise = scene(
               [200, 50],
               [200, 300],
             ],
-            { interval: 10, speed: 4, strength: 0.15, size: 80 },
+            { interval: 10, speed: 4, strength: 0.15, size: 80, gust: 0.5 },
           ),
           split('left', -1),
           split('right', 1),

@@ -34,7 +34,8 @@ function loopFigures(stderr: string): { jump: number; meanStep: number } {
 
 describe('energy-brushes render --loop', () => {
   it('writes whole periods after a warm-up and prints a seam no larger than a typical step', async () => {
-    // water: brushes every 40, 12, 12 and 10 frames, so a 120-frame period (2 s at 60 fps).
+    // water: brushes every 36, 12, 12 and 10 frames, three of them gusting (a 540-frame
+    // cycle), so a 540-frame period (9 s at 60 fps).
     const r = await run([
       'render',
       join(EXAMPLES, 'water.json'),
@@ -46,14 +47,14 @@ describe('energy-brushes render --loop', () => {
     ]);
     expect(r.code, r.stderr).toBe(0);
     expect(r.stderr).toMatch(
-      /loop: 120 frames \(2 s\) = 1 × period 120 \(LCM of 40, 12, 12, 10\) after a \d+-frame warm-up/,
+      /loop: 540 frames \(9 s\) = 1 × period 540 \(LCM of 540, 36, 12, 12, 10\) after a \d+-frame warm-up/,
     );
     const { jump, meanStep } = loopFigures(r.stderr);
     expect(meanStep).toBeGreaterThan(0);
     expect(jump).toBeLessThanOrEqual(meanStep);
-    // The GIF keeps every 2nd frame (60 fps > 50): 60 frames, at a fifth of 800×600.
+    // The GIF keeps every 2nd frame (60 fps > 50): 270 frames, at a fifth of 800×600.
     const gif = readGif(await readFile(join(dir, 'water.gif')));
-    expect(gif).toMatchObject({ frames: 60, width: 160, height: 120, loops: true });
+    expect(gif).toMatchObject({ frames: 270, width: 160, height: 120, loops: true });
   });
 
   it('rounds --frames up to whole periods, and a PNG sequence gets every frame', async () => {
@@ -69,8 +70,9 @@ describe('energy-brushes render --loop', () => {
       '--loop',
     ]);
     expect(r.code, r.stderr).toBe(0);
-    expect(r.stderr).toMatch(/loop: 240 frames \(4 s\) = 2 × period 120/);
-    expect((await readdir(join(dir, 'seq'))).length).toBe(240);
+    // The water's brushes gust: their swells repeat every 9 s (540 frames).
+    expect(r.stderr).toMatch(/loop: 540 frames \(9 s\) = 1 × period 540/);
+    expect((await readdir(join(dir, 'seq'))).length).toBe(540);
   });
 
   it('starts after the warm-up: the first frame of a loop is not the document as drawn', async () => {

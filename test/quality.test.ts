@@ -111,15 +111,6 @@ describe('the quality yardstick', () => {
     expect(countNewKinks(L(120), drawn, false)).toBe(0);
     // A zig a quarter of the way along the first arm is new.
     expect(countNewKinks(L(120, 5), drawn, false)).toBe(1);
-    // A drawn corner drifts along a stroke whose sides stretch unevenly (a flame's tip
-    // in a wind): two samples off by relative arc length it is the drawn one, five off
-    // it is new.
-    const at = (samples: number) => ({
-      ...drawn,
-      at: [drawn.at[0] + samples * drawn.sample * drawn.length],
-    });
-    expect(countNewKinks(at(2), drawn, false)).toBe(0);
-    expect(countNewKinks(at(5), drawn, false)).toBe(1);
   });
 
   it('matches kinks of a loop across its seam', () => {
@@ -156,8 +147,8 @@ describe('the quality yardstick', () => {
     );
     const corners = findKinks(square, square.length / 2, true);
     expect(corners.index).toEqual([0, 10, 20, 30]);
-    const slid = { at: [82], index: [11], length: 240, sample: corners.sample };
-    expect(countNewKinks(slid, corners, true)).toBe(1); // by arc length: 22 px off
+    const slid = { at: [75], index: [11], length: 240, sample: corners.sample };
+    expect(countNewKinks(slid, corners, true)).toBe(1); // by arc length: 15 px off
     expect(countNewKinks(slid, corners, true, true)).toBe(0);
     expect(countNewKinks({ ...slid, index: [12] }, corners, true, true)).toBe(1);
   });

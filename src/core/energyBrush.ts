@@ -193,8 +193,14 @@ export function emitParticles(
   }
 }
 
-/** The periods of a gust's two swells, in seconds: incommensurate, so it never quite repeats. */
-const GUST_PERIODS = [2.9, 4.7];
+/**
+ * The periods of a gust's two swells, in seconds. In the ratio 2 : 3, so together
+ * they repeat every GUST_CYCLE_SECONDS and a seamless loop can span them whole
+ * (planLoop); the phases differ from brush to brush, so brushes gust out of step.
+ */
+const GUST_PERIODS = [3, 4.5];
+/** The swells' common period, s. */
+export const GUST_CYCLE_SECONDS = 9;
 
 /**
  * A brush's gust swells: their phases from its id and the scene's seed (not from its
@@ -213,7 +219,7 @@ function gustSwells(id: string, scene: Scene): { gustPhase: Float64Array; gustRa
 
 /**
  * The gust at a frame: strength × (1 + gust·n(t)), n a smooth swell in [−1, 1] (two
- * sines of incommensurate periods, weighted 0.6 and 0.4). Applied to each particle
+ * sines, of 3 s and 4.5 s, weighted 0.6 and 0.4). Applied to each particle
  * as it is emitted, so a gust travels along the brush with its particles: a wind's
  * swell reaches the strands near its start first, and a flag's pole before its fly.
  */

@@ -36,7 +36,7 @@ export { patchWorld } from './patchWorld.ts';
 export { cloneWorld } from './cloneWorld.ts';
 export type { World, Stage } from './world.ts';
 export { projectDivergenceFree, gridDivergence, divergenceNorm } from './projectDivergenceFree.ts';
-export { PARTICLE_COLORS } from './energyBrush.ts';
+export { GUST_CYCLE_SECONDS, PARTICLE_COLORS } from './energyBrush.ts';
 export { SAMPLE_SPACING } from './sampleStroke.ts';
 export { TIME_STEP } from './influence.ts';
 export { compileForces, addForceVelocity } from './staticForces.ts';

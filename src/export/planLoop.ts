@@ -1,4 +1,4 @@
-import { compile, frameOf, step, type Scene } from '../core/index.ts';
+import { compile, frameOf, GUST_CYCLE_SECONDS, step, type Scene } from '../core/index.ts';
 import { captureShape, meanDisplacement, type FrameShape } from './frameShape.ts';
 
 /** How a seamless loop is cut from a scene's animation (all counts in scene frames). */
@@ -61,7 +61,8 @@ const SEAM_SEARCH_SECONDS = { min: 2, max: 12 };
  * Plans a seamless loop of `scene`. Brushes emit every `interval` frames from frame
  * 0 and motion scripts repeat every duration/speed frames, so the particles (and
  * layer offsets) of frame t + P match those of frame t when P is a common multiple
- * of all of them: the loop spans P (the least common multiple). Parts whose LCM
+ * of all of them: the loop spans P (the least common multiple); brushes that gust
+ * repeat their strengths every 9 s (GUST_CYCLE_SECONDS), one more part. Parts whose LCM
  * would exceed 12 s are left out of it, longest motion first kept; randomized
  * intervals and the strokes' own state never repeat exactly, which the blend
  * absorbs. The warm-up lets every brush's first particle travel its whole path.
@@ -71,6 +72,7 @@ export function planLoop(scene: Scene, options: LoopOptions = {}): LoopPlan {
   const frameStep = Math.max(1, Math.round(options.frameStep ?? 1));
   const parts: PeriodPart[] = [];
   let lifetime = 0;
+  let gusts = false;
   for (const layer of scene.layers) {
     if (!layer.running) continue;
     const m = layer.motion;
@@ -85,8 +87,12 @@ export function planLoop(scene: Scene, options: LoopOptions = {}): LoopPlan {
     for (const b of layer.brushes) {
       parts.push({ what: `brush ${b.id}`, frames: Math.max(1, Math.round(b.interval)) });
       lifetime = Math.max(lifetime, pathLength(b.path) / Math.max(b.speed, 1e-3));
+      gusts ||= (b.gust ?? 0) > 0;
     }
   }
+  // Every gusting brush swells with the same cycle (its phase is its own).
+  if (gusts)
+    parts.push({ what: 'gusts', frames: Math.max(1, Math.round(GUST_CYCLE_SECONDS * fps)) });
   // Motion scripts first (a layer that jumps back shows most), then the longest intervals.
   const motionFirst = [...parts].sort(
     (a, b) =>
