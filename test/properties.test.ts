@@ -1,7 +1,33 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import { compile, frameOf, particleCount, step } from '../src/core/world.ts';
+import type { Scene } from '../src/core/scene.ts';
 import { sceneArb } from './support/sceneArb.ts';
+
+const fraction = fc.double({ min: 0, max: 1, noNaN: true });
+
+/**
+ * sceneArb's documents with the swing, fold and gust extensions set at random in
+ * 0..1 on every layer and brush (1 itself now and then: no damping, all fold).
+ */
+const livelySceneArb: fc.Arbitrary<Scene> = sceneArb.chain((sc) =>
+  fc
+    .record({
+      layers: fc.array(fc.record({ swing: fc.oneof(fraction, fc.constant(1)), fold: fraction }), {
+        minLength: sc.layers.length,
+        maxLength: sc.layers.length,
+      }),
+      gusts: fc.array(fraction, { minLength: 8, maxLength: 8 }),
+    })
+    .map(({ layers, gusts }) => ({
+      ...sc,
+      layers: sc.layers.map((l, i) => ({
+        ...l,
+        ...layers[i],
+        brushes: l.brushes.map((b, k) => ({ ...b, gust: gusts[k % gusts.length] })),
+      })),
+    })),
+);
 
 describe('the step under random documents', () => {
   it('never produces NaN or runaway coordinates, and stays within capacity', () => {
@@ -64,4 +90,37 @@ describe('the step under random documents', () => {
       { numRuns: 10 },
     );
   });
+
+  it('with swing, fold and gust: no NaN or runaway coordinates or velocities, anchors in place', () => {
+    let swinging = 0;
+    fc.assert(
+      fc.property(livelySceneArb, (sc) => {
+        const w = compile(sc);
+        for (let f = 0; f < 200; f++) step(w);
+        for (const l of w.layers) {
+          const { x: ox, y: oy } = l.offset;
+          for (const st of l.strokes) {
+            const { xy, vel, home, anchored } = st.s;
+            for (let i = 0; i < st.vertexCount * 2; i++) {
+              expect(Number.isFinite(xy[i])).toBe(true);
+              expect(Math.abs(xy[i])).toBeLessThan(1e5);
+              if (vel) expect(Number.isFinite(vel[i])).toBe(true);
+            }
+            if (vel) swinging++;
+            if (!st.dynamic) continue;
+            for (let i = 0; i < st.vertexCount; i++) {
+              if (!anchored[i]) continue;
+              expect(xy[i * 2]).toBe(home[i * 2] + ox);
+              expect(xy[i * 2 + 1]).toBe(home[i * 2 + 1] + oy);
+            }
+          }
+          for (let i = 0; i < l.particles.count; i++)
+            expect(Number.isFinite(l.particles.strength[i])).toBe(true);
+        }
+      }),
+      { numRuns: 12, endOnFailure: true },
+    );
+    // The documents must exercise inertia, not only layers that never swing.
+    expect(swinging).toBeGreaterThan(6);
+  }, 120_000);
 });
