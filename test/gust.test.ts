@@ -167,7 +167,7 @@ describe('gustFactor', () => {
   // (freshId), get phases a few hundredths of a turn apart: a scene's brushes gust
   // almost in unison (b1 and b2 at gust 0.7 differ by at most 0.07 over 10 s).
   // Marked as failing until the hash is mixed; then drop `.fails`.
-  it.fails('gives the editor’s ids b1, b2, … phases that look unrelated', () => {
+  it('gives the editor’s ids b1, b2, … phases that look unrelated', () => {
     const turn = (a: number, b: number) => {
       const d = Math.abs(a - b) / (2 * Math.PI);
       return Math.min(d, 1 - d);

@@ -370,7 +370,7 @@ describe('carryMomentum and measureVelocity', () => {
   // gets k = 0, but NaN·0 and ∞·0 are NaN, so the sample's position becomes NaN
   // instead of the velocity being dropped as the comment says. Marked as failing
   // until it is fixed; then drop `.fails`.
-  it.fails('drops a NaN or infinite velocity: the sample stays where it is', () => {
+  it('drops a NaN or infinite velocity: the sample stays where it is', () => {
     const st = restingLine();
     const { xy } = st.s;
     const vel = st.s.vel as Float64Array;
@@ -552,6 +552,31 @@ describe('velocities in copies and patches', () => {
     let carried = 0;
     run(b, 1, (stage) => {
       const xy = b.layers[0].strokes[0].s.xy;
+      if (stage === 'move') before = xy.slice();
+      if (stage === 'inertia')
+        for (let i = 0; i < xy.length; i++) carried += Math.abs(xy[i] - before[i]);
+    });
+    expect(carried).toBe(0);
+  });
+});
+
+describe('swing turned off and on again', () => {
+  it('drops what the strokes carried: turned on again, they start at rest', () => {
+    const doc = pushedStrand({ swing: 0.8 });
+    const world = compile(doc);
+    run(world, 30);
+    // Mid-push: the strand carries motion.
+    expect(Math.max(...velocities(world).map(Math.abs))).toBeGreaterThan(1);
+    const off = structuredClone(doc);
+    off.layers[0].swing = 0;
+    patchWorld(world, off);
+    run(world, 1);
+    expect(world.layers[0].strokes[0].s.vel).toBeNull();
+    patchWorld(world, doc);
+    let before = new Float64Array(0);
+    let carried = 0;
+    run(world, 1, (stage) => {
+      const xy = world.layers[0].strokes[0].s.xy;
       if (stage === 'move') before = xy.slice();
       if (stage === 'inertia')
         for (let i = 0; i < xy.length; i++) carried += Math.abs(xy[i] - before[i]);

@@ -207,7 +207,7 @@ export const GUST_CYCLE_SECONDS = 9;
  * random stream, which stays as it was), their rates from the scene's frame rate.
  */
 function gustSwells(id: string, scene: Scene): { gustPhase: Float64Array; gustRate: Float64Array } {
-  const h = hashString(id, scene.seed ^ 0x9e3779b9);
+  const h = mix32(hashString(id, scene.seed ^ 0x9e3779b9));
   const gustPhase = Float64Array.of(
     ((h & 0xffff) / 0x10000) * 2 * Math.PI,
     ((h >>> 16) / 0x10000) * 2 * Math.PI,
@@ -215,6 +215,20 @@ function gustSwells(id: string, scene: Scene): { gustPhase: Float64Array; gustRa
   const fps = scene.fps > 0 ? scene.fps : 60;
   const gustRate = Float64Array.from(GUST_PERIODS, (p) => (2 * Math.PI) / (p * fps));
   return { gustPhase, gustRate };
+}
+
+/**
+ * murmur3's finalizer: every bit of the result depends on every bit of h. FNV-1a
+ * alone changes little for a change in the last character, so the editor's brushes
+ * b1, b2, … got phases a few hundredths of a turn apart and gusted in unison.
+ */
+function mix32(h: number): number {
+  h ^= h >>> 16;
+  h = Math.imul(h, 0x85ebca6b);
+  h ^= h >>> 13;
+  h = Math.imul(h, 0xc2b2ae35);
+  h ^= h >>> 16;
+  return h >>> 0;
 }
 
 /**

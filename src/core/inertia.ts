@@ -44,11 +44,12 @@ export function carryMomentum(st: StrokeState, swing: number): void {
     vel[i * 2 + 1] = y;
     if (anchored[i]) continue;
     const speed = length(vx, vy);
-    // A NaN speed fails both tests: such a velocity is dropped.
     if (!(speed <= MAX_CARRIED_SPEED)) {
-      const k = speed > MAX_CARRIED_SPEED && speed < Infinity ? MAX_CARRIED_SPEED / speed : 0;
-      vx *= k;
-      vy *= k;
+      // Too fast: capped. Not finite (NaN fails both tests): dropped, as 0·NaN is NaN.
+      const finite = speed > MAX_CARRIED_SPEED && speed < Infinity;
+      const k = finite ? MAX_CARRIED_SPEED / speed : 0;
+      vx = finite ? vx * k : 0;
+      vy = finite ? vy * k : 0;
     }
     xy[i * 2] = x + swing * vx;
     xy[i * 2 + 1] = y + swing * vy;
@@ -62,7 +63,11 @@ export function measureVelocity(st: StrokeState): void {
   for (let i = 0; i < st.vertexCount * 2; i++) vel[i] = xy[i] - vel[i];
 }
 
-/** A stroke at rest: no carried motion (after a reset of its samples, a drag, a patch). */
+/**
+ * A stroke at rest: no carried motion. Its velocities are dropped; carryMomentum
+ * starts them again, at rest, when its layer swings.
+ */
 export function stopInertia(st: StrokeState): void {
-  for (const s of [st.s, st.spare]) s.vel?.fill(0);
+  st.s.vel = null;
+  st.spare.vel = null;
 }

@@ -25,7 +25,7 @@ import { addForceVelocity, compileForces, type CompiledForce } from './staticFor
 import type { Vec } from './fields.ts';
 import { length } from './length.ts';
 import { applyTint, enableTint, TINT_STRIDE } from './tint.ts';
-import { carryMomentum, measureVelocity } from './inertia.ts';
+import { carryMomentum, measureVelocity, stopInertia } from './inertia.ts';
 
 /** The stages of one step, in order (DESIGN §3). */
 export const STAGES = [
@@ -148,6 +148,8 @@ function stepLayer(layer: LayerState, t: number, probe?: (stage: Stage) => void)
   // 3b. Inertia (an extension): free samples keep a share of last frame's motion.
   const swing = doc.swing ?? 0;
   if (swing > 0) for (const st of strokes) if (st.dynamic) carryMomentum(st, swing);
+  // Swing turned off: what the strokes carried is dropped, so turned on again they start at rest.
+  if (!(swing > 0)) for (const st of strokes) if (st.s.vel) stopInertia(st);
   probe?.('inertia');
 
   // 4. Influence: p′ = p + t_g·v(s) for every free dynamic sample, v from the
