@@ -69,8 +69,12 @@ export function newcomerFlag(): Scene {
   ]);
   cloth.closed = true;
   cloth.fill = '#dc2626';
-  // The pole side, the outline's first side: 180 of its 960 px.
-  cloth.anchors = [[0, 180 / 960]];
+  // The pole side, the outline's first side (180 of its 960 px), as the Anchor brush
+  // paints it: with 15 px of the top and bottom edges by the pole's ends.
+  cloth.anchors = [
+    [0, 195 / 960],
+    [945 / 960, 1],
+  ];
   layer.strokes = [cloth];
   layer.brushes = [
     brushOf('wind', 'wind', [

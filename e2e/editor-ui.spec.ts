@@ -264,44 +264,34 @@ test('the global tools switch the contextual toolbar', async ({ page }) => {
   await expect(design.getByRole('button', { name: 'Save particle' })).toBeVisible();
 });
 
-test('Material sets the layer’s stretch, rigidity, elasticity and flutter in one undoable edit', async ({
+test('Material sets the layer’s stretch, rigidity, elasticity, flutter, swing and fold in one undoable edit', async ({
   page,
 }) => {
   await button(page, 'Energy brush').click();
   const material = page.getByRole('combobox', { name: 'Material' });
   const value = (name: string) =>
     page.getByRole('slider', { name, exact: true }).evaluate((e) => (e as HTMLInputElement).value);
+  const SLIDERS = ['Stretch', 'Rigidity strength', 'Elasticity', 'Flutter', 'Swing', 'Fold'];
+  const values = async () => Promise.all(SLIDERS.map(value));
   // The smoke example's layer names its material, with values of its own.
   await expect(material).toHaveValue('smoke');
-  const before = [
-    await value('Stretch'),
-    await value('Rigidity strength'),
-    await value('Elasticity'),
-    await value('Flutter'),
-  ];
+  const before = await values();
   await material.selectOption({ label: 'Cloth' });
   await expect(material).toHaveValue('cloth');
-  await expect.poll(() => value('Stretch')).toBe('14');
-  expect(await value('Rigidity strength')).toBe('0.1');
-  expect(await value('Elasticity')).toBe('0.005');
-  expect(await value('Flutter')).toBe('0.8');
+  await expect.poll(() => value('Stretch')).toBe('12');
+  expect(await values()).toEqual(['12', '0', '0.005', '0.7', '0.8', '0.9']);
   // The values stay editable; the material stays chosen.
   const stretch = page.getByRole('slider', { name: 'Stretch', exact: true });
   await stretch.focus();
   await page.keyboard.press('ArrowRight');
-  await expect.poll(() => value('Stretch')).toBe('15');
+  await expect.poll(() => value('Stretch')).toBe('13');
   await expect(material).toHaveValue('cloth');
   // Two undos: the stretch step, then the whole material change.
   await button(page, 'Undo').click();
-  await expect.poll(() => value('Stretch')).toBe('14');
+  await expect.poll(() => value('Stretch')).toBe('12');
   await button(page, 'Undo').click();
   await expect(material).toHaveValue('smoke');
-  expect([
-    await value('Stretch'),
-    await value('Rigidity strength'),
-    await value('Elasticity'),
-    await value('Flutter'),
-  ]).toEqual(before);
+  expect(await values()).toEqual(before);
 });
 
 test('Pause stops the frame counter and Play starts it again', async ({ page }) => {
@@ -440,7 +430,7 @@ test('a drag of the Stretch slider is one undo step', async ({ page }) => {
 test('settings for new brushes change without touching the document', async ({ page }) => {
   await button(page, 'Energy brush').click();
   const size = page.getByRole('slider', { name: 'Size', exact: true });
-  await expect(size).toHaveValue('60');
+  await expect(size).toHaveValue('80');
   await size.fill('120');
   await expect(size).toHaveValue('120');
   // No brush was selected: the next brush's settings are not an edit of the document.

@@ -20,6 +20,14 @@ export type BrushSettings = Pick<
 const NEW_BRUSH_STRENGTH = 0.3;
 
 /**
+ * A new brush is wider than the format's default size (60): a wind of size 60 along
+ * a 180 px flag pushed only its middle band, and the flag drawn as the README says
+ * (its pole side anchored with the brush, so a little of its top and bottom edges
+ * too) waved with a fly swing of 11 % of its length; at 80 it swings 22 %.
+ */
+const NEW_BRUSH_SIZE = 80;
+
+/**
  * A new brush's strength swells and ebbs by half over a few seconds (the file's
  * default is a steady 0): a steady push settles a flag, hair or a stream into one
  * pose, while gusts keep swinging them, as wind does.
@@ -27,11 +35,11 @@ const NEW_BRUSH_STRENGTH = 0.3;
 const NEW_BRUSH_GUST = 0.5;
 
 function initialSettings(): BrushSettings {
-  const { interval, speed, size, clockwise, randomness, fade, tint } = defaultBrush('', []);
+  const { interval, speed, clockwise, randomness, fade, tint } = defaultBrush('', []);
   return {
     interval,
     speed,
-    size,
+    size: NEW_BRUSH_SIZE,
     strength: NEW_BRUSH_STRENGTH,
     clockwise,
     randomness,
