@@ -9,6 +9,9 @@ import type {
   StrokeView,
 } from '../src/core/index.ts';
 import { draw, FORCE_COLORS, PARTICLE_COLORS, type DrawOptions } from '../src/render/index.ts';
+import { compile, frameOf } from '../src/core/index.ts';
+import { paintedFlagScene } from '../bench/rigidHold.ts';
+import { FLAG } from '../bench/qualityScenes.ts';
 
 // ---- hand-made frames -------------------------------------------------------
 
@@ -518,6 +521,22 @@ describe('draw: constraints and brushes', () => {
     expect(countNear(c, points[13][0], 100, 4, hex('#16a34a'), 30)).toBeGreaterThan(3);
     expect(countNear(c, points[8][0], 100, 4, hex('#dc2626'), 30)).toBe(0);
     expect(countNear(render(frame), points[1][0], 100, 4, hex('#dc2626'), 30)).toBe(0);
+  });
+
+  it('washes a mesh’s painted rigid region green, inside it as well as on its outline', () => {
+    // The flag of bench/rigidHold.ts, its pole-side quarter painted rigid, as compiled.
+    const frame = frameOf(compile(paintedFlagScene(true)));
+    const plain = frameOf(compile(paintedFlagScene(false)));
+    const inRegion: [number, number] = [FLAG.x + 30, FLAG.y + FLAG.height / 2];
+    const free: [number, number] = [FLAG.x + 220, FLAG.y + FLAG.height / 2];
+    const shown = render(frame, { showConstraints: true });
+    const green = (c: Canvas, [x, y]: [number, number]) => pixel(c, x, y)[1];
+    // The fill is red (#dc2626, green 38); the wash lifts the green channel.
+    expect(green(render(frame), inRegion)).toBeLessThan(50);
+    expect(green(shown, inRegion)).toBeGreaterThan(60);
+    expect(green(shown, free)).toBeLessThan(50);
+    // Nothing painted: no wash anywhere.
+    expect(green(render(plain, { showConstraints: true }), inRegion)).toBeLessThan(50);
   });
 
   it('marks a lone constrained sample with a dot, and a run as one band', () => {

@@ -19,7 +19,10 @@ export interface StrokeView {
   width: Float64Array;
   /** 1 where the sample is anchored. */
   anchored: Uint8Array;
-  /** 1 where the sample is under the rigidity constraint. */
+  /**
+   * 1 where the sample is under the rigidity constraint. A mesh's has a flag per
+   * vertex (its outline's first, as in `vertices`): its painted rigid regions.
+   */
   rigid: Uint8Array;
   color: string;
   opacity: number;

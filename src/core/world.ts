@@ -110,6 +110,9 @@ export function compileStrokeAt(doc: Stroke, offset: Vec, meshFills = true): Str
     st.triangleCount = triangulateOutline(home, st.count, st.triangles, interior);
     const { vertexCount, triangles, triangleCount, count } = st;
     st.mesh = createStrokeMesh(home, vertexCount, triangles, triangleCount, anchored, rigid, count);
+    // The interior vertices of painted rigid regions are rigid too (for the display).
+    const regions = st.mesh.regions;
+    if (regions) for (let i = count; i < vertexCount; i++) rigid[i] = regions.inRegion[i];
   }
   placeAnchored(st, offset);
   return st;
@@ -374,7 +377,7 @@ export function frameOf(world: World): Frame {
         xy: st.s.xy.subarray(0, n * 2),
         width: st.s.width.subarray(0, n),
         anchored: st.s.anchored.subarray(0, n),
-        rigid: st.s.rigid.subarray(0, n),
+        rigid: st.s.rigid.subarray(0, st.meshed ? st.vertexCount : n),
         color: d.color,
         opacity: d.opacity,
         fill: d.fill,

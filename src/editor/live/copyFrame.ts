@@ -106,7 +106,7 @@ export function copyFrame(frame: Frame, strokes = true): FrameSnapshot {
     for (const s of kept[i]) {
       doubles += 3 * s.count + (s.vertices?.length ?? 0) + (s.texture?.uv.length ?? 0);
       doubles += s.tint?.length ?? 0;
-      bytes += 2 * s.count;
+      bytes += s.count + s.rigid.length;
       words += s.triangles?.length ?? 0;
     }
     for (const b of layer.brushes) doubles += b.path.length;
@@ -134,7 +134,7 @@ export function copyFrame(frame: Frame, strokes = true): FrameSnapshot {
         xy: f64(s.xy, 2 * s.count),
         width: f64(s.width, s.count),
         anchored: u8(s.anchored, s.count),
-        rigid: u8(s.rigid, s.count),
+        rigid: u8(s.rigid, s.rigid.length),
         color: s.color,
         opacity: s.opacity,
         fill: s.fill,

@@ -119,7 +119,7 @@ export function DrawToolbar({ store }: { store: EditorStore }) {
           </ToggleButton>
           <ToggleButton
             pressed={mode === 'rigidity'}
-            title="Brush over strokes to make them rigid (green)"
+            title="Brush over strokes to make those parts rigid (green): they keep their drawn shape, moved and turned as one piece, as firmly as the layer’s Rigidity says. On a filled shape, paint its edge: the part of the shape nearest the paint holds"
             onClick={() => setMode('rigidity')}
           >
             <span className="dot" style={{ background: RIGID_COLOR }} aria-hidden="true" />

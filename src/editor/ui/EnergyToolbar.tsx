@@ -465,7 +465,7 @@ function LayerConstraints({ store }: { store: EditorStore }) {
       <Slider
         label="Rigidity strength"
         shortLabel="Rigidity"
-        title="Rigidity strength: how strongly rigid parts and filled shapes keep their local shape"
+        title="Rigidity strength: how firmly the parts you painted rigid (green) keep their drawn shape while the rest moves; 0 lets them bend like the rest, 1 keeps them exactly as drawn. On a filled shape with nothing painted, how firmly the whole shape keeps its drawn form"
         min={0}
         max={1}
         step={0.01}
