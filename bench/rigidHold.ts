@@ -101,13 +101,13 @@ export function poleQuarterRanges(): [number, number][] {
 }
 
 /**
- * The cloth flag, its pole-side quarter painted rigid or not, at rigidity 0.1 (the
+ * The cloth flag, its pole-side quarter painted rigid or not, at rigidity 0.7 (strength 0.1; the
  * Cloth recipe has none: with nothing painted it stiffens the whole cloth; an artist
  * who paints a region rigid raises it).
  */
 export function paintedFlagScene(painted: boolean): Scene {
   const scene = flagScene();
-  scene.layers[0].rigidity = 0.1;
+  scene.layers[0].rigidity = 0.7;
   if (painted) scene.layers[0].strokes[0].rigid = poleQuarterRanges();
   return scene;
 }

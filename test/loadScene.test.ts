@@ -34,12 +34,20 @@ import {
   StrokeSchema,
   TextureSchema,
 } from '../src/core/sceneSchema.ts';
-import type { Scene } from '../src/core/scene.ts';
+import { SCENE_VERSION, type Scene } from '../src/core/scene.ts';
+import { migrateScene } from '../src/core/migrations.ts';
 
 const fixture = (name: string): Record<string, unknown> =>
   JSON.parse(readFileSync(new URL(`./fixtures/scenes/${name}`, import.meta.url), 'utf8'));
 
-const HEAD = { format: 'energy-brushes-scene', version: 1 } as const;
+/** A version 1 document as version 2 (migrations.ts). */
+function migrated(doc: Record<string, unknown>): Record<string, unknown> {
+  const r = migrateScene(doc, 1);
+  if (!r.ok) throw new Error('does not migrate');
+  return r.doc;
+}
+
+const HEAD = { format: 'energy-brushes-scene', version: SCENE_VERSION } as const;
 const PNG =
   'data:image/png;base64,iVBORw0KGgoAAAANSUhEUgAAAAEAAAABCAQAAAC1HAwCAAAAC0lEQVR42mNkYAAAAAYAAjCB0C8AAAAASUVORK5CYII=';
 
@@ -77,7 +85,7 @@ function expectWellFormed(r: LoadResult): void {
   if (r.ok) {
     expect(Array.isArray(r.warnings)).toBe(true);
     expect(r.scene.format).toBe('energy-brushes-scene');
-    expect(r.scene.version).toBe(1);
+    expect(r.scene.version).toBe(SCENE_VERSION);
     return;
   }
   expect(r.errors.length).toBeGreaterThan(0);
@@ -182,7 +190,7 @@ describe('defaults', () => {
       visible: true,
       running: true,
       stretch: 4,
-      rigidity: 0.6,
+      rigidity: 0.97,
     });
     expect(scene.layers[0].motion).toBeNull();
   });
@@ -285,9 +293,11 @@ describe('defaults', () => {
 });
 
 describe('round trips', () => {
-  it('every value of the DESIGN §2 example loads unchanged and survives save → load', () => {
-    const doc = fixture('design-example.json');
-    const r = loadScene(doc);
+  it('every value of the DESIGN §2 example loads unchanged (as version 2) and survives save → load', () => {
+    // The example is a version 1 file: it loads as its migration, and nothing else changes.
+    const doc = migrated(fixture('design-example.json'));
+    expect(doc.version).toBe(2);
+    const r = loadScene(fixture('design-example.json'));
     expect(r).toEqual({ ok: true, scene: doc, warnings: [] });
     if (!r.ok) return;
     expect(JSON.parse(saveScene(r.scene))).toEqual(doc);
@@ -353,7 +363,7 @@ describe('round trips', () => {
       .filter((d) => !JSON.stringify(d).includes('"__proto__"'));
     fc.assert(
       fc.property(extras, extras, extras, extras, extras, (e1, e2, e3, e4, e5) => {
-        const doc = structuredClone(fixture('design-example.json')) as unknown as Scene;
+        const doc = migrated(fixture('design-example.json')) as unknown as Scene;
         Object.assign(doc, e1);
         Object.assign(doc.layers[0], e2);
         Object.assign(doc.layers[1].strokes[0], e3);
@@ -398,14 +408,14 @@ describe('format and version', () => {
       {
         path: 'version',
         message:
-          'made by a newer version of Energy Brushes (version 3); this one reads up to version 1',
+          'made by a newer version of Energy Brushes (version 3); this one reads up to version 2',
       },
     ]);
   });
 
   it('refuses a missing or malformed version rather than guess', () => {
     expect(errorsOf({ format: HEAD.format })).toEqual([
-      { path: 'version', message: 'is missing (this tool writes version 1)' },
+      { path: 'version', message: 'is missing (this tool writes version 2)' },
     ]);
     expect(errorsOf({ ...HEAD, version: '1' })[0].message).toBe('must be a whole number, not "1"');
     expect(errorsOf({ ...HEAD, version: 1.5 })[0].message).toBe('must be a whole number, not 1.5');

@@ -45,7 +45,7 @@ const v0to1: Migration = {
 
 describe('the real migration list', () => {
   it('is a chain of numbered steps ending at the current version', () => {
-    // Empty while version 1 is the only one; each step must go up by one to the next.
+    // Each step must go up by one to the next.
     let version = MIGRATIONS.length ? MIGRATIONS[0].from : SCENE_VERSION;
     for (const step of MIGRATIONS) {
       expect(step.from).toBe(version);
@@ -62,13 +62,14 @@ describe('migrateScene', () => {
 
   it('turns the before fixture into the after fixture, without touching its input', () => {
     const copy = structuredClone(before);
-    const r = migrateScene(before, 0, [v0to1]);
+    const r = migrateScene(before, 0, [v0to1], 1);
     expect(r).toEqual({ ok: true, doc: after });
     expect(before).toEqual(copy);
   });
 
   it('is what loadScene runs for an older file: the result loads like the after fixture', () => {
-    const migrated = loadSceneWith(before, [v0to1]);
+    // The made-up step to version 1, then the real ones to this version.
+    const migrated = loadSceneWith(before, [v0to1, ...MIGRATIONS]);
     expect(migrated.ok).toBe(true);
     expect(migrated).toEqual(loadScene(after));
   });
@@ -97,7 +98,7 @@ describe('migrateScene', () => {
       ...v0to1,
       migrate: (doc) => ({ ok: true, doc: { ...doc, width: -5 } }),
     };
-    expect(loadSceneWith(before, [sloppy])).toEqual({
+    expect(loadSceneWith(before, [sloppy, ...MIGRATIONS])).toEqual({
       ok: false,
       errors: [{ path: 'width', message: 'must be at least 1' }],
     });

@@ -1,3 +1,4 @@
+import { rigidityFromStrength } from './rigidityScale.ts';
 import { SCENE_VERSION } from './scene.ts';
 import type { SceneError } from './sceneError.ts';
 
@@ -20,11 +21,34 @@ export interface Migration {
 }
 
 /**
- * The steps from every older version to the current one, in order. Version 1 is the
- * first published format, so there are none yet; when version 2 comes, its step is
- * `{ from: 1, to: 2, … }` here, with before/after fixtures in test/fixtures/scenes.
+ * Version 2: a layer's rigidity is on an even scale (rigidityScale.ts). A version 1
+ * file's value was the constraint's strength itself; it becomes the value whose
+ * strength that is, so the file plays as it did. Values that are not numbers in 0..1
+ * are left for the loader to report at their paths.
  */
-export const MIGRATIONS: readonly Migration[] = [];
+const evenRigidity: Migration = {
+  from: 1,
+  to: 2,
+  description: "layers' rigidity: the constraint's strength s → the even scale's r",
+  migrate(doc) {
+    if (!Array.isArray(doc.layers)) return { ok: true, doc };
+    const layers = doc.layers.map((layer: unknown) => {
+      if (typeof layer !== 'object' || layer === null || Array.isArray(layer)) return layer;
+      const l = layer as Record<string, unknown>;
+      // Version 1's default, for a layer that left it out.
+      const s = l.rigidity === undefined ? 0.6 : l.rigidity;
+      if (typeof s !== 'number' || !(s >= 0 && s <= 1)) return layer;
+      return { ...l, rigidity: rigidityFromStrength(s) };
+    });
+    return { ok: true, doc: { ...doc, layers } };
+  },
+};
+
+/**
+ * The steps from every older version to the current one, in order, each with
+ * before/after fixtures in test/fixtures/scenes.
+ */
+export const MIGRATIONS: readonly Migration[] = [evenRigidity];
 
 /**
  * Bring a document of version `from` up to `target` through `steps`. Fails with an

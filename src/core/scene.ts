@@ -1,5 +1,7 @@
 /**
- * The scene document, version 1 (DESIGN §2): plain data, the only thing saved.
+ * The scene document, version 2 (DESIGN §2: version 1 with its extensions, and a
+ * layer's rigidity on an even scale; migrations.ts reads version 1): plain data, the
+ * only thing saved.
  * Units are canvas pixels with y pointing down; time is in frames.
  *
  * These types describe a document that has passed `loadScene`; every field is
@@ -11,7 +13,7 @@
 export type Extra = { [unknownField: string]: unknown };
 
 export const SCENE_FORMAT = 'energy-brushes-scene';
-export const SCENE_VERSION = 1;
+export const SCENE_VERSION = 2;
 
 export type BuiltinParticle = 'wind' | 'swirl' | 'smoke';
 export const BUILTIN_PARTICLES: readonly BuiltinParticle[] = ['wind', 'swirl', 'smoke'];
@@ -147,6 +149,12 @@ export interface Layer extends Extra {
   visible: boolean;
   running: boolean;
   stretch: number;
+  /**
+   * Rigidity, 0..1 (version 2's even scale): how firmly the parts painted rigid, or
+   * a mesh with none painted, keep their drawn shape; the constraint's strength is
+   * rigidityStrength(rigidity) (rigidityScale.ts), so equal steps change the motion
+   * about equally (0.5 keeps about half of it, 1 none).
+   */
   rigidity: number;
   /**
    * Elastic pull (an extension of v1): the fraction of each free dynamic sample's

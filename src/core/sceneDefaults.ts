@@ -70,7 +70,10 @@ export function defaultForce(
  */
 export const DEFAULT_ELASTICITY = 0.02;
 
-/** An empty, visible, running layer: 4 stretch iterations, rigidity 0.6, the default elastic pull, no motion. */
+/**
+ * An empty, visible, running layer: 4 stretch iterations, rigidity 0.97 (strength
+ * 0.62: version 1's default 0.6 on the even scale), the default elastic pull, no motion.
+ */
 export function defaultLayer(id: string, name: string): Layer {
   return {
     id,
@@ -78,7 +81,7 @@ export function defaultLayer(id: string, name: string): Layer {
     visible: true,
     running: true,
     stretch: 4,
-    rigidity: 0.6,
+    rigidity: 0.97,
     elasticity: DEFAULT_ELASTICITY,
     flutter: 0,
     swing: 0,

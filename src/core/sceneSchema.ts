@@ -1,5 +1,5 @@
 /**
- * The zod schema of scene format version 1 (DESIGN §2): the single description of
+ * The zod schema of scene format version 2 (DESIGN §2; version 1 is migrated): the single description of
  * what a valid document is, from which the loader validates and fills defaults and
  * from which `schema/scene.schema.json` is generated.
  *
@@ -261,7 +261,7 @@ export const LayerSchema = z.looseObject({
   visible: z.boolean().default(true),
   running: z.boolean().default(true),
   stretch: num({ min: 0, max: L.maxStretch, int: true }).default(4),
-  rigidity: num(FRACTION).default(0.6),
+  rigidity: num(FRACTION).default(0.97),
   elasticity: num(FRACTION)
     .default(DEFAULT_ELASTICITY)
     .describe(

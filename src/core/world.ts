@@ -26,6 +26,7 @@ import type { Vec } from './fields.ts';
 import { length } from './length.ts';
 import { applyTint, enableTint, TINT_STRIDE } from './tint.ts';
 import { carryMomentum, measureVelocity, stopInertia } from './inertia.ts';
+import { rigidityStrength } from './rigidityScale.ts';
 
 /** The stages of one step, in order (DESIGN §3). */
 export const STAGES = [
@@ -233,11 +234,13 @@ function stepLayer(layer: LayerState, t: number, probe?: (stage: Stage) => void)
   probe?.('stretch');
 
   // 7. Rigidity: per rigid segment of a line; over a mesh's triangles.
-  if (doc.rigidity > 0) {
+  // The file's rigidity is on an even scale; the constraint takes its strength.
+  const rigidity = rigidityStrength(doc.rigidity);
+  if (rigidity > 0) {
     for (const st of strokes) {
       if (!st.dynamic) continue;
-      if (st.segments.length > 0) applyRigidity(st, doc.rigidity);
-      if (st.mesh) stiffenMesh(st.mesh, st.s.xy, doc.rigidity, doc.stretch);
+      if (st.segments.length > 0) applyRigidity(st, rigidity);
+      if (st.mesh) stiffenMesh(st.mesh, st.s.xy, rigidity, doc.stretch);
     }
   }
   probe?.('rigidity');
@@ -252,7 +255,7 @@ function stepLayer(layer: LayerState, t: number, probe?: (stage: Stage) => void)
   for (const st of strokes) {
     if (!st.dynamic || st.meshed) continue;
     resampleStroke(st);
-    limitTurns(st, doc.rigidity);
+    limitTurns(st, rigidity);
   }
   probe?.('resample');
 

@@ -2,7 +2,7 @@
  * Build complete scene documents in tests without going through the loader, so core
  * tests do not depend on it. Every field has the DESIGN §2 default.
  */
-import type { EnergyBrush, Layer, Scene, Stroke } from '../../src/core/scene.ts';
+import { SCENE_VERSION, type EnergyBrush, type Layer, type Scene, type Stroke } from '../../src/core/scene.ts';
 
 export function stroke(over: Partial<Stroke> & Pick<Stroke, 'points'>): Stroke {
   return {
@@ -54,7 +54,7 @@ export function layer(over: Partial<Layer> = {}): Layer {
 export function scene(over: Partial<Scene> = {}): Scene {
   return {
     format: 'energy-brushes-scene',
-    version: 1,
+    version: SCENE_VERSION,
     width: 640,
     height: 480,
     background: '#ffffff',
