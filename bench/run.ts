@@ -368,6 +368,7 @@ function describe(stage: Stage, m: number, w: Workload): string {
     case 'tint':
     case 'elastic':
     case 'inertia':
+    case 'body':
     case 'velocity':
       return `${num(w.dynamicSamples)} samples of dynamic strokes, ${per(w.dynamicSamples)} per sample`;
   }

@@ -6,6 +6,8 @@ import { packParticleItems } from './influence.ts';
 import { buildParticleGrid } from './particleGrid.ts';
 import { compileForces } from './staticForces.ts';
 import { meshesFills } from './materials.ts';
+import { fitRigidBody } from './rigidBody.ts';
+import type { Vec } from './fields.ts';
 import { compileLayer, compileStrokeAt, type LayerState, type World } from './world.ts';
 
 /**
@@ -66,8 +68,13 @@ function patchLayer(
     const sameKind =
       old !== undefined && old.meshed === isMeshed(sdoc, meshFills, old.drawn.length / 2);
     if (old && sameKind && old.doc === sdoc) return old;
-    if (old && sameKind && GEOMETRY.every((k) => sameValue(old.doc[k], sdoc[k])))
-      return restyle(old, sdoc, meshFills);
+    if (
+      old &&
+      sameKind &&
+      GEOMETRY.every((k) => sameValue(old.doc[k], sdoc[k])) &&
+      keepsBody(old, sdoc)
+    )
+      return restyle(old, sdoc, meshFills, layer.offset);
     return compileStrokeAt(sdoc, layer.offset, meshFills);
   });
 
@@ -112,9 +119,23 @@ function sameValue(a: unknown, b: unknown): boolean {
   return a === b || JSON.stringify(a) === JSON.stringify(b);
 }
 
+/**
+ * Whether a stroke can take its new rigid-body setting on its current samples: turned
+ * off, any stroke (the flow takes over its shape); turned on, a mesh, whose vertices
+ * are still its drawn ones (it snaps to the rigid fit of its shape now). A line turned
+ * on starts again from its drawn shape: resampling has replaced its drawn samples.
+ */
+function keepsBody(st: StrokeState, doc: Stroke): boolean {
+  const body = doc.dynamic && doc.rigidBody === true;
+  return body === st.rigidBody || !body || st.meshed;
+}
+
 /** A stroke whose style changed: same samples, the new document for colour, fill and the like. */
-function restyle(st: StrokeState, doc: Stroke, meshFills: boolean): StrokeState {
+function restyle(st: StrokeState, doc: Stroke, meshFills: boolean, offset: Vec): StrokeState {
   st.doc = doc;
+  const body = doc.dynamic && doc.rigidBody === true;
+  if (body && !st.rigidBody) fitRigidBody(st, offset);
+  st.rigidBody = body;
   // A line that gains a fill on a fluid layer (or loses it) keeps its shape: only how it is drawn changes.
   st.fluidFill = isFluidFill(doc, meshFills, st.drawn.length / 2);
   st.trianglesStale = true;

@@ -44,6 +44,14 @@ export interface Stroke extends Extra {
   texture: Texture | null;
   anchors: Range[];
   rigid: Range[];
+  /**
+   * Rigid body (an extension of v1, beyond the paper, which "does not support (near)
+   * rigid object animations"): the stroke keeps its drawn shape exactly and the flow
+   * moves and turns it as a whole (rigidBody.ts): a leaf on water, a paper boat; one
+   * anchored sample pins it (a lantern on a string), two or more hold it still. The
+   * loader fills it in (false); code may omit it.
+   */
+  rigidBody?: boolean;
 }
 
 export interface Randomness extends Extra {

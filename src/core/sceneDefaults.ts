@@ -29,6 +29,7 @@ export function defaultStroke(id: string, points: Point[]): Stroke {
     texture: null,
     anchors: [],
     rigid: [],
+    rigidBody: false,
   };
 }
 

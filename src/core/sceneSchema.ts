@@ -159,6 +159,12 @@ export const StrokeSchema = z.looseObject({
   texture: TextureSchema.nullable().default(null),
   anchors: ranges().describe('Arc-length ranges, fractions 0..1 of the drawn length.'),
   rigid: ranges(),
+  rigidBody: z
+    .boolean()
+    .default(false)
+    .describe(
+      'Keeps the drawn shape exactly: the flow moves and turns the stroke as a whole; one anchored sample pins it, two or more hold it (an extension of v1).',
+    ),
 });
 
 const fraction0 = () => num(FRACTION).default(0);

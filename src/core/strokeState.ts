@@ -56,6 +56,11 @@ export interface StrokeState {
   dynamic: boolean;
   closed: boolean;
   /**
+   * A dynamic stroke with `rigidBody`: moved and turned as a whole, its drawn shape
+   * kept exactly (rigidBody.ts); never stretched, stiffened, resampled or turn-limited.
+   */
+  rigidBody: boolean;
+  /**
    * Textured, or filled on a layer whose fills keep their form (materials.ts): a mesh
    * of fixed topology, never resampled (strokeMesh.ts).
    */
@@ -214,6 +219,7 @@ export function compileStroke(doc: Stroke, meshFills = true): StrokeState {
     doc,
     dynamic: doc.dynamic,
     closed: smp.closed,
+    rigidBody: doc.dynamic && doc.rigidBody === true,
     meshed,
     fluidFill: isFluidFill(doc, meshFills, n0),
     trianglesStale: true,

@@ -26,6 +26,7 @@ import type { Vec } from './fields.ts';
 import { length } from './length.ts';
 import { applyTint, enableTint, TINT_STRIDE } from './tint.ts';
 import { carryMomentum, measureVelocity, stopInertia } from './inertia.ts';
+import { fitRigidBody } from './rigidBody.ts';
 
 /** The stages of one step, in order (DESIGN §3). */
 export const STAGES = [
@@ -37,6 +38,7 @@ export const STAGES = [
   'tint',
   'elastic',
   'anchor',
+  'body',
   'stretch',
   'rigidity',
   'velocity',
@@ -217,10 +219,15 @@ function stepLayer(layer: LayerState, t: number, probe?: (stage: Stage) => void)
   for (const st of strokes) placeAnchored(st, offset);
   probe?.('anchor');
 
+  // 5b. Rigid bodies (an extension): the drawn shape, moved and turned to fit where
+  // the flow, the pull and the anchors put its vertices. The later shape stages skip them.
+  for (const st of strokes) if (st.rigidBody) fitRigidBody(st, offset);
+  probe?.('body');
+
   // 6. Stretch: along a line's pairs, or over a mesh's edges (then the outline's bend).
   if (doc.stretch > 0) {
     for (const st of strokes) {
-      if (!st.dynamic) continue;
+      if (!st.dynamic || st.rigidBody) continue;
       if (st.mesh) {
         stretchMesh(st.mesh, st.s.xy, st.s.anchored, doc.stretch, doc.fold ?? 0);
         applyBend(st);
@@ -232,7 +239,7 @@ function stepLayer(layer: LayerState, t: number, probe?: (stage: Stage) => void)
   // 7. Rigidity: per rigid segment of a line; over a mesh's triangles.
   if (doc.rigidity > 0) {
     for (const st of strokes) {
-      if (!st.dynamic) continue;
+      if (!st.dynamic || st.rigidBody) continue;
       if (st.segments.length > 0) applyRigidity(st, doc.rigidity);
       if (st.mesh) stiffenMesh(st.mesh, st.s.xy, doc.rigidity, doc.stretch);
     }
@@ -245,9 +252,10 @@ function stepLayer(layer: LayerState, t: number, probe?: (stage: Stage) => void)
 
   // 8. Resample free segments of lines back to the drawn spacing; meshes keep their
   // vertices (their topology and texture coordinates are fixed).
-  // Then no turn sharper than 60° that the drawing does not have (limitTurns).
+  // Then no turn sharper than 60° that the drawing does not have (limitTurns). Rigid
+  // bodies keep their drawn samples.
   for (const st of strokes) {
-    if (!st.dynamic || st.meshed) continue;
+    if (!st.dynamic || st.meshed || st.rigidBody) continue;
     resampleStroke(st);
     limitTurns(st, doc.rigidity);
   }
