@@ -209,6 +209,11 @@ describe('every command is undone and redone exactly', () => {
       (a) => expect(a.layers[1].strokes[0].fill).toBe('#abcdef'),
     ],
     [
+      'setStroke rigidBody',
+      cmd.setStroke('s2', 'rigidBody', true),
+      (a) => expect(a.layers[1].strokes[0].rigidBody).toBe(true),
+    ],
+    [
       'setStroke dynamic',
       cmd.setStroke('s2', 'dynamic', false),
       (a) => expect(a.layers[1].strokes[0].dynamic).toBe(false),

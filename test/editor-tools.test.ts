@@ -462,9 +462,16 @@ function line(
 describe('StrokeTool', () => {
   it('adds one simplified stroke in the draw style, one undo step', () => {
     const { store, ctx } = setup(sceneWith([defaultLayer('l1', 'A')]));
-    store
-      .getState()
-      .set({ drawStyle: { color: '#ff0000', width: 5, opacity: 0.5, dynamic: false, fill: null } });
+    store.getState().set({
+      drawStyle: {
+        color: '#ff0000',
+        width: 5,
+        opacity: 0.5,
+        dynamic: false,
+        rigidBody: true,
+        fill: null,
+      },
+    });
     drag(new StrokeTool(ctx), line(10, 10, 110, 10, 400));
     const [stroke] = store.getState().doc.layers[0].strokes;
     expect(stroke).toMatchObject({
@@ -472,6 +479,7 @@ describe('StrokeTool', () => {
       width: 5,
       opacity: 0.5,
       dynamic: false,
+      rigidBody: true,
       closed: false,
     });
     // 401 positions 0.25 px apart → points ≥ 1.5 px apart.

@@ -232,7 +232,7 @@ export const setFade =
   };
 
 export const setStroke =
-  <K extends 'color' | 'width' | 'opacity' | 'dynamic' | 'fill'>(
+  <K extends 'color' | 'width' | 'opacity' | 'dynamic' | 'rigidBody' | 'fill'>(
     id: string,
     key: K,
     value: Stroke[K],

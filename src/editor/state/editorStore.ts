@@ -19,6 +19,8 @@ export interface DrawStyle {
   width: number;
   opacity: number;
   dynamic: boolean;
+  /** Keep the drawn shape exactly: the flow moves and turns the stroke as a whole (rigidBody.ts). */
+  rigidBody: boolean;
   /** Fill new closed strokes with this colour, or leave them unfilled (null). */
   fill: string | null;
 }
@@ -100,7 +102,14 @@ export function createEditorStore(doc: Scene) {
     history: emptyHistory(),
     tool: 'draw',
     drawMode: 'brush',
-    drawStyle: { color: '#1d4ed8', width: 3, opacity: 1, dynamic: true, fill: null },
+    drawStyle: {
+      color: '#1d4ed8',
+      width: 3,
+      opacity: 1,
+      dynamic: true,
+      rigidBody: false,
+      fill: null,
+    },
     brushParticle: 'smoke',
     activeLayerId: doc.layers[0]?.id ?? null,
     selectedBrushId: null,

@@ -167,6 +167,20 @@ export function DrawToolbar({ store }: { store: EditorStore }) {
             Dynamic
           </ToggleButton>
         </div>
+        <label
+          className="check"
+          title={
+            (selected ? "Keeps this stroke's" : "Keeps new strokes'") +
+            ' drawn shape exactly: the flow moves and turns it as a whole, like a leaf on water; an anchor pins it'
+          }
+        >
+          <input
+            type="checkbox"
+            checked={style.rigidBody}
+            onChange={(e) => setStyle({ rigidBody: e.currentTarget.checked }, true)}
+          />
+          Rigid body
+        </label>
         <div className="segmented">
           <ToggleButton
             pressed={style.fill !== null}
@@ -246,6 +260,7 @@ function strokeTarget(store: EditorStore, stroke: Stroke): StyleTarget {
       width: stroke.width,
       opacity: stroke.opacity,
       dynamic: stroke.dynamic,
+      rigidBody: stroke.rigidBody === true,
       fill: stroke.fill,
     },
     set(patch, committing = false) {

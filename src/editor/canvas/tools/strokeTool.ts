@@ -53,6 +53,7 @@ export class StrokeTool implements CanvasTool {
       width: drawStyle.width,
       opacity: drawStyle.opacity,
       dynamic: drawStyle.dynamic,
+      rigidBody: drawStyle.rigidBody,
       fill: drawStyle.fill,
       closed: drawStyle.fill !== null,
     });

@@ -83,6 +83,7 @@ export class TextureTool implements CanvasTool {
       width: drawStyle.width,
       opacity: drawStyle.opacity,
       dynamic: drawStyle.dynamic,
+      rigidBody: drawStyle.rigidBody,
       fill: null,
       closed: true,
       texture: {
