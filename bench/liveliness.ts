@@ -255,7 +255,11 @@ function startTracks(scene: Scene, frame: Frame, slots: number): LayerTrack[] {
     const dynamic = layer.strokes.filter((s) => s.dynamic && s.count > 0);
     if (dynamic.length === 0) return;
     // A world keeps its layers' strokes in order: the index finds a stroke in later frames.
-    const strokes = dynamic.map((s) => startStroke(s, layer.strokes.indexOf(s), slots));
+    const docs = scene.layers[index]?.strokes ?? [];
+    const body = new Set(docs.filter((d) => d.rigidBody === true).map((d) => d.id));
+    const strokes = dynamic.map((s) =>
+      startStroke(s, layer.strokes.indexOf(s), slots, body.has(s.id)),
+    );
     const material = scene.layers[index]?.material;
     tracks.push({
       index,
@@ -268,11 +272,17 @@ function startTracks(scene: Scene, frame: Frame, slots: number): LayerTrack[] {
   return tracks;
 }
 
-function startStroke(s: StrokeView, index: number, slots: number): StrokeTrack {
+/**
+ * `rigidBody`: the stroke keeps its drawn shape (rigidBody.ts), so it is neither a flag
+ * nor a strand whatever its anchors: those targets measure how a shape bends (waves
+ * along a flag, a tip swinging about its root), which a rigid body never does. It
+ * still counts in its layer's rms and the scene's ink.
+ */
+function startStroke(s: StrokeView, index: number, slots: number, rigidBody = false): StrokeTrack {
   const n = s.count;
   const meshed = s.vertices !== null;
   const anchored = s.anchored.slice(0, n);
-  const role: Role = isFlag(s) ? 'flag' : isStrand(s) ? 'strand' : 'other';
+  const role: Role = rigidBody ? 'other' : isFlag(s) ? 'flag' : isStrand(s) ? 'strand' : 'other';
   return {
     id: s.id,
     index,

@@ -875,7 +875,164 @@ const exercise = scene(
   },
 );
 
-const examples = { smoke, flag, water, fire, hair, torch, banner, cloth, exercise };
+// Beyond the paper (rigid bodies): leaves carried by a stream keep their shape while
+// the current pushes and turns them; a lantern pinned at its hook swings in a breeze.
+/** A leaf: two arcs meeting at pointed tips, `l` long and `w` wide, about (cx, cy), turned by `deg`. */
+function leafOutline(cx: number, cy: number, l: number, w: number, deg: number): XY[] {
+  const a = (deg * Math.PI) / 180;
+  const pts: XY[] = [];
+  const n = 10;
+  for (let k = 0; k < 2 * n; k++) {
+    // Along the top arc from tip to tip, then back along the bottom one.
+    const t = k < n ? k / n : 2 - k / n;
+    const x = (t - 0.5) * l;
+    const y = (k < n ? -1 : 1) * (w / 2) * (1 - (2 * t - 1) ** 2);
+    pts.push([
+      r1(cx + x * Math.cos(a) - y * Math.sin(a)),
+      r1(cy + x * Math.sin(a) + y * Math.cos(a)),
+    ]);
+  }
+  return pts;
+}
+const streamLines: Stroke[] = [];
+for (let k = 0; k < 7; k++) {
+  const y0 = 230 + k * 34;
+  streamLines.push(
+    stroke(
+      `stream${k}`,
+      polyline(16, (t) => [30 + 740 * t, y0 + 5 * Math.sin(2 * Math.PI * (3 * t + k * 0.15))]),
+      { color: k % 2 ? '#0284c7' : '#38bdf8', width: 3, anchors: [[0, 0.04]] },
+    ),
+  );
+}
+const leafDoc = (id: string, xy: XY[], fill: string, color: string) =>
+  stroke(id, xy, { closed: true, fill, color, width: 2, rigidBody: true });
+const current = (id: string, y: number, interval: number) =>
+  brush(
+    id,
+    'wind',
+    [
+      [0, y],
+      [800, y + 10],
+    ],
+    {
+      interval,
+      speed: 4,
+      strength: 0.16,
+      size: 80,
+      randomness: { interval: 0.2, speed: 0.1, strength: 0.2, size: 0.2 },
+      gust: 0.5,
+    },
+  );
+const leafScene = scene(
+  'Beyond the paper: leaves carried by a gusting stream keep their shape as the current pushes and turns them; a lantern pinned at its hook swings in the breeze (rigid bodies).',
+  {
+    width: 800,
+    height: 500,
+    seed: 23,
+    layers: [
+      layer('stream', 'Stream', {
+        ...recipe('water'),
+        strokes: [
+          ...streamLines,
+          leafDoc('leaf1', leafOutline(190, 262, 56, 22, -15), '#84cc16', '#3f6212'),
+          leafDoc('leaf2', leafOutline(420, 330, 50, 20, 20), '#f97316', '#9a3412'),
+          leafDoc('leaf3', leafOutline(540, 400, 46, 18, -35), '#facc15', '#a16207'),
+        ],
+        brushes: [
+          current('upper', 265, 10),
+          current('lower', 380, 12),
+          brush(
+            'eddy',
+            'swirl',
+            [
+              [0, 320],
+              [800, 330],
+            ],
+            { interval: 30, speed: 3, strength: 0.2, size: 45, clockwise: true },
+          ),
+          brush(
+            'backeddy',
+            'swirl',
+            [
+              [0, 420],
+              [800, 410],
+            ],
+            { interval: 40, speed: 3, strength: 0.2, size: 45, clockwise: false },
+          ),
+        ],
+      }),
+      layer('lantern', 'Lantern', {
+        elasticity: 0.01,
+        swing: 0.9,
+        strokes: [
+          stroke(
+            'branch',
+            [
+              [520, 28],
+              [620, 40],
+              [700, 38],
+              [790, 52],
+            ],
+            { dynamic: false, color: '#57534e', width: 7 },
+          ),
+          stroke(
+            'string',
+            [
+              [660, 40],
+              [660, 80],
+            ],
+            { dynamic: false, color: '#44403c', width: 1.5 },
+          ),
+          stroke(
+            'lamp',
+            [
+              [660, 80],
+              [684, 96],
+              [690, 130],
+              [676, 156],
+              [644, 156],
+              [630, 130],
+              [636, 96],
+            ],
+            {
+              closed: true,
+              fill: '#ef4444',
+              color: '#7f1d1d',
+              width: 2,
+              anchors: [[0, 0]],
+              rigidBody: true,
+            },
+          ),
+        ],
+        brushes: [
+          brush(
+            'breeze',
+            'wind',
+            [
+              [480, 125],
+              [800, 120],
+            ],
+            { interval: 20, speed: 3, strength: 0.25, size: 50, gust: 0.5 },
+          ),
+        ],
+      }),
+    ],
+  },
+);
+
+const examples = {
+  smoke,
+  flag,
+  water,
+  fire,
+  hair,
+  torch,
+  banner,
+  cloth,
+  exercise,
+  leaf: leafScene,
+};
 for (const [name, doc] of Object.entries(examples)) {
   const check = loadScene(doc);
   if (!check.ok) {
