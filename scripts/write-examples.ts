@@ -1013,7 +1013,7 @@ const leafScene = scene(
               [480, 125],
               [800, 120],
             ],
-            { interval: 20, speed: 3, strength: 0.25, size: 50, gust: 0.5 },
+            { interval: 20, speed: 3, strength: 0.12, size: 50, gust: 0.8 },
           ),
         ],
       }),
