@@ -537,6 +537,38 @@ test('the selected brush: its sliders edit it live, one undo step per drag; Dele
   await expect(layerRow(page, 'Smoke')).toContainText('2 brushes');
 });
 
+/** The stroke of the document with this id, as plain data (null if none). */
+async function strokeInDoc(page: Page, id: string): Promise<Record<string, unknown> | null> {
+  return page.evaluate((strokeId) => {
+    const store = (window as unknown as Record<string, { getState(): { doc: unknown } }>).__ebStore;
+    const doc = store.getState().doc as { layers: { strokes: { id: string }[] }[] };
+    for (const l of doc.layers) for (const s of l.strokes) if (s.id === strokeId) return s;
+    return null;
+  }, id);
+}
+
+test('Rigid body on the selected stroke: one undoable edit of the document', async ({ page }) => {
+  await button(page, 'Select').click();
+  // Selecting by clicking on the canvas is the canvas's test; here the store does it.
+  await page.evaluate(() => {
+    const store = (window as unknown as Record<string, { getState(): { set(p: object): void } }>)
+      .__ebStore;
+    store.getState().set({ selectedStrokeId: 'filament' });
+  });
+  const rigidBody = page.getByRole('checkbox', { name: 'Rigid body', exact: true });
+  await expect(rigidBody).not.toBeChecked();
+  await expect(rigidBody.locator('..')).toHaveAttribute('title', /like a leaf on water/);
+  expect((await strokeInDoc(page, 'filament'))?.rigidBody).toBe(false);
+  await rigidBody.check();
+  expect((await strokeInDoc(page, 'filament'))?.rigidBody).toBe(true);
+  await expect(button(page, 'Undo')).toHaveAttribute('title', 'Undo Change stroke rigidBody');
+  await button(page, 'Undo').click();
+  expect((await strokeInDoc(page, 'filament'))?.rigidBody).toBe(false);
+  await expect(rigidBody).not.toBeChecked();
+  await expect(button(page, 'Undo')).toBeDisabled();
+  expect(problems).toEqual([]);
+});
+
 test('Reset puts the strokes back to their drawn shape', async ({ page }) => {
   await expect.poll(() => frameNumber(page)).toBeGreaterThan(30);
   await pause(page);
