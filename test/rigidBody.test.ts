@@ -233,6 +233,29 @@ describe('a rigid body', () => {
   });
 });
 
+describe('a rigid body under bad input', () => {
+  it('a vertex made NaN or infinite: the body goes back to its drawn shape, finite', () => {
+    for (const bad of [NaN, Infinity, -Infinity]) {
+      const w = compile(stream([leaf(100, 200)]));
+      for (let f = 0; f < 50; f++) step(w);
+      w.layers[0].strokes[0].s.xy[4] = bad;
+      step(w);
+      expect(verts(w).every(Number.isFinite)).toBe(true);
+      expect(pairError(w)).toBeLessThan(1e-9);
+      for (let f = 0; f < 50; f++) step(w);
+      expect(verts(w).every(Number.isFinite)).toBe(true);
+    }
+  });
+
+  it('a static stroke with rigidBody stays static', () => {
+    const w = compile(stream([leaf(100, 200, { dynamic: false })]));
+    expect(w.layers[0].strokes[0].rigidBody).toBe(false);
+    const drawn = verts(w);
+    for (let f = 0; f < 100; f++) step(w);
+    expect(verts(w)).toEqual(drawn);
+  });
+});
+
 describe('rigidBody in the file', () => {
   const file = (s: Record<string, unknown>) => ({
     format: 'energy-brushes-scene',

@@ -22,6 +22,7 @@ export const strokeArb: fc.Arbitrary<Stroke> = fc
     dynamic: fc.boolean(),
     anchors: fc.array(range, { maxLength: 2 }),
     rigid: fc.array(range, { maxLength: 2 }),
+    rigidBody: fc.boolean(),
   })
   .map((s) => stroke(s));
 
