@@ -147,6 +147,25 @@ describe('a rigid body', () => {
     expect(maxTurn).toBeGreaterThan(5);
   });
 
+  it('pinned on a layer with a motion script, its pin rides with the layer', () => {
+    const motion = {
+      points: [
+        [0, 0, 0],
+        [100, 80, -20],
+      ] as [number, number, number][],
+      speed: 1,
+    };
+    const w = compile(stream([leaf(300, 200, { anchors: [[0, 0]] })], { motion }));
+    const st = w.layers[0].strokes[0];
+    expect(st.anchoredCount).toBe(1);
+    for (let f = 0; f < 100; f++) step(w);
+    const { x, y } = w.layers[0].offset;
+    expect(Math.hypot(x, y)).toBeGreaterThan(50);
+    expect(st.s.xy[0]).toBe(st.s.home[0] + x);
+    expect(st.s.xy[1]).toBe(st.s.home[1] + y);
+    expect(pairError(w)).toBeLessThan(1e-9);
+  });
+
   it('held by two anchored samples, stays where it was drawn', () => {
     const w = compile(stream([leaf(100, 200, { anchors: [[0, 0.1]] })]));
     expect(w.layers[0].strokes[0].anchoredCount).toBeGreaterThanOrEqual(2);
