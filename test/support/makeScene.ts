@@ -2,7 +2,13 @@
  * Build complete scene documents in tests without going through the loader, so core
  * tests do not depend on it. Every field has the DESIGN §2 default.
  */
-import { SCENE_VERSION, type EnergyBrush, type Layer, type Scene, type Stroke } from '../../src/core/scene.ts';
+import {
+  SCENE_VERSION,
+  type EnergyBrush,
+  type Layer,
+  type Scene,
+  type Stroke,
+} from '../../src/core/scene.ts';
 
 export function stroke(over: Partial<Stroke> & Pick<Stroke, 'points'>): Stroke {
   return {
