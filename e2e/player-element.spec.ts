@@ -376,7 +376,7 @@ test('autoplay waits for a press when the reader asks for reduced motion', async
   await playedTo(el, 5);
 });
 
-test('the standalone build (vite.player.config.ts) plays on a page of its own, within 80 kB gz', async ({
+test('the standalone build (vite.player.config.ts) plays on a page of its own, within 84 kB gz', async ({
   page,
 }) => {
   test.setTimeout(90_000);
@@ -395,9 +395,11 @@ test('the standalone build (vite.player.config.ts) plays on a page of its own, w
   // and far-stroke warning (≈ 2.6 kB), and the flutter of cloth and the fast bend paths
   // (≈ 0.7 kB), then the calibrated cost model and the notice of load warnings
   // (≈ 0.9 kB), then issue 13's WebAssembly influence loop (≈ 4 kB: a 2.5 kB module
-  // as base64, which compresses little, and its loader). 76.8 kB here; 80 kB keeps
-  // headroom and the bound honest.
-  expect(gzipSync(script, { level: 9 }).length).toBeLessThanOrEqual(80_000);
+  // as base64, which compresses little, and its loader): 76.8 kB. Then issues 22 and
+  // 23 (≈ 3.4 kB: swing, fold with its area constraint and tethers, gusts, painted
+  // rigid regions, rigid bodies, the rigidity scale and the first migration): 80.2 kB
+  // here; 84 kB keeps headroom and the bound honest.
+  expect(gzipSync(script, { level: 9 }).length).toBeLessThanOrEqual(84_000);
 
   // Another site, knowing nothing of this project but the script and a scene file.
   const site = 'https://embed.test/';
