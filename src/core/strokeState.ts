@@ -143,6 +143,33 @@ export function allocSamples(capacity: number, textured: boolean): Samples {
 }
 
 /**
+ * Where a closed stroke's compiled samples start: the first sample that begins a run
+ * of like samples (free, rigid or anchored, `cls`), so no constrained run wraps past
+ * index 0 (resampling keeps index 0 where it is). Sample k of the compiled loop is
+ * drawn sample (k + start) mod n; an open stroke, or a loop of one kind, starts at 0.
+ */
+export function loopStart(cls: ArrayLike<number>, closed: boolean): number {
+  const n = cls.length;
+  if (!closed) return 0;
+  for (let i = 0; i < n; i++) if (cls[i] !== cls[(i + n - 1) % n]) return i;
+  return 0;
+}
+
+/**
+ * The start (see loopStart) of a stroke's compiled samples among the samples of its
+ * drawn points (`u`: their arc-length fractions, as sampleStroke gives them).
+ */
+export function compiledStart(
+  u: ArrayLike<number>,
+  doc: Pick<Stroke, 'closed' | 'anchors' | 'rigid'>,
+): number {
+  const cls = new Uint8Array(u.length);
+  for (let i = 0; i < u.length; i++)
+    cls[i] = inRanges(u[i], doc.anchors) ? 2 : inRanges(u[i], doc.rigid) ? 1 : 0;
+  return loopStart(cls, doc.closed);
+}
+
+/**
  * Sample a drawn stroke at 6 px, turn its pressure into widths and its constraint
  * ranges into per-sample flags, give texture coordinates from the texture's
  * placement, and set up one as-rigid-as-possible solver per rigid segment. With
@@ -161,17 +188,7 @@ export function compileStroke(doc: Stroke, meshFills = true): StrokeState {
     rigid0[i] = inRanges(smp.u[i], doc.rigid) ? 1 : 0;
     cls[i] = anchored0[i] ? 2 : rigid0[i];
   }
-  // A loop starts at the start of a run of like samples, so no constrained run wraps
-  // past index 0; resampling keeps index 0 where it is.
-  let start = 0;
-  if (smp.closed) {
-    for (let i = 0; i < n0; i++) {
-      if (cls[i] !== cls[(i + n0 - 1) % n0]) {
-        start = i;
-        break;
-      }
-    }
-  }
+  const start = loopStart(cls, smp.closed);
   const outline = new Float64Array(n0 * 2);
   for (let k = 0; k < n0; k++) {
     const i = (k + start) % n0;

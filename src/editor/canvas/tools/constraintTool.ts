@@ -1,5 +1,6 @@
 import type { Point, Range } from '../../../core/index.ts';
 import { sampleStroke } from '../../../core/sampleStroke.ts';
+import { compiledStart } from '../../../core/strokeState.ts';
 import { ANCHOR_COLOR, RIGID_COLOR } from '../../../render/index.ts';
 import { findLayer, paintConstraint } from '../../state/commands.ts';
 import {
@@ -30,7 +31,10 @@ interface Touch {
   id: string;
   points: Point[];
   closed: boolean;
-  /** The stroke's samples as compiled from its drawn points, and their u. */
+  /**
+   * The stroke's samples as compiled from its drawn points, in the compiled order (a
+   * loop starts where a run of constraints does: strokeState's loopStart), and their u.
+   */
   restXY: Float64Array;
   restU: Float64Array;
   /** Half a sample spacing, as a fraction of the drawn length. */
@@ -61,13 +65,26 @@ export class ConstraintTool implements CanvasTool {
     const touches = new Map<string, Touch>();
     for (const s of layer?.strokes ?? []) {
       const smp = sampleStroke(s.points, s.closed);
-      const pairs = smp.closed ? smp.u.length : smp.u.length - 1;
+      const n = smp.u.length;
+      const pairs = smp.closed ? n : n - 1;
+      // A loop's compiled samples start at a constraint's edge, not at the drawn start:
+      // compared sample by sample with the drawn order, a loop with constraints was
+      // never at rest, and brushing a flag's pole side marked its top edge instead.
+      const start = compiledStart(smp.u, s);
+      const restXY = new Float64Array(n * 2);
+      const restU = new Float64Array(n);
+      for (let k = 0; k < n; k++) {
+        const i = (k + start) % n;
+        restXY[k * 2] = smp.xy[i * 2];
+        restXY[k * 2 + 1] = smp.xy[i * 2 + 1];
+        restU[k] = smp.u[i];
+      }
       touches.set(s.id, {
         id: s.id,
         points: s.points,
         closed: s.closed,
-        restXY: smp.xy,
-        restU: smp.u,
+        restXY,
+        restU,
         pad: pairs > 0 ? 0.5 / pairs : 0.5,
         ranges: [],
       });
@@ -122,7 +139,7 @@ export class ConstraintTool implements CanvasTool {
         if (isAtRest(view.xy, view.count, t.restXY)) {
           found = polylineRangesNear(t.points, t.closed, segment, radius, t.pad);
         } else {
-          const u = arcFractions(view.xy, view.count, view.closed);
+          const u = drawnFractions(view, t);
           const pairs = view.closed ? view.count : view.count - 1;
           const hit = touchedSamples(view.xy, view.count, segment, radius).map((i) => u[i]);
           found = fractionRanges(hit, pairs > 0 ? 0.5 / pairs : 0.5);
@@ -171,9 +188,7 @@ export class ConstraintTool implements CanvasTool {
       for (const view of layer.strokes) {
         const t = this.state.touches.get(view.id);
         if (!t || t.ranges.length === 0) continue;
-        const u = isAtRest(view.xy, view.count, t.restXY)
-          ? t.restU
-          : arcFractions(view.xy, view.count, view.closed);
+        const u = isAtRest(view.xy, view.count, t.restXY) ? t.restU : drawnFractions(view, t);
         for (let i = 0; i < view.count; i++) {
           if (!t.ranges.some(([a, b]) => u[i] >= a && u[i] <= b)) continue;
           ctx.moveTo(view.xy[2 * i] + r, view.xy[2 * i + 1]);
@@ -184,4 +199,20 @@ export class ConstraintTool implements CanvasTool {
     ctx.fill();
     ctx.stroke();
   }
+}
+
+/**
+ * The drawn arc-length fraction of each sample of a deformed stroke, from where it
+ * is along the stroke now; a loop's are counted from its compiled start, whose drawn
+ * fraction is restU[0].
+ */
+function drawnFractions(
+  view: { xy: ArrayLike<number>; count: number; closed: boolean },
+  t: Touch,
+): Float64Array {
+  const u = arcFractions(view.xy, view.count, view.closed);
+  if (!view.closed || t.restU.length === 0) return u;
+  const u0 = t.restU[0];
+  for (let i = 0; i < u.length; i++) u[i] = (u[i] + u0) % 1;
+  return u;
 }
