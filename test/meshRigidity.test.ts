@@ -404,17 +404,20 @@ describe('mesh rigidity (as-rigid-as-possible, Igarashi et al. 2005)', () => {
   });
 
   // Random point sets, meshed by Delaunay: finite output, and equivariance under rigid
-  // motions (moving the flow positions by T moves the result by T).
+  // motions (moving the flow positions by T moves the result by T). The points are on
+  // a whole-pixel grid, distinct, as a mesh's vertices are (a lattice 9 px apart and
+  // the outline's 6 px samples): points 1e-30 apart made sliver triangles whose solve
+  // is too ill-conditioned for the 1e-6 bound (seed −28769689).
   const cloud = fc
-    .array(
+    .uniqueArray(
       fc.tuple(
-        fc.double({ min: 0, max: 200, noNaN: true }),
-        fc.double({ min: 0, max: 120, noNaN: true }),
+        fc.integer({ min: 0, max: 200 }),
+        fc.integer({ min: 0, max: 120 }),
         fc.boolean(),
         fc.double({ min: -8, max: 8, noNaN: true }),
         fc.double({ min: -8, max: 8, noNaN: true }),
       ),
-      { minLength: 3, maxLength: 60 },
+      { minLength: 3, maxLength: 60, selector: (p) => `${p[0]},${p[1]}` },
     )
     .map((pts) => ({
       rest: Float64Array.from(pts.flatMap((p) => [p[0], p[1]])),
