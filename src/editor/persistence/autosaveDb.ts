@@ -15,7 +15,7 @@ export const DOCUMENT_KEY = 'document';
 export const UNREADABLE_KEY = 'unreadable';
 
 export interface AutosaveRecord {
-  /** The document as v1 scene-file text (unindented JSON): restored through the same loader as a file. */
+  /** The document as scene-file text (unindented JSON): restored through the same loader as a file. */
   text: string;
   /** One more with every write, whichever tab wrote it. */
   revision: number;
