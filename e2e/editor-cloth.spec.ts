@@ -1,6 +1,15 @@
 import { expect, test, type Page } from '@playwright/test';
 import type { Scene } from '../src/core/index.ts';
-import { button, canvas, docOf, drag, line, watchProblems, type XY } from './support/canvasPage.ts';
+import {
+  button,
+  canvas,
+  docOf,
+  drag,
+  flagOutline,
+  line,
+  watchProblems,
+  type XY,
+} from './support/canvasPage.ts';
 
 /*
  * Issue 11: a newcomer makes a waving flag with the mouse, as the README tells them:
@@ -72,12 +81,7 @@ test('a filled shape anchored at its pole, Cloth and one Wind brush across it: a
   // Draw: a filled rectangle, drawn round from the top of the pole.
   await button(page, 'Draw').click();
   await button(page, 'Fill').click();
-  await drag(page, [
-    ...line([X, Y], [X, Y + H], 12),
-    ...line([X, Y + H], [X + W, Y + H], 20).slice(1),
-    ...line([X + W, Y + H], [X + W, Y], 12).slice(1),
-    ...line([X + W, Y], [X, Y], 20).slice(1),
-  ]);
+  await drag(page, flagOutline([X, Y, W, H]));
   await expect.poll(async () => (await docOf<Scene>(page)).layers[0].strokes.length).toBe(1);
   expect((await docOf<Scene>(page)).layers[0].strokes[0]).toMatchObject({ closed: true });
 

@@ -1,7 +1,16 @@
 import { expect, test, type Page } from '@playwright/test';
 import { LIVELINESS_OPTIONS, measureLiveliness, missedLiveliness } from '../bench/liveliness.ts';
 import { loadScene, type Scene } from '../src/core/index.ts';
-import { button, canvas, docOf, drag, line, watchProblems, type XY } from './support/canvasPage.ts';
+import {
+  button,
+  canvas,
+  docOf,
+  drag,
+  flagOutline,
+  line,
+  watchProblems,
+  type XY,
+} from './support/canvasPage.ts';
 
 /*
  * Issue 22, item 4: a newcomer's first flag flaps. Each test makes a scene with the
@@ -87,12 +96,7 @@ test('a flag drawn as the README says flaps: Fill, Anchor its pole side, Cloth, 
   const [X, Y, W, H] = [400, 220, 300, 180];
   await button(page, 'Draw').click();
   await button(page, 'Fill').click();
-  await drag(page, [
-    ...line([X, Y], [X, Y + H], 12),
-    ...line([X, Y + H], [X + W, Y + H], 20).slice(1),
-    ...line([X + W, Y + H], [X + W, Y], 12).slice(1),
-    ...line([X + W, Y], [X, Y], 20).slice(1),
-  ]);
+  await drag(page, flagOutline([X, Y, W, H]));
   await expect.poll(async () => (await docOf<Scene>(page)).layers[0].strokes.length).toBe(1);
   await button(page, 'Anchor').click();
   await drag(page, line([X, Y - 4], [X, Y + H + 4], 24));

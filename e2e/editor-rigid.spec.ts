@@ -6,6 +6,7 @@ import {
   canvas,
   docOf,
   drag,
+  flagOutline,
   line,
   pixelsOf,
   toPage,
@@ -43,12 +44,7 @@ test('Rigidity brushed over a cloth’s pole-side quarter holds that quarter, an
   if (await button(page, 'Pause').isVisible()) await button(page, 'Pause').click();
   await button(page, 'Draw').click();
   await button(page, 'Fill').click();
-  await drag(page, [
-    ...line([X, Y], [X, Y + H], 12),
-    ...line([X, Y + H], [X + W, Y + H], 20).slice(1),
-    ...line([X + W, Y + H], [X + W, Y], 12).slice(1),
-    ...line([X + W, Y], [X, Y], 20).slice(1),
-  ]);
+  await drag(page, flagOutline([X, Y, W, H]));
   await expect.poll(async () => (await docOf<Scene>(page)).layers[0].strokes.length).toBe(1);
   await button(page, 'Anchor').click();
   await drag(page, line([X, Y - 4], [X, Y + H + 4], 24));

@@ -83,6 +83,19 @@ export function line(a: XY, b: XY, n = 16): XY[] {
   ]);
 }
 
+/**
+ * A flag's outline as a hand drags it: from the top of its pole side (x, y) down the
+ * pole, along the bottom, up the fly end and back along the top, w × h.
+ */
+export function flagOutline([x, y, w, h]: [number, number, number, number]): XY[] {
+  return [
+    ...line([x, y], [x, y + h], 12),
+    ...line([x, y + h], [x + w, y + h], 20).slice(1),
+    ...line([x + w, y + h], [x + w, y], 12).slice(1),
+    ...line([x + w, y], [x, y], 20).slice(1),
+  ];
+}
+
 /** A small scribble over a point, as one brushes a constraint on. */
 export function dab([x, y]: XY): XY[] {
   return [

@@ -148,7 +148,7 @@ export function allocSamples(capacity: number, textured: boolean): Samples {
  * index 0 (resampling keeps index 0 where it is). Sample k of the compiled loop is
  * drawn sample (k + start) mod n; an open stroke, or a loop of one kind, starts at 0.
  */
-export function loopStart(cls: ArrayLike<number>, closed: boolean): number {
+function loopStart(cls: ArrayLike<number>, closed: boolean): number {
   const n = cls.length;
   if (!closed) return 0;
   for (let i = 0; i < n; i++) if (cls[i] !== cls[(i + n - 1) % n]) return i;
@@ -182,13 +182,12 @@ export function compileStroke(doc: Stroke, meshFills = true): StrokeState {
   const meshed = isMeshed(doc, meshFills, n0);
   const anchored0 = new Uint8Array(n0);
   const rigid0 = new Uint8Array(n0);
-  const cls = new Uint8Array(n0);
   for (let i = 0; i < n0; i++) {
     anchored0[i] = inRanges(smp.u[i], doc.anchors) ? 1 : 0;
     rigid0[i] = inRanges(smp.u[i], doc.rigid) ? 1 : 0;
-    cls[i] = anchored0[i] ? 2 : rigid0[i];
   }
-  const start = loopStart(cls, smp.closed);
+  // The same rule the editor's constraint brush uses to line its samples up with these.
+  const start = compiledStart(smp.u, doc);
   const outline = new Float64Array(n0 * 2);
   for (let k = 0; k < n0; k++) {
     const i = (k + start) % n0;
