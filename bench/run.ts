@@ -1,7 +1,7 @@
 /**
  * The benchmarks (STYLE habit 8): `npm run bench` (about two minutes), or
  * `npm run bench -- --quick` for a smoke test (few steps, particles short of steady
- * state; its figures are not comparable). `--only=paper-size,medium,stress,scaling,cores,render,raster,cli,quality,editor,player`
+ * state; its figures are not comparable). `--only=paper-size,medium,stress,scaling,cores,render,raster,edit,cli,quality,editor,player`
  * runs a part. Run before and after any change that claims to be faster; on a busy
  * machine, `npx tsx bench/compare.ts REV` steps REV's core and this tree's in turns
  * in one process (CPU time), which keeps the ratio when the absolute figures move.
@@ -16,6 +16,8 @@
  *     same data, times and ratio, results checked equal (bench/yardstick.ts; needs cc).
  * 3. The time to draw a 1280×720 frame of each scene with the renderer in Node.
  * 3b. What painting the medium scene's lines costs, by Skia and by WebGL2 (bench/rasterFloor.ts).
+ * 3b''. Edit latency: one slider step on the medium scene, store to the scene worker's
+ *      world patched, as patches and as the whole document (bench/editLatency.ts).
  * 3b'. The command line's 10 s MP4 of smoke, on one thread and pipelined on two (bench/cliRender.ts).
  * 3c. Motion quality of every example and the issue-11 test scenes over 30 s: shape,
  *     life, kinks, growth (bench/quality.ts; --quick runs 10 s of each), and from the
@@ -56,6 +58,7 @@ import { cliRender } from './cliRender.ts';
 import { parallelStep } from './parallelStep.ts';
 import { skiaFloor, webglFloor } from './rasterFloor.ts';
 import { playerFrames } from './playerFrames.ts';
+import { editLatency } from './editLatency.ts';
 import { qualityReport } from './quality.ts';
 import { agrees, yardstick } from './yardstick.ts';
 
@@ -159,6 +162,12 @@ async function main(): Promise<void> {
       rows.map((r) => [r.way, spread(r.time)]),
     );
     summary.push(...rows.map((r) => `raster medium ${r.way}: ${ms(r.time.median)}`));
+  }
+
+  if (wanted('edit')) {
+    const medium = STANDARD_SCENES.find((s) => s.name === 'medium')!;
+    const scene = loadStandardScene(medium.file, medium.spec);
+    summary.push(...editLatency('medium', scene, QUICK, { heading, printTable, ms }));
   }
 
   if (wanted('cli')) summary.push(...(await cliRender(QUICK, { heading, printTable })));

@@ -1,4 +1,5 @@
-import type { EditorStore } from '../state/editorStore.ts';
+import type { Scene } from '../../core/index.ts';
+import type { DocChange, EditorStore } from '../state/editorStore.ts';
 import type { ScenePaint } from '../canvas/paintScene.ts';
 import { emptyFrame, type FrameSnapshot } from './copyFrame.ts';
 import type { FrameNeeds, Simulation } from './Simulation.ts';
@@ -36,6 +37,8 @@ export class WorkerSimulation implements Simulation {
   private latest: FrameSnapshot;
   private needs: FrameNeeds = 'none';
   private revision = 0;
+  /** The document the worker has (as of `revision`). */
+  private sent: Scene | null = null;
   private painted: { revision: number; callback: () => void }[] = [];
   private paintsSent = 0;
   private readonly paintsInFlight = new Map<number, ScenePaint>();
@@ -74,13 +77,11 @@ export class WorkerSimulation implements Simulation {
     }
     const s = store.getState();
     this.latest = emptyFrame(s.doc.width, s.doc.height);
-    this.send({ type: 'doc', doc: s.doc, revision: ++this.revision, fresh: true });
+    this.sendDoc(s.doc, true);
     this.send({ type: 'playing', playing: s.playing });
     this.unsubscribe = store.subscribe((now, prev) => {
-      if (now.doc !== prev.doc || now.docSerial !== prev.docSerial) {
-        const fresh = now.docSerial !== prev.docSerial;
-        this.send({ type: 'doc', doc: now.doc, revision: ++this.revision, fresh });
-      }
+      if (now.docSerial !== prev.docSerial) this.sendDoc(now.doc, true);
+      else if (now.doc !== prev.doc) this.sendEdit(now.doc, now.docChange);
       if (now.playing !== prev.playing) this.send({ type: 'playing', playing: now.playing });
     });
   }
@@ -183,6 +184,24 @@ export class WorkerSimulation implements Simulation {
     this.painter.terminate();
   }
 
+  /** The whole document (a structured-clone copy); `fresh`: started at frame 0. */
+  private sendDoc(doc: Scene, fresh: boolean): void {
+    this.sent = doc;
+    this.send({ type: 'doc', doc, revision: ++this.revision, fresh });
+  }
+
+  /**
+   * An edit: its patches when they start from the document the worker has (a few
+   * values to copy, and `patchWorld` there skips what they leave alone), else whole.
+   */
+  private sendEdit(doc: Scene, change: DocChange | null): void {
+    if (change && change.from === this.sent && change.to === doc) {
+      this.sent = doc;
+      const base = this.revision;
+      this.send({ type: 'patch', patches: change.patches, base, revision: ++this.revision });
+    } else this.sendDoc(doc, false);
+  }
+
   private send(m: ToWorker): void {
     this.worker.postMessage(m);
   }
@@ -215,6 +234,8 @@ export class WorkerSimulation implements Simulation {
     } else if (m.type === 'snapshot') {
       this.snapshots.get(m.id)?.(m.frame);
       this.snapshots.delete(m.id);
+    } else if (m.type === 'need-doc') {
+      this.sendDoc(this.store.getState().doc, false);
     } else {
       this.store.getState().notify('error', `The animation hit an error: ${m.message}`);
     }

@@ -1,3 +1,4 @@
+import type { Patch } from 'immer';
 import type { Scene } from '../../core/index.ts';
 import type { FieldSamples, FrameSnapshot } from './copyFrame.ts';
 import type { ScenePaint } from '../canvas/paintScene.ts';
@@ -25,6 +26,12 @@ export type ToWorker =
    * a document loaded whole (Open), started at frame 0 rather than patched in.
    */
   | { type: 'doc'; doc: Scene; revision: number; fresh: boolean }
+  /**
+   * An edit, undo or redo: immer's patches from revision `base` to `revision`. The
+   * worker applies them to its copy, so what did not change keeps its identity and
+   * `patchWorld` skips it; a worker without revision `base` answers `need-doc`.
+   */
+  | { type: 'patch'; patches: Patch[]; base: number; revision: number }
   | { type: 'playing'; playing: boolean }
   /**
    * Back to frame 0; one step; show a frame of the document, simulated from its start
@@ -100,4 +107,6 @@ export type FromWorker =
       copy: FrameSnapshot | null;
     }
   | { type: 'snapshot'; id: number; frame: FrameSnapshot }
+  /** Patches did not apply: send the whole document. */
+  | { type: 'need-doc' }
   | { type: 'error'; message: string };

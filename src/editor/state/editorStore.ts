@@ -6,9 +6,17 @@
  */
 import type { PlaybackQuality } from '../live/draftPlayback.ts';
 import { createStore } from 'zustand/vanilla';
-import type { Draft } from 'immer';
+import type { Draft, Patch } from 'immer';
 import type { ForceKind, Scene } from '../../core/index.ts';
-import { commit, commitReplace, emptyHistory, redo, undo, type History } from './history.ts';
+import {
+  commit,
+  commitReplace,
+  emptyHistory,
+  redo,
+  undo,
+  type Change,
+  type History,
+} from './history.ts';
 
 export type Tool = 'draw' | 'energy' | 'motion' | 'design';
 /** What the pointer does in the Draw tool. */
@@ -40,6 +48,11 @@ export interface EditorState {
    */
   docSerial: number;
   history: History;
+  /**
+   * The last change of the document and its patches (an edit, undo or redo), for the
+   * scene worker to apply to its copy; null after a document loaded or replaced whole.
+   */
+  docChange: DocChange | null;
   tool: Tool;
   drawMode: DrawMode;
   drawStyle: DrawStyle;
@@ -58,6 +71,13 @@ export interface EditorState {
   playbackQuality: PlaybackQuality;
   /** Messages to show the user (load errors, storage errors), newest last. */
   messages: Message[];
+}
+
+/** `from` became `to` by `patches` (immer's, in order). */
+export interface DocChange {
+  from: Scene;
+  to: Scene;
+  patches: Patch[];
 }
 
 /** Something the user can do about a message, shown as a button in its banner. */
@@ -86,7 +106,7 @@ export interface EditorActions {
    * frame 0, its first layer active, nothing selected; Undo brings the old one back.
    */
   replace(label: string, doc: Scene): void;
-  set(partial: Partial<Omit<EditorState, 'doc' | 'history'>>): void;
+  set(partial: Partial<Omit<EditorState, 'doc' | 'history' | 'docChange'>>): void;
   notify(kind: 'error' | 'info', text: string, details?: string[], action?: MessageAction): void;
   dismiss(id: number): void;
 }
@@ -100,6 +120,7 @@ export function createEditorStore(doc: Scene) {
     doc,
     docSerial: 0,
     history: emptyHistory(),
+    docChange: null,
     tool: 'draw',
     drawMode: 'brush',
     drawStyle: {
@@ -124,31 +145,33 @@ export function createEditorStore(doc: Scene) {
     edit(label, recipe, mergeKey) {
       const s = get();
       const result = commit(s.doc, s.history, label, recipe, mergeKey ?? null);
-      if (result)
-        set(keepSelectionValid(result.doc, { doc: result.doc, history: result.history }, s));
+      if (result) set(keepSelectionValid(result.doc, changed(s.doc, result), s));
     },
     undo() {
       const s = get();
       const fresh = s.history.past.at(-1)?.fresh === true;
       const result = undo(s.doc, s.history);
-      if (result) set(afterReplace(fresh, keepSelectionValid(result.doc, result, s), s));
+      if (result)
+        set(afterReplace(fresh, keepSelectionValid(result.doc, changed(s.doc, result), s), s));
     },
     redo() {
       const s = get();
       const fresh = s.history.future.at(-1)?.fresh === true;
       const result = redo(s.doc, s.history);
-      if (result) set(afterReplace(fresh, keepSelectionValid(result.doc, result, s), s));
+      if (result)
+        set(afterReplace(fresh, keepSelectionValid(result.doc, changed(s.doc, result), s), s));
     },
     replace(label, next) {
       const s = get();
       const result = commitReplace(s.doc, s.history, label, next);
-      if (result) set(afterReplace(true, result, s));
+      if (result) set(afterReplace(true, changed(s.doc, result), s));
     },
     load(next) {
       set({
         doc: next,
         docSerial: get().docSerial + 1,
         history: emptyHistory(),
+        docChange: null,
         activeLayerId: next.layers[0]?.id ?? null,
         selectedBrushId: null,
         selectedForceId: null,
@@ -176,6 +199,18 @@ export function createEditorStore(doc: Scene) {
  */
 function defaultPlaybackQuality(): PlaybackQuality {
   return typeof navigator !== 'undefined' && navigator.webdriver ? 'full' : 'auto';
+}
+
+/** The store's fields for a change of the document from `from`. */
+function changed(
+  from: Scene,
+  change: Change,
+): { doc: Scene; history: History; docChange: DocChange } {
+  return {
+    doc: change.doc,
+    history: change.history,
+    docChange: { from, to: change.doc, patches: change.patches },
+  };
 }
 
 /**

@@ -32,6 +32,17 @@ export function emptyHistory(): History {
 }
 
 /**
+ * A change of the document, the new one and the patches that made it from the old:
+ * the scene worker applies them to its copy (WorkerSimulation), so that what did not
+ * change keeps its identity there as here, and an edit crosses as a few values.
+ */
+export interface Change {
+  doc: Scene;
+  history: History;
+  patches: Patch[];
+}
+
+/**
  * Apply `recipe` to the document as one command: returns the new document and
  * history, or null when the recipe changed nothing (no empty undo steps).
  * An edit with the same mergeKey as the last one joins it, so dragging a slider
@@ -43,7 +54,7 @@ export function commit(
   label: string,
   recipe: (draft: Draft<Scene>) => void,
   mergeKey: string | null = null,
-): { doc: Scene; history: History } | null {
+): Change | null {
   const [next, redo, undo] = produceWithPatches(doc, recipe);
   if (redo.length === 0) return null;
   const last = history.past.at(-1);
@@ -54,11 +65,15 @@ export function commit(
       undo: [...undo, ...last.undo],
       mergeKey,
     };
-    return { doc: next, history: { past: [...history.past.slice(0, -1), merged], future: [] } };
+    return {
+      doc: next,
+      history: { past: [...history.past.slice(0, -1), merged], future: [] },
+      patches: redo,
+    };
   }
   const past = [...history.past, { label, redo, undo, mergeKey }];
   if (past.length > HISTORY_LIMIT) past.splice(0, past.length - HISTORY_LIMIT);
-  return { doc: next, history: { past, future: [] } };
+  return { doc: next, history: { past, future: [] }, patches: redo };
 }
 
 /**
@@ -70,20 +85,21 @@ export function commitReplace(
   history: History,
   label: string,
   next: Scene,
-): { doc: Scene; history: History } | null {
+): Change | null {
   if (next === doc) return null;
   // A recipe that returns a value replaces the root: one patch each way, path [].
   const [replaced, redo, undo] = produceWithPatches(doc, () => next);
   const past = [...history.past, { label, redo, undo, mergeKey: null, fresh: true }];
   if (past.length > HISTORY_LIMIT) past.splice(0, past.length - HISTORY_LIMIT);
-  return { doc: replaced, history: { past, future: [] } };
+  return { doc: replaced, history: { past, future: [] }, patches: redo };
 }
 
-export function undo(doc: Scene, history: History): { doc: Scene; history: History } | null {
+export function undo(doc: Scene, history: History): Change | null {
   const entry = history.past.at(-1);
   if (!entry) return null;
   return {
     doc: applyPatches(doc, entry.undo),
+    patches: entry.undo,
     history: {
       past: history.past.slice(0, -1),
       future: [...history.future, { ...entry, mergeKey: null }],
@@ -91,11 +107,12 @@ export function undo(doc: Scene, history: History): { doc: Scene; history: Histo
   };
 }
 
-export function redo(doc: Scene, history: History): { doc: Scene; history: History } | null {
+export function redo(doc: Scene, history: History): Change | null {
   const entry = history.future.at(-1);
   if (!entry) return null;
   return {
     doc: applyPatches(doc, entry.redo),
+    patches: entry.redo,
     history: { past: [...history.past, entry], future: history.future.slice(0, -1) },
   };
 }
