@@ -2,27 +2,37 @@ import { describe, expect, it } from 'vitest';
 import type { BrushState, CompiledParticle } from '../src/core/energyBrush.ts';
 import {
   createFlowParticles,
-  FIELD_CUSTOM,
-  FIELD_SMOKE,
-  FIELD_SWIRL_CCW,
-  FIELD_SWIRL_CW,
-  FIELD_WIND,
   reserveParticle,
   type FlowParticles,
 } from '../src/core/flowParticles.ts';
+import {
+  CUSTOM_FIELD_CODE,
+  PARTICLE_KINDS,
+  particleKind,
+  type NormalizedField,
+  type ParticleKindEntry,
+} from '../src/core/particleKinds.ts';
 import {
   buildParticleGrid,
   createParticleGrid,
   type ParticleGrid,
 } from '../src/core/particleGrid.ts';
 import { addVelocities, addVelocity, packParticleItems } from '../src/core/influence.ts';
-import { gridField, smokeField, swirlField, windField, type Vec } from '../src/core/fields.ts';
+import { gridField, type Vec } from '../src/core/fields.ts';
 import { createRng, nextRandom } from '../src/core/rng.ts';
+
+/** Every built-in field, by its code. */
+const BUILTIN_FIELDS = new Map<number, NormalizedField>(
+  PARTICLE_KINDS.flatMap((k: ParticleKindEntry) => [k.field, k.clockwise ?? k.field]).map((f) => [
+    f.code,
+    f.f,
+  ]),
+);
 
 /**
  * The influence loop as first written: the particle arrays read through the grid's
- * items, each field evaluated by its function in fields.ts. addVelocity reads packed
- * copies and evaluates the fields inline; it must give these very bits.
+ * items, each field evaluated by its kind's function (particleKinds.ts). addVelocity
+ * reads packed copies and evaluates the fields inline; it must give these very bits.
  */
 function referenceVelocity(
   brushes: BrushState[],
@@ -48,10 +58,8 @@ function referenceVelocity(
     const dy = p.dy[i];
     const lx = rx * dy - ry * dx;
     const ly = rx * dx + ry * dy;
-    if (p.field[i] === FIELD_WIND) windField(lx, ly, f);
-    else if (p.field[i] === FIELD_SWIRL_CW) swirlField(lx, ly, true, f);
-    else if (p.field[i] === FIELD_SWIRL_CCW) swirlField(lx, ly, false, f);
-    else if (p.field[i] === FIELD_SMOKE) smokeField(lx, ly, f);
+    const builtin = BUILTIN_FIELDS.get(p.field[i]);
+    if (builtin) builtin(lx, ly, f);
     else {
       const cp = brushes[p.brush[i]].custom!;
       gridField(cp.grids[p.keyframe[i]], cp.n, lx, ly, f);
@@ -73,7 +81,7 @@ function randomWorld(seed: number) {
   } as unknown as CompiledParticle;
   const brushes = [{ custom: null }, { custom }] as unknown as BrushState[];
   const p = createFlowParticles(4);
-  const kinds = [FIELD_WIND, FIELD_SWIRL_CW, FIELD_SWIRL_CCW, FIELD_SMOKE, FIELD_CUSTOM];
+  const kinds = [...[...BUILTIN_FIELDS.keys()].sort((a, b) => a - b), CUSTOM_FIELD_CODE];
   for (let k = 0; k < 150; k++) {
     const i = reserveParticle(p);
     const r = 5 + u() * 60;
@@ -86,7 +94,7 @@ function randomWorld(seed: number) {
     p.invSize[i] = 1 / r;
     p.gain[i] = (u() * 2 - 1) * 3 * r;
     p.field[i] = kinds[k % kinds.length];
-    p.brush[i] = p.field[i] === FIELD_CUSTOM ? 1 : 0;
+    p.brush[i] = p.field[i] === CUSTOM_FIELD_CODE ? 1 : 0;
     p.keyframe[i] = k % 2;
   }
   const g = createParticleGrid();
@@ -144,7 +152,7 @@ describe('influence', () => {
       p.curSize[i] = 80;
       p.invSize[i] = 1 / 80;
       p.gain[i] = 80;
-      p.field[i] = FIELD_SMOKE;
+      p.field[i] = particleKind('smoke')!.field.code;
     }
     buildParticleGrid(g, p);
     packParticleItems(g, p);

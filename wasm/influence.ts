@@ -23,6 +23,8 @@ const KIND = 48;
 const FIELD = 56;
 const STRIDE = 64;
 
+// The field codes of src/core/particleKinds.ts, copied (this compiles alone):
+// test/particleKinds.test.ts holds them equal.
 const WIND: f64 = 0;
 const SWIRL_CW: f64 = 1;
 const SWIRL_CCW: f64 = 2;

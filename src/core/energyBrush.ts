@@ -1,25 +1,17 @@
 import type { CustomParticle, EnergyBrush, Fade, Scene } from './scene.ts';
 import type { ParticleKind } from './frame.ts';
 import { createRng, hashString, jitter, type Rng } from './rng.ts';
-import {
-  compactParticles,
-  FIELD_CUSTOM,
-  FIELD_SMOKE,
-  FIELD_SWIRL_CCW,
-  FIELD_SWIRL_CW,
-  FIELD_WIND,
-  reserveParticle,
-  type FlowParticles,
-} from './flowParticles.ts';
+import { compactParticles, reserveParticle, type FlowParticles } from './flowParticles.ts';
 import { length } from './length.ts';
 import { compileTint, tintAt, TINT_STRIDE, type CompiledTint } from './tint.ts';
+import { CUSTOM_FIELD_CODE, kindField, particleKind } from './particleKinds.ts';
 
-/** Colours of the built-in particle types (the paper colour-codes them). */
-export const PARTICLE_COLORS: Record<'wind' | 'swirl' | 'smoke', string> = {
-  wind: '#16a34a',
-  swirl: '#ea580c',
-  smoke: '#2563eb',
-};
+/**
+ * What a brush whose particle the scene lacks emits (the loader refuses such a brush;
+ * a document it has not checked may hold one): grey particles with a swirl's field.
+ */
+const UNKNOWN_COLOR = '#888888';
+const UNKNOWN_FIELD_KIND = particleKind('swirl')!;
 
 /**
  * A brush emits at most this many live particles; beyond it emission pauses until
@@ -58,7 +50,7 @@ export interface BrushState {
   nextEmit: number;
   /** Emissions so far, made or skipped at the particle cap: each one's flutter phase. */
   emitted: number;
-  /** Which field its particles carry (FIELD_* of flowParticles.ts). */
+  /** Which field its particles carry (a code of particleKinds.ts). */
   field: number;
   live: number;
   /** How its particles change colour: its own tint, else its custom particle's, else none. */
@@ -118,11 +110,12 @@ export function compileBrush(
   }
   const custom = customs.get(doc.particle) ?? null;
   const kind: ParticleKind = custom ? 'custom' : (doc.particle as ParticleKind);
+  const builtin = custom ? undefined : particleKind(doc.particle);
   return {
     id: doc.id,
     doc,
     kind,
-    color: custom ? custom.color : (PARTICLE_COLORS[doc.particle as 'wind'] ?? '#888888'),
+    color: custom ? custom.color : (builtin?.color ?? UNKNOWN_COLOR),
     custom,
     path,
     cum,
@@ -135,14 +128,8 @@ export function compileBrush(
     tint: brushTint(doc, custom),
     ...gustSwells(doc.id, scene),
     field: custom
-      ? FIELD_CUSTOM
-      : doc.particle === 'wind'
-        ? FIELD_WIND
-        : doc.particle === 'smoke'
-          ? FIELD_SMOKE
-          : doc.clockwise
-            ? FIELD_SWIRL_CW
-            : FIELD_SWIRL_CCW,
+      ? CUSTOM_FIELD_CODE
+      : kindField(builtin ?? UNKNOWN_FIELD_KIND, doc.clockwise).code,
   };
 }
 

@@ -47,16 +47,10 @@ export interface FlowParticles {
   tintOpacity: Float64Array;
   tintAmount: Float64Array;
   tintRecovery: Float64Array;
-  /** The field to evaluate (FIELD_* below) and, for custom particles, the key-frame. */
+  /** The field to evaluate (a code of particleKinds.ts) and, for custom particles, the key-frame. */
   field: Uint8Array;
   keyframe: Int32Array;
 }
-
-export const FIELD_WIND = 0;
-export const FIELD_SWIRL_CW = 1;
-export const FIELD_SWIRL_CCW = 2;
-export const FIELD_SMOKE = 3;
-export const FIELD_CUSTOM = 4;
 
 const FIELDS = [
   's',

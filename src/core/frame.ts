@@ -4,7 +4,9 @@
  * copy what you keep.
  */
 
-export type ParticleKind = 'wind' | 'swirl' | 'smoke' | 'custom';
+import type { BuiltinParticle } from './particleKinds.ts';
+
+export type ParticleKind = BuiltinParticle | 'custom';
 
 export interface StrokeView {
   id: string;
@@ -49,7 +51,7 @@ export interface StrokeView {
 export interface ParticleView {
   brush: string;
   kind: ParticleKind;
-  /** The particle type: 'wind' | 'swirl' | 'smoke' or a custom particle id. */
+  /** The particle type: a built-in kind's id or a custom particle id. */
   particle: string;
   color: string;
   x: number;

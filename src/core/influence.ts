@@ -1,11 +1,5 @@
 import type { BrushState } from './energyBrush.ts';
-import {
-  FIELD_SMOKE,
-  FIELD_SWIRL_CCW,
-  FIELD_SWIRL_CW,
-  FIELD_WIND,
-  type FlowParticles,
-} from './flowParticles.ts';
+import type { FlowParticles } from './flowParticles.ts';
 import type { ParticleGrid } from './particleGrid.ts';
 import type { Vec } from './fields.ts';
 
@@ -13,7 +7,8 @@ import type { Vec } from './fields.ts';
 export const TIME_STEP = 0.1;
 
 // The layout of a grid item's copy of its particle in ParticleGrid.data, and the
-// field codes stored there. Unexported on purpose: V8 folds a module's own constants
+// field codes stored there (particleKinds.ts's, copied: test/particleKinds.test.ts
+// holds them equal). Unexported on purpose: V8 folds a module's own constants
 // into the loop, but loads an exported or imported one from memory on every use (the
 // loop took about ×1.15 as long with these exported, run unbundled as under tsx).
 const X = 0;
@@ -33,22 +28,6 @@ const SWIRL_CCW = 2;
 const SMOKE = 3;
 const CUSTOM = 4;
 
-/** This module's code for a FIELD_* kind. */
-function kindOf(field: number): number {
-  switch (field) {
-    case FIELD_WIND:
-      return WIND;
-    case FIELD_SWIRL_CW:
-      return SWIRL_CW;
-    case FIELD_SWIRL_CCW:
-      return SWIRL_CCW;
-    case FIELD_SMOKE:
-      return SMOKE;
-    default:
-      return CUSTOM;
-  }
-}
-
 /**
  * Copy what addVelocities reads of each grid item's particle into g.data, in the
  * items' order, so its loop walks one array straight through instead of seven
@@ -66,7 +45,7 @@ export function packParticleItems(g: ParticleGrid, p: FlowParticles): void {
     data[o + DX] = p.dx[i];
     data[o + DY] = p.dy[i];
     data[o + GAIN] = p.gain[i];
-    data[o + KIND] = kindOf(p.field[i]);
+    data[o + KIND] = p.field[i];
     data[o + INDEX] = i;
   }
 }

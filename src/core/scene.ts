@@ -15,8 +15,7 @@ export type Extra = { [unknownField: string]: unknown };
 export const SCENE_FORMAT = 'energy-brushes-scene';
 export const SCENE_VERSION = 2;
 
-export type BuiltinParticle = 'wind' | 'swirl' | 'smoke';
-export const BUILTIN_PARTICLES: readonly BuiltinParticle[] = ['wind', 'swirl', 'smoke'];
+export { BUILTIN_PARTICLES, type BuiltinParticle } from './particleKinds.ts';
 
 /** [x, y] or [x, y, pressure 0..1]. */
 export type Point = [number, number] | [number, number, number];
@@ -100,7 +99,7 @@ export interface Tint extends Extra {
 
 export interface EnergyBrush extends Extra {
   id: string;
-  /** 'wind' | 'swirl' | 'smoke' or the id of a custom particle of the scene. */
+  /** A built-in kind's id (particleKinds.ts) or the id of a custom particle of the scene. */
   particle: string;
   /** Particles travel from the first point to the last. */
   path: [number, number][];

@@ -8,7 +8,7 @@
  * `checkSceneConsistency`; counts of arrays are checked first by `preflightScene`.
  */
 import * as z from 'zod';
-import { SCENE_FORMAT, SCENE_VERSION, type Point } from './scene.ts';
+import { BUILTIN_PARTICLES, SCENE_FORMAT, SCENE_VERSION, type Point } from './scene.ts';
 import { SCENE_LIMITS as L } from './sceneLimits.ts';
 import { isCssColor } from './isCssColor.ts';
 import { HEX_COLOR } from './parseColor.ts';
@@ -216,11 +216,16 @@ export const TintSchema = z.looseObject({
     .describe("Return per frame toward the stroke's own colour where no particle is."),
 });
 
+/** `wind, swirl or smoke`: the built-in kinds, for the descriptions. */
+const BUILTIN_LIST = BUILTIN_PARTICLES.join(', ').replace(/, (?=[^,]*$)/, ' or ');
+
 export const BrushSchema = z.looseObject({
   id: idSchema()
     .optional()
     .describe('Unique among the brushes of the scene; generated if missing.'),
-  particle: idSchema().default('wind').describe('wind, swirl, smoke or a custom particle id.'),
+  particle: idSchema()
+    .default('wind')
+    .describe(`${BUILTIN_PARTICLES.join(', ')} or a custom particle id.`),
   path: brushPath.schema,
   interval: num({ min: L.minBrushInterval, max: L.maxBrushInterval }).default(12),
   speed: num({ min: 0, gt: true, max: L.maxBrushSpeed }).default(3),
@@ -316,7 +321,7 @@ export const KeyframeSchema = z.looseObject({
 });
 
 export const ParticleSchema = z.looseObject({
-  id: idSchema().describe('Unique among the custom particles; not wind, swirl or smoke.'),
+  id: idSchema().describe(`Unique among the custom particles; not ${BUILTIN_LIST}.`),
   name: text().optional().describe('Defaults to the id.'),
   color: color().default('#000000'),
   resolution: num({ min: L.minResolution, max: L.maxResolution, int: true }),
