@@ -1,6 +1,9 @@
-import type { ParticleView } from '../core/index.ts';
+import { particleKind, type ParticleKind, type ParticleView } from '../core/index.ts';
 import type { Canvas2D } from './Canvas2D.ts';
 import { particleColor } from './particleColor.ts';
+
+/** Draws a particle's icon of radius r in its local frame (+y its travel). */
+export type ParticleIcon = (ctx: Canvas2D, r: number) => void;
 
 /** Icon radius as a fraction of the particle's range (its `size`). */
 const ICON_PER_SIZE = 0.5;
@@ -9,6 +12,14 @@ const MIN_ICON_RADIUS = 5;
 const MIN_LINE_WIDTH = 1.5;
 /** Opacity follows strength, but never fades out of sight nor exceeds 1. */
 const MIN_OPACITY = 0.2;
+
+/** The icon of each kind; a particle of a kind not listed gets the custom one. */
+export const PARTICLE_ICONS: Readonly<Record<ParticleKind, ParticleIcon>> = {
+  wind: drawWindIcon,
+  swirl: drawSwirlIcon,
+  smoke: drawSmokeIcon,
+  custom: drawCustomIcon,
+};
 
 /**
  * Draws an icon per flow particle: wind an arrow, swirl a circular arrow turning
@@ -46,8 +57,9 @@ export function drawParticles(
       dx = 0;
       dy = 1;
     }
-    // A swirl turning anticlockwise is the clockwise icon with its local x mirrored.
-    const mirror = p.kind === 'swirl' && !p.clockwise ? -1 : 1;
+    // Icons of kinds that turn are drawn turning clockwise: anticlockwise, the local
+    // x is mirrored.
+    const mirror = particleKind(p.kind)?.clockwise && !p.clockwise ? -1 : 1;
     ctx.setTransform(
       mirror * scale * dy,
       -mirror * scale * dx,
@@ -56,19 +68,7 @@ export function drawParticles(
       scale * p.x + ox,
       scale * p.y + oy,
     );
-    switch (p.kind) {
-      case 'wind':
-        drawWindIcon(ctx, r);
-        break;
-      case 'swirl':
-        drawSwirlIcon(ctx, r);
-        break;
-      case 'smoke':
-        drawSmokeIcon(ctx, r);
-        break;
-      default:
-        drawCustomIcon(ctx, r);
-    }
+    (Object.hasOwn(PARTICLE_ICONS, p.kind) ? PARTICLE_ICONS[p.kind] : drawCustomIcon)(ctx, r);
   }
   ctx.globalAlpha = 1;
   ctx.setTransform(scale, 0, 0, scale, ox, oy);

@@ -1,11 +1,7 @@
-import type { ParticleKind } from '../core/index.ts';
+import { PARTICLE_COLORS, type ParticleKind } from '../core/index.ts';
 
-/** Overlay colours of the built-in particle types; custom particles bring their own. */
-export const PARTICLE_COLORS: Readonly<Record<Exclude<ParticleKind, 'custom'>, string>> = {
-  wind: '#16a34a',
-  swirl: '#ea580c',
-  smoke: '#2563eb',
-};
+/** The core's overlay colours of the built-in kinds; custom particles bring their own. */
+export { PARTICLE_COLORS };
 
 /** The colour an overlay uses for a particle or brush of this kind. */
 export function particleColor(kind: ParticleKind, ownColor: string): string {

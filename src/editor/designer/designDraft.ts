@@ -6,6 +6,7 @@
  * lives as long as the design session.
  */
 import {
+  BUILTIN_PARTICLES,
   divergenceNorm,
   presetSketch,
   projectDivergenceFree,
@@ -136,7 +137,7 @@ export function particleIdFor(name: string, taken: ReadonlySet<string>): string 
       .replace(/[^a-z0-9]+/g, '-')
       .replace(/^-+|-+$/g, '')
       .slice(0, 40) || 'particle';
-  const reserved = new Set([...taken, 'wind', 'swirl', 'smoke']);
+  const reserved = new Set<string>([...taken, ...BUILTIN_PARTICLES]);
   if (!reserved.has(slug)) return slug;
   let k = 2;
   while (reserved.has(`${slug}-${k}`)) k++;

@@ -2,7 +2,8 @@ import type { ReactNode } from 'react';
 import type { Draft } from 'immer';
 import { useStore } from 'zustand';
 import {
-  BUILTIN_PARTICLES,
+  PARTICLE_KINDS,
+  particleKind,
   MATERIALS,
   MATERIAL_NAMES,
   type MaterialName,
@@ -12,7 +13,6 @@ import {
   type Scene,
   type Tint,
 } from '../../core/index.ts';
-import { PARTICLE_COLORS } from '../../render/index.ts';
 import type { Simulation } from '../live/Simulation.ts';
 import {
   findBrush,
@@ -43,8 +43,6 @@ interface Props {
 }
 
 type Recipe = (draft: Draft<Scene>) => void;
-
-const BUILTIN_NAMES: Record<string, string> = { wind: 'Wind', swirl: 'Swirl', smoke: 'Smoke' };
 
 interface ParameterRow {
   key: BrushNumber;
@@ -174,17 +172,17 @@ export function EnergyToolbar({ store, sim }: Props) {
     <div className="context-body one-row">
       <Section title="Brush type" className="types">
         <div className="segmented wrap" role="group" aria-label="Particle type of new brushes">
-          {BUILTIN_PARTICLES.map((p) => (
+          {PARTICLE_KINDS.map(({ id, label, color }) => (
             <ToggleButton
-              key={p}
-              pressed={!placingForce && particle === p}
-              title={`Paint ${p} brushes (Alt+drag on a handle starts one there)`}
+              key={id}
+              pressed={!placingForce && particle === id}
+              title={`Paint ${id} brushes (Alt+drag on a handle starts one there)`}
               onClick={() =>
-                store.getState().set({ brushParticle: p, forceKind: null, selectedForceId: null })
+                store.getState().set({ brushParticle: id, forceKind: null, selectedForceId: null })
               }
             >
-              <span className="dot" style={{ background: PARTICLE_COLORS[p] }} aria-hidden="true" />
-              {BUILTIN_NAMES[p]}
+              <span className="dot" style={{ background: color }} aria-hidden="true" />
+              {label}
             </ToggleButton>
           ))}
           {custom.map((p) => (
@@ -262,7 +260,7 @@ function BrushTint({ target, particles }: { target: BrushTarget; particles: Cust
 }
 
 function particleName(id: string, custom: { id: string; name: string }[]): string {
-  return BUILTIN_NAMES[id] ?? custom.find((p) => p.id === id)?.name ?? id;
+  return particleKind(id)?.label ?? custom.find((p) => p.id === id)?.name ?? id;
 }
 
 interface ParametersProps {
@@ -324,8 +322,11 @@ function BrushParameters({ store, target, selectedName, selectedId, colour }: Pa
             onChange={(v, c) => target.setGust(v, c)}
           />
         </span>
-        {target.particle === 'swirl' && (
-          <label className="check params-rest" title="Which way swirl particles turn">
+        {particleKind(target.particle)?.clockwise && (
+          <label
+            className="check params-rest"
+            title={`Which way ${target.particle} particles turn`}
+          >
             <input
               type="checkbox"
               checked={settings.clockwise}
