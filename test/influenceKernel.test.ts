@@ -4,6 +4,7 @@ import { compile, step, type LayerState, type World } from '../src/core/world.ts
 import { addVelocities } from '../src/core/influence.ts';
 import { decodeBase64, influenceKernel, useInfluenceKernel } from '../src/core/influenceKernel.ts';
 import type { Scene } from '../src/core/scene.ts';
+import { PARTICLE_KINDS, type ParticleKindEntry } from '../src/core/particleKinds.ts';
 import { sceneArb } from './support/sceneArb.ts';
 import { brush, layer, line, scene, stroke } from './support/makeScene.ts';
 
@@ -45,7 +46,7 @@ function expectSameBits(a: Float64Array, b: Float64Array): void {
 }
 
 /** One particle of `particle` sitting at (300, 200) with a stroke of `points` around it. */
-function oneParticleScene(particle: string, points: [number, number][]): Scene {
+function oneParticleScene(particle: string, points: [number, number][], clockwise = true): Scene {
   return scene({
     particles: [
       {
@@ -66,6 +67,7 @@ function oneParticleScene(particle: string, points: [number, number][]): Scene {
         brushes: [
           brush({
             particle,
+            clockwise,
             path: [
               [300, 200],
               [300.001, 200.0003],
@@ -107,8 +109,16 @@ describe('the WebAssembly influence kernel', () => {
     );
   }, 300_000);
 
-  for (const particle of ['smoke', 'wind', 'swirl', 'grid']) {
-    it(`gives the JS loop's bits for ${particle} at every distance, exp's branch points included`, () => {
+  // Every field of the table (a kind that turns, both ways) and a custom grid.
+  const cases = [
+    ...PARTICLE_KINDS.flatMap((k: ParticleKindEntry) =>
+      k.clockwise ? [`${k.id} clockwise`, `${k.id} anticlockwise`] : [k.id],
+    ),
+    'grid',
+  ];
+  for (const name of cases) {
+    const [particle, sense] = name.split(' ');
+    it(`gives the JS loop's bits for ${name} at every distance, exp's branch points included`, () => {
       // Samples on rings around the particle: r² = |s − q|²/size² across (0, 1.2), dense
       // near fdlibm's branch points (0.5·ln 2 and 2⁻²⁸), at many angles.
       const points: [number, number][] = [];
@@ -120,7 +130,7 @@ describe('the WebAssembly influence kernel', () => {
           points.push([300 + d * Math.cos(a), 200 + d * Math.sin(a)]);
         }
       }
-      const w = compile(oneParticleScene(particle, points));
+      const w = compile(oneParticleScene(particle, points, sense !== 'anticlockwise'));
       step(w);
       const l = w.layers[0];
       expect(l.particles.count).toBe(1);
