@@ -1,5 +1,35 @@
 import js from '@eslint/js';
+import { createNodeResolver, importX } from 'eslint-plugin-import-x';
 import tseslint from 'typescript-eslint';
+
+/**
+ * The layers (docs/ARCHITECTURE.md §1): what each area of src/ may import. An import
+ * of any other area is a lint error, so the arrows between areas only run one way.
+ */
+const LAYERS = {
+  core: [],
+  render: ['core'],
+  playback: ['core'],
+  import: ['core'],
+  parallel: ['core'],
+  clip: ['core', 'render'],
+  export: ['core', 'render'],
+  player: ['core', 'render', 'playback'],
+  'player-element': ['core', 'render', 'playback', 'player'],
+  cli: ['core', 'render', 'clip', 'export', 'import', 'parallel'],
+  editor: ['core', 'render', 'clip', 'export', 'import', 'playback'],
+  types: [],
+};
+
+const layerZones = Object.entries(LAYERS).flatMap(([area, allowed]) =>
+  Object.keys(LAYERS)
+    .filter((other) => other !== area && other !== 'types' && !allowed.includes(other))
+    .map((other) => ({
+      target: `./src/${area}`,
+      from: `./src/${other}`,
+      message: `src/${area} may import only ${allowed.length ? allowed.map((a) => `src/${a}`).join(', ') : 'itself'} (docs/ARCHITECTURE.md §1).`,
+    })),
+);
 
 export default tseslint.config(
   {
@@ -7,6 +37,15 @@ export default tseslint.config(
   },
   js.configs.recommended,
   ...tseslint.configs.recommended,
+  {
+    files: ['src/**/*.{ts,tsx}'],
+    plugins: { 'import-x': importX },
+    settings: { 'import-x/resolver-next': [createNodeResolver()] },
+    rules: {
+      'import-x/no-restricted-paths': ['error', { zones: layerZones }],
+      'import-x/no-cycle': 'error',
+    },
+  },
   {
     rules: {
       '@typescript-eslint/no-unused-vars': [
@@ -27,7 +66,6 @@ export default tseslint.config(
         'error',
         {
           patterns: [
-            { group: ['../*', '!./*'], message: 'src/core may import only from src/core.' },
             {
               group: ['node:*', 'fs', 'path', 'os', 'child_process'],
               message: 'src/core may not use Node APIs.',
@@ -35,36 +73,11 @@ export default tseslint.config(
           ],
         },
       ],
-      'no-restricted-globals': [
+      'no-restricted-globals': ['error', 'window', 'document', 'process', 'performance', 'Date'],
+      // Randomness comes from rng.ts: seeded streams, so that runs repeat.
+      'no-restricted-properties': [
         'error',
-        'window',
-        'document',
-        'process',
-        'performance',
-        'Date',
-        'Math.random',
-      ],
-    },
-  },
-  {
-    // The player is a leaf: what the editor shares with it lives in src/playback.
-    files: [
-      'src/editor/**/*.{ts,tsx}',
-      'src/playback/**/*.ts',
-      'src/render/**/*.ts',
-      'src/export/**/*.ts',
-    ],
-    rules: {
-      'no-restricted-imports': [
-        'error',
-        {
-          patterns: [
-            {
-              group: ['**/player/*'],
-              message: 'src/player is a leaf; move what is shared to src/playback.',
-            },
-          ],
-        },
+        { object: 'Math', property: 'random', message: 'src/core draws randomness from rng.ts.' },
       ],
     },
   },

@@ -1,4 +1,4 @@
-import { useEffect, useRef } from 'react';
+import { useEffect, useEffectEvent } from 'react';
 import { useStore } from 'zustand';
 import type { EditorState, EditorStore } from '../state/editorStore.ts';
 import { CloseIcon } from './Icons.tsx';
@@ -28,15 +28,11 @@ export function Messages({ store }: { store: EditorStore }) {
 function Banner({ message, onDismiss }: { message: Message; onDismiss(): void }) {
   const { kind, text, details = [], action } = message;
   // The timer belongs to the message: a re-render (another message arriving) must not restart it.
-  const dismiss = useRef(onDismiss);
-  dismiss.current = onDismiss;
+  const dismiss = useEffectEvent(() => onDismiss());
   const hasAction = action !== undefined;
   useEffect(() => {
     if (kind !== 'info') return;
-    const timer = setTimeout(
-      () => dismiss.current(),
-      hasAction ? INFO_ACTION_LIFETIME : INFO_LIFETIME,
-    );
+    const timer = setTimeout(() => dismiss(), hasAction ? INFO_ACTION_LIFETIME : INFO_LIFETIME);
     return () => clearTimeout(timer);
   }, [kind, hasAction]);
   const shown = details.slice(0, DETAILS_SHOWN);

@@ -1,4 +1,4 @@
-import { useEffect, useId, useRef } from 'react';
+import { useEffect, useEffectEvent, useId, useRef } from 'react';
 
 export interface SliderProps {
   /** The visible label and the accessible name. */
@@ -32,12 +32,11 @@ export function Slider(props: SliderProps) {
 
   // React's onChange is the `input` event (every move); the native `change` event
   // fires once when a drag ends or a key step is done: that is the commit.
-  const onChange = useRef(props.onChange);
-  onChange.current = props.onChange;
+  const commitValue = useEffectEvent((value: number) => props.onChange(value, true));
   useEffect(() => {
     const el = input.current;
     if (!el) return;
-    const commit = () => onChange.current(el.valueAsNumber, true);
+    const commit = () => commitValue(el.valueAsNumber);
     el.addEventListener('change', commit);
     return () => el.removeEventListener('change', commit);
   }, []);
