@@ -4,7 +4,8 @@ import { readFileSync } from 'node:fs';
 import { compileStroke, type StrokeState } from '../src/core/strokeState.ts';
 import { resampleStroke } from '../src/core/resample.ts';
 import { applyStretch } from '../src/core/stretch.ts';
-import { applyBend, limitTurns } from '../src/core/bend.ts';
+import { applyBend } from '../src/core/bend.ts';
+import { limitTurns } from '../src/core/limitTurns.ts';
 import { compile, parseSceneText, step, type Point } from '../src/core/index.ts';
 import { stroke } from './support/makeScene.ts';
 

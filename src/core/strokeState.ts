@@ -2,7 +2,7 @@ import type { Stroke } from './scene.ts';
 import { inRanges, sampleStroke } from './sampleStroke.ts';
 import { createRigidSegment, type RigidSegment } from './rigidity.ts';
 import { length } from './length.ts';
-import { restBend } from './bend.ts';
+import { restBend } from './restBend.ts';
 import { meshInterior } from './meshInterior.ts';
 import type { StrokeMesh } from './strokeMesh.ts';
 
