@@ -1,4 +1,5 @@
 import type { Layer, Scene, Stroke } from './scene.ts';
+import type { LayerState } from './layerState.ts';
 import type { Frame, LayerView, StrokeView } from './frame.ts';
 import { compileStroke, type StrokeState } from './strokeState.ts';
 import {
@@ -6,13 +7,13 @@ import {
   compileParticle,
   emitParticles,
   moveParticles,
-  type BrushState,
   type CompiledParticle,
 } from './energyBrush.ts';
-import { createFlowParticles, type FlowParticles } from './flowParticles.ts';
-import { buildParticleGrid, createParticleGrid, type ParticleGrid } from './particleGrid.ts';
-import { addVelocities, addVelocity, packParticleItems, TIME_STEP } from './influence.ts';
-import { influenceKernel } from './influenceKernel.ts';
+import { createFlowParticles } from './flowParticles.ts';
+import { createParticleGrid } from './particleGrid.ts';
+import { addVelocity } from './influence.ts';
+import { influenceStage } from './influenceStage.ts';
+import { elasticStage } from './elasticStage.ts';
 import { applyStretch } from './stretch.ts';
 import { solveRigidSegment } from './rigidity.ts';
 import { resampleStroke } from './resample.ts';
@@ -22,9 +23,8 @@ import { applyBend } from './bend.ts';
 import { limitTurns } from './limitTurns.ts';
 import { meshesFills } from './materials.ts';
 import { motionOffset } from './motion.ts';
-import { addForceVelocity, compileForces, type CompiledForce } from './staticForces.ts';
+import { addForceVelocity, compileForces } from './staticForces.ts';
 import type { Vec } from './fields.ts';
-import { length } from './length.ts';
 import { applyTint, enableTint, TINT_STRIDE } from './tint.ts';
 import { carryMomentum, measureVelocity, stopInertia } from './inertia.ts';
 import { rigidityStrength } from './rigidityScale.ts';
@@ -49,17 +49,7 @@ export const STAGES = [
 ] as const;
 export type Stage = (typeof STAGES)[number];
 
-/** Runtime state of one layer: its strokes, brushes and live flow particles. */
-export interface LayerState {
-  doc: Layer;
-  strokes: StrokeState[];
-  brushes: BrushState[];
-  particles: FlowParticles;
-  grid: ParticleGrid;
-  forces: CompiledForce[];
-  /** The motion-script offset of the current frame. */
-  offset: Vec;
-}
+export type { LayerState };
 
 /** Runtime state compiled from a scene: typed arrays of samples, live particles, RNG state. */
 export interface World {
@@ -139,71 +129,63 @@ export function step(world: World, probe?: (stage: Stage) => void): void {
   world.frame = t + 1;
 }
 
+/**
+ * One layer's step: the stages of STAGES in order, each a function of the layer (the
+ * paper's emit, move, influence, anchor, stretch, rigidity, resample, triangulate and
+ * the extensions between them, which at their defaults change nothing).
+ */
 function stepLayer(layer: LayerState, t: number, probe?: (stage: Stage) => void): void {
-  const { doc, strokes, brushes, particles, grid, forces, offset } = layer;
+  const { doc, brushes, particles, offset } = layer;
 
-  // 1. Motion script: this frame's offset; emitted particles keep their own.
+  // This frame's motion-script offset; emitted particles keep their own.
   motionOffset(doc.motion, t + 1, offset);
   probe?.('motion');
-
-  // 2–3. Emit, then move every particle along its brush path.
   emitParticles(brushes, particles, t, offset.x, offset.y);
   probe?.('emit');
   moveParticles(brushes, particles, true, doc.flutter ?? 0);
   probe?.('move');
-
-  // 3b. Inertia (an extension): free samples keep a share of last frame's motion.
-  const swing = doc.swing ?? 0;
-  if (swing > 0) for (const st of strokes) if (st.dynamic) carryMomentum(st, swing);
-  // Swing turned off: what the strokes carried is dropped, so turned on again they start at rest.
-  if (!(swing > 0)) for (const st of strokes) if (st.s.vel) stopInertia(st);
+  inertiaStage(layer);
   probe?.('inertia');
-
-  // 4. Influence: p′ = p + t_g·v(s) for every free dynamic sample, v from the
-  // flow particles and the static forces.
-  buildParticleGrid(grid, particles);
-  packParticleItems(grid, particles);
-  if (particles.count > 0 || forces.length > 0) {
-    const v: Vec = { x: 0, y: 0 };
-    const tg = TIME_STEP;
-    // The WebAssembly kernel sums the whole layer at once (vel: its strokes end to
-    // end, from `base`); the JS loop, a stroke at a time. The same bits either way.
-    const kernel = influenceKernel();
-    const layerVel = kernel?.layerVelocities(brushes, particles, grid, strokes);
-    let at = 0;
-    for (const st of strokes) {
-      if (!st.dynamic) continue;
-      const { xy, anchored } = st.s;
-      const n = st.vertexCount;
-      let vel: Float64Array;
-      let base = 0;
-      if (layerVel) {
-        vel = layerVel;
-        base = at;
-        at += n * 2;
-      } else addVelocities(brushes, particles, grid, xy, anchored, n, (vel = velocityScratch(n)));
-      if (forces.length === 0) {
-        for (let i = 0; i < n * 2; i += 2) {
-          if (anchored[i >> 1]) continue;
-          xy[i] += tg * vel[base + i];
-          xy[i + 1] += tg * vel[base + i + 1];
-        }
-        continue;
-      }
-      for (let i = 0; i < n; i++) {
-        if (anchored[i]) continue;
-        v.x = vel[base + i * 2];
-        v.y = vel[base + i * 2 + 1];
-        addForceVelocity(forces, xy[i * 2], xy[i * 2 + 1], offset.x, offset.y, v);
-        xy[i * 2] += tg * v.x;
-        xy[i * 2 + 1] += tg * v.y;
-      }
-    }
-  }
+  influenceStage(layer);
   probe?.('influence');
+  tintStage(layer);
+  probe?.('tint');
+  elasticStage(layer);
+  probe?.('elastic');
+  anchorStage(layer);
+  probe?.('anchor');
+  bodyStage(layer);
+  probe?.('body');
+  stretchStage(layer);
+  probe?.('stretch');
+  rigidityStage(layer);
+  probe?.('rigidity');
+  velocityStage(layer);
+  probe?.('velocity');
+  resampleStage(layer);
+  probe?.('resample');
+  triangulateStage(layer);
+  probe?.('triangulate');
+}
 
-  // 4b. Tint (an extension): colour and opacity from tinting particles, recovering
-  // elsewhere. Strokes get their colour state when their layer first has such a brush.
+/**
+ * The inertia stage (an extension): with `swing` > 0 free samples keep that share of
+ * last frame's motion. Swing turned off: what the strokes carried is dropped, so
+ * turned on again they start at rest.
+ */
+function inertiaStage(layer: LayerState): void {
+  const swing = layer.doc.swing ?? 0;
+  const strokes = layer.strokes;
+  if (swing > 0) for (const st of strokes) if (st.dynamic) carryMomentum(st, swing);
+  if (!(swing > 0)) for (const st of strokes) if (st.s.vel) stopInertia(st);
+}
+
+/**
+ * The tint stage (an extension): colour and opacity from tinting particles, recovering
+ * elsewhere. Strokes get their colour state when their layer first has such a brush.
+ */
+function tintStage(layer: LayerState): void {
+  const { strokes, brushes, particles, grid } = layer;
   const tinting = brushes.some((b) => b.tint !== null);
   for (const st of strokes) {
     if (!st.dynamic) continue;
@@ -213,141 +195,76 @@ function stepLayer(layer: LayerState, t: number, probe?: (stage: Stage) => void)
     }
     applyTint(st, particles, grid);
   }
-  probe?.('tint');
+}
 
-  // 4c. Elastic pull (an extension): free samples back toward their drawn place.
-  const elasticity = doc.elasticity ?? 0;
-  if (elasticity > 0) for (const st of strokes) if (st.dynamic) pullElastic(st, elasticity, offset);
-  probe?.('elastic');
+/** The anchor stage: anchored samples at home + offset; static strokes move only with the layer. */
+function anchorStage(layer: LayerState): void {
+  for (const st of layer.strokes) placeAnchored(st, layer.offset);
+}
 
-  // 5. Anchor: p′ = p (plus the layer's motion); static strokes move only with the layer.
-  for (const st of strokes) placeAnchored(st, offset);
-  probe?.('anchor');
+/**
+ * The rigid-body stage (an extension): the drawn shape, moved and turned to fit where
+ * the flow, the pull and the anchors put its vertices. The later shape stages skip them.
+ */
+function bodyStage(layer: LayerState): void {
+  for (const st of layer.strokes) if (st.rigidBody) fitRigidBody(st, layer.offset);
+}
 
-  // 5b. Rigid bodies (an extension): the drawn shape, moved and turned to fit where
-  // the flow, the pull and the anchors put its vertices. The later shape stages skip them.
-  for (const st of strokes) if (st.rigidBody) fitRigidBody(st, offset);
-  probe?.('body');
-
-  // 6. Stretch: along a line's pairs, or over a mesh's edges (then the outline's bend).
-  if (doc.stretch > 0) {
-    for (const st of strokes) {
-      if (!st.dynamic || st.rigidBody) continue;
-      if (st.mesh) {
-        stretchMesh(st.mesh, st.s.xy, st.s.anchored, doc.stretch, doc.fold ?? 0);
-        applyBend(st);
-      } else applyStretch(st, doc.stretch);
-    }
+/** The stretch stage: along a line's pairs, or over a mesh's edges (then the outline's bend). */
+function stretchStage(layer: LayerState): void {
+  const doc = layer.doc;
+  if (!(doc.stretch > 0)) return;
+  for (const st of layer.strokes) {
+    if (!st.dynamic || st.rigidBody) continue;
+    if (st.mesh) {
+      stretchMesh(st.mesh, st.s.xy, st.s.anchored, doc.stretch, doc.fold ?? 0);
+      applyBend(st);
+    } else applyStretch(st, doc.stretch);
   }
-  probe?.('stretch');
+}
 
-  // 7. Rigidity: per rigid segment of a line; over a mesh's triangles.
-  // The file's rigidity is on an even scale; the constraint takes its strength.
+/**
+ * The rigidity stage: per rigid segment of a line; over a mesh's triangles. The file's
+ * rigidity is on an even scale; the constraint takes its strength.
+ */
+function rigidityStage(layer: LayerState): void {
+  const doc = layer.doc;
   const rigidity = rigidityStrength(doc.rigidity);
-  if (rigidity > 0) {
-    for (const st of strokes) {
-      if (!st.dynamic || st.rigidBody) continue;
-      if (st.segments.length > 0) applyRigidity(st, rigidity);
-      if (st.mesh) stiffenMesh(st.mesh, st.s.xy, rigidity, doc.stretch);
-    }
+  if (!(rigidity > 0)) return;
+  for (const st of layer.strokes) {
+    if (!st.dynamic || st.rigidBody) continue;
+    if (st.segments.length > 0) applyRigidity(st, rigidity);
+    if (st.mesh) stiffenMesh(st.mesh, st.s.xy, rigidity, doc.stretch);
   }
-  probe?.('rigidity');
+}
 
-  // 7b. Velocity: what each sample did this frame, constraints included (inertia.ts).
-  if (swing > 0) for (const st of strokes) if (st.dynamic) measureVelocity(st);
-  probe?.('velocity');
+/** The velocity stage (with swing on): what each sample did this frame, constraints included. */
+function velocityStage(layer: LayerState): void {
+  const swing = layer.doc.swing ?? 0;
+  if (swing > 0) for (const st of layer.strokes) if (st.dynamic) measureVelocity(st);
+}
 
-  // 8. Resample free segments of lines back to the drawn spacing; meshes keep their
-  // vertices (their topology and texture coordinates are fixed).
-  // Then no turn sharper than 60° that the drawing does not have (limitTurns). Rigid
-  // bodies keep their drawn samples.
-  for (const st of strokes) {
+/**
+ * The resample stage: free segments of lines back to the drawn spacing, then no turn
+ * sharper than 60° that the drawing does not have (limitTurns, its rigid samples
+ * weighted by the layer's rigidity strength). Meshes keep their vertices (their
+ * topology and texture coordinates are fixed); rigid bodies keep their drawn samples.
+ */
+function resampleStage(layer: LayerState): void {
+  const rigidity = rigidityStrength(layer.doc.rigidity);
+  for (const st of layer.strokes) {
     if (!st.dynamic || st.meshed || st.rigidBody) continue;
     resampleStroke(st);
     limitTurns(st, rigidity);
   }
-  probe?.('resample');
-
-  // 9. Triangulate: meshes keep the triangles they were made with; a fluid fill is
-  // drawn from its outline, so its triangles are made when a frame asks (trianglesOf).
-  for (const st of strokes) if (st.fluidFill && st.dynamic) st.trianglesStale = true;
-  probe?.('triangulate');
-}
-
-let velocity = new Float64Array(1024);
-
-/** Zeroed room for `count` samples' velocities [vx, vy, …], reused by every stroke. */
-function velocityScratch(count: number): Float64Array {
-  if (velocity.length < count * 2) velocity = new Float64Array(count * 4);
-  velocity.fill(0, 0, count * 2);
-  return velocity;
 }
 
 /**
- * The elastic pull: p′ = p + e·(d(u) + o − p) for each free sample, d the drawn
- * shape, u the sample's arc-length fraction along the stroke as it is now, and o
- * the layer's motion offset.
- *
- * Why a pull: the flow and the constraints only ever move samples, so a line pushed
- * out of a brush's path stays out of it and the scene settles into a still picture.
- * With the pull each stroke is a damped system driven by the periodic emission,
- * which settles into a periodic motion instead (a contraction under a periodic force
- * has a periodic orbit): the paper's "stable and perfectly repetitive" pattern.
- * Why by arc length: resampling adds and removes samples every frame, so a sample has
- * no lasting drawn place of its own; its fraction along the stroke does not depend on
- * how the stroke is sampled, and evenly spaced samples get evenly spaced targets,
- * which agree with the stretch constraint instead of fighting it.
+ * The triangulate stage: meshes keep the triangles they were made with; a fluid fill is
+ * drawn from its outline, so its triangles are made when a frame asks (trianglesOf).
  */
-function pullElastic(st: StrokeState, e: number, offset: Vec): void {
-  if (st.meshed) return pullMeshElastic(st, e, offset);
-  const { xy, anchored } = st.s;
-  const { drawn, drawnArc } = st;
-  const n = st.count;
-  const m = drawn.length / 2;
-  if (n < 2 || m < 2) return;
-  const loop = st.closed;
-  // Arc length of the stroke now, at each sample (and around the loop).
-  const arc = arcScratch(n + 1);
-  for (let i = 1; i <= n; i++) {
-    const j = i === n ? 0 : i;
-    if (i === n && !loop) break;
-    arc[i] = arc[i - 1] + length(xy[j * 2] - xy[i * 2 - 2], xy[j * 2 + 1] - xy[i * 2 - 1]);
-  }
-  const total = arc[loop ? n : n - 1];
-  const drawnTotal = drawnArc[drawnArc.length - 1];
-  if (!(total > 1e-9)) return;
-  const scale = drawnTotal / total;
-  let k = 0; // drawn segment [k, k + 1] holding the target, moving forward only
-  for (let i = 0; i < n; i++) {
-    const s = arc[i] * scale;
-    while (k < drawnArc.length - 2 && drawnArc[k + 1] < s) k++;
-    const k1 = k + 1 === m ? 0 : k + 1;
-    const span = drawnArc[k + 1] - drawnArc[k];
-    const t = span > 0 ? Math.min(1, Math.max(0, (s - drawnArc[k]) / span)) : 0;
-    if (anchored[i]) continue;
-    const tx = drawn[k * 2] + (drawn[k1 * 2] - drawn[k * 2]) * t + offset.x;
-    const ty = drawn[k * 2 + 1] + (drawn[k1 * 2 + 1] - drawn[k * 2 + 1]) * t + offset.y;
-    xy[i * 2] += e * (tx - xy[i * 2]);
-    xy[i * 2 + 1] += e * (ty - xy[i * 2 + 1]);
-  }
-}
-
-/** A mesh's vertices are points of the material: each is pulled toward its own rest place. */
-function pullMeshElastic(st: StrokeState, e: number, offset: Vec): void {
-  const { xy, home, anchored } = st.s;
-  for (let i = 0; i < st.vertexCount; i++) {
-    if (anchored[i]) continue;
-    xy[i * 2] += e * (home[i * 2] + offset.x - xy[i * 2]);
-    xy[i * 2 + 1] += e * (home[i * 2 + 1] + offset.y - xy[i * 2 + 1]);
-  }
-}
-
-let arcBuffer = new Float64Array(1024);
-
-function arcScratch(count: number): Float64Array {
-  if (arcBuffer.length < count) arcBuffer = new Float64Array(count * 2);
-  arcBuffer[0] = 0;
-  return arcBuffer;
+function triangulateStage(layer: LayerState): void {
+  for (const st of layer.strokes) if (st.fluidFill && st.dynamic) st.trianglesStale = true;
 }
 
 /** Anchored samples (and every sample of a static stroke) sit at home + offset. */
