@@ -1,11 +1,14 @@
 import { length } from './length.ts';
 
+/** The lattice's pitch to begin with, as a multiple of the outline's sample spacing. */
+export const INTERIOR_PITCH = 1.5;
+
 /**
  * Interior vertices for a filled stroke's mesh: the points of a triangular lattice
  * of pitch h that lie inside the outline (even–odd rule) and at least h/2 from it,
  * so that together with the outline samples a Delaunay triangulation has no slivers
- * along the edge. The pitch is 1.5× the outline's spacing (the outline is sampled
- * finer, at 6 px, because it is drawn), grown until at most `room` points fit.
+ * along the edge. The pitch is INTERIOR_PITCH × the outline's spacing (the outline is
+ * sampled finer, at 6 px, because it is drawn), grown until at most `room` points fit.
  * Returns [x, y, …] of the points, in rows from the top (a deterministic order).
  */
 export function meshInterior(
@@ -26,7 +29,7 @@ export function meshInterior(
     y1 = Math.max(y1, outline[i * 2 + 1]);
   }
   const area = Math.abs(signedArea(outline, n));
-  let h = 1.5 * spacing;
+  let h = INTERIOR_PITCH * spacing;
   // A lattice cell of pitch h holds (√3/2)·h² of area: grow h until the points fit.
   const needed = area / ((Math.sqrt(3) / 2) * h * h);
   if (needed > room) h *= Math.sqrt(needed / room) * 1.05;

@@ -5,9 +5,9 @@ import type { FlowParticles } from './flowParticles.ts';
  * particles whose range can reach it (never all pairs). A particle is listed in
  * every cell its disk reaches; a sample looks in its one cell. Cells are about one
  * particle radius wide, so a sample tests few particles that cannot reach it; the
- * grid has at most MAX_CELLS cells per side, so one huge particle cannot make it huge.
+ * grid has at most MAX_GRID_CELLS cells per side, so one huge particle cannot make it huge.
  */
-const MAX_CELLS = 256;
+export const MAX_GRID_CELLS = 256;
 
 export interface ParticleGrid {
   minX: number;
@@ -62,9 +62,9 @@ export function buildParticleGrid(g: ParticleGrid, p: FlowParticles): void {
     sumSize += r;
   }
   const span = Math.max(maxX - minX, maxY - minY, 1e-6);
-  const cell = Math.max(sumSize / n, span / MAX_CELLS, 1e-3);
-  const cols = Math.min(MAX_CELLS, Math.floor((maxX - minX) / cell) + 1);
-  const rows = Math.min(MAX_CELLS, Math.floor((maxY - minY) / cell) + 1);
+  const cell = Math.max(sumSize / n, span / MAX_GRID_CELLS, 1e-3);
+  const cols = Math.min(MAX_GRID_CELLS, Math.floor((maxX - minX) / cell) + 1);
+  const rows = Math.min(MAX_GRID_CELLS, Math.floor((maxY - minY) / cell) + 1);
   g.minX = minX;
   g.minY = minY;
   g.cell = cell;

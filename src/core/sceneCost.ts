@@ -5,6 +5,9 @@ import type { SceneError } from './sceneError.ts';
 import { estimateSamples } from './checkSceneConsistency.ts';
 import { MAX_PARTICLES_PER_BRUSH } from './energyBrush.ts';
 import { meshesFills } from './materials.ts';
+import { INTERIOR_PITCH } from './meshInterior.ts';
+import { MAX_GRID_CELLS } from './particleGrid.ts';
+import { SAMPLE_SPACING } from './sampleStroke.ts';
 import {
   MAX_MESH_VERTICES,
   MAX_STROKE_CAPACITY,
@@ -113,8 +116,10 @@ const BYTES_PER_PARTICLE_GRID_ITEM = 2 * (4 + 8 * 8);
  * 360 MB here, 1.3 kB a vertex).
  */
 const BYTES_PER_MESH_VERTEX = 2000;
-/** particleGrid.ts's MAX_CELLS: cells per side at most. */
-const PARTICLE_GRID_CELLS = 256;
+/** The interior lattice's pitch (meshInterior.ts) before it grows to fit, px. */
+const INTERIOR_SPACING = INTERIOR_PITCH * SAMPLE_SPACING;
+/** The area of one point of that triangular lattice: (√3/2)·h². */
+const INTERIOR_CELL_AREA = (Math.sqrt(3) / 2) * (INTERIOR_SPACING * INTERIOR_SPACING);
 
 export function sceneCost(scene: Scene): SceneCost {
   const cost: SceneCost = {
@@ -223,9 +228,7 @@ function layerCost(layer: Layer, scene: Scene) {
     if ((s.texture !== null || (s.fill !== null && meshFills)) && n >= 3) {
       const interior = Math.max(
         0,
-        Math.floor(
-          Math.min(MAX_MESH_VERTICES - n, polygonArea(s.points) / ((Math.sqrt(3) / 2) * 81)),
-        ),
+        Math.floor(Math.min(MAX_MESH_VERTICES - n, polygonArea(s.points) / INTERIOR_CELL_AREA)),
       );
       meshVertices += interior;
       strokeVertices[strokeVertices.length - 1] += interior;
@@ -365,9 +368,8 @@ function particleGridEntries(brushes: readonly BrushReach[], particles: number):
   }
   const w = span[2] - span[0];
   const h = span[3] - span[1];
-  const cell = Math.max(sumR / particles, Math.max(w, h) / PARTICLE_GRID_CELLS, 1e-3);
-  const cells =
-    Math.min(PARTICLE_GRID_CELLS, w / cell + 1) * Math.min(PARTICLE_GRID_CELLS, h / cell + 1);
+  const cell = Math.max(sumR / particles, Math.max(w, h) / MAX_GRID_CELLS, 1e-3);
+  const cells = Math.min(MAX_GRID_CELLS, w / cell + 1) * Math.min(MAX_GRID_CELLS, h / cell + 1);
   let items = 0;
   for (const b of brushes) {
     items += b.live * Math.min(cells, (Math.PI / 4) * ((2 * b.r) / cell + 1.5) ** 2);
@@ -404,8 +406,9 @@ function reachGrid(
   const w = Math.max(1, x1 - x0);
   const h = Math.max(1, y1 - y0);
   // The particle grid tests every particle listed in a sample's cell, at least
-  // span / 256 wide (particleGrid.ts): tiny disks cost as if they were that large.
-  const minR = Math.max(w, h) / 512;
+  // span / MAX_GRID_CELLS wide (particleGrid.ts): tiny disks cost as if they were that
+  // large, half a cell in radius.
+  const minR = Math.max(w, h) / (2 * MAX_GRID_CELLS);
   const G = REACH_CELLS;
   const col = (x: number) => Math.min(G - 1, Math.max(0, Math.floor(((x - x0) / w) * G)));
   const row = (y: number) => Math.min(G - 1, Math.max(0, Math.floor(((y - y0) / h) * G)));

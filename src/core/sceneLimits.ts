@@ -1,3 +1,5 @@
+import { SAMPLE_SPACING } from './sampleStroke.ts';
+
 /**
  * What a scene file may hold. A document over any of these is refused with an error
  * naming the field, so a hostile or corrupt file cannot make the loader, the
@@ -39,11 +41,11 @@ export const SCENE_LIMITS = {
   /**
    * Samples the simulation starts with, over all strokes of the scene. Strokes are
    * sampled every `sampleSpacing` px of arc length, so this bounds the drawn length:
-   * the loader estimates round(length / 6) + 1 samples per stroke from the polyline
-   * and refuses, without allocating, a scene whose strokes need more.
+   * the loader estimates round(length / sampleSpacing) + 1 samples per stroke from the
+   * polyline and refuses, without allocating, a scene whose strokes need more.
    */
   maxSamples: 200_000,
-  sampleSpacing: 6,
+  sampleSpacing: SAMPLE_SPACING,
   /** Energy brush path points. */
   minBrushPathPoints: 2,
   maxBrushPathPoints: 10_000,

@@ -1,6 +1,7 @@
 import { defaultLayer, defaultStroke, emptyScene } from '../core/sceneDefaults.ts';
 import { isCssColor } from '../core/isCssColor.ts';
 import { SCENE_LIMITS } from '../core/sceneLimits.ts';
+import { SAMPLE_SPACING } from '../core/sampleStroke.ts';
 import type { Layer, Scene, Stroke } from '../core/scene.ts';
 import { flattenPath, transformScale } from './flattenPath.ts';
 import {
@@ -21,7 +22,7 @@ export interface SvgImportOptions {
   /** Scene size in px; by default the drawing's own size (its viewBox), else 1280×720. */
   width?: number;
   height?: number;
-  /** Curves are sampled at most this far apart, px (default 6, the paper's sampling). */
+  /** Curves are sampled at most this far apart, px (default SAMPLE_SPACING, the paper's 6 px). */
   spacing?: number;
 }
 
@@ -89,7 +90,7 @@ export function importSvg(text: string, options: SvgImportOptions = {}): SvgImpo
 
   const box = viewBox(root);
   const [width, height] = sceneSize(root, box, options);
-  const spacing = options.spacing ?? 6;
+  const spacing = options.spacing ?? SAMPLE_SPACING;
   if (!(spacing > 0)) throw new SvgError('the sampling spacing must be above 0');
   // Fit the viewBox in the scene, centred, aspect kept.
   let fit = '';
