@@ -50,9 +50,9 @@ export function applyBend(st: StrokeState): void {
  * (addCorrection's arithmetic), summed per sample in the same order (triple i − 1's,
  * then i's, then i + 1's), so the same bits as applyBendJacobi. Sample i − 1 has all
  * its corrections once triple i is done, and no later triple reads it, so it moves
- * then; only two samples' sums are pending at a time. About half the time of the
- * scratch version (no zeroing, no read-modify-write of six scratch entries per
- * triple, no final pass). test/bend.test.ts checks it against applyBendJacobi.
+ * then; only two samples' sums are pending at a time. Faster than the scratch
+ * version: no zeroing, no read-modify-write of six scratch entries per triple, no
+ * final pass. test/bend.test.ts checks it against applyBendJacobi.
  */
 function applyBendOpen(st: StrokeState): void {
   const n = st.count;

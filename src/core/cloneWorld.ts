@@ -21,14 +21,13 @@ type TypedArrayOf = new (buffer: ArrayBuffer, byteOffset: number, length: number
  *
  * Why: the world never changes a document, it replaces it (patchWorld), and copying
  * the documents, tens of thousands of small arrays of points, was most of a
- * snapshot's time: 200–290 ms for the medium bench scene, a hitch every time the
- * editor kept one (each 60 frames).
+ * snapshot's time, a hitch every time the editor kept one (bench/NOTES.md).
  *
  * A stroke's samples are copied only as far as they are used: its arrays have room
  * to grow (STROKE_GROWTH), and its spare buffer is written, by resampling, before it
  * is read. `trimmed` keeps just the used part (and no spare): a snapshot to keep, not
- * to step, which a later cloneWorld makes whole again. The medium bench scene holds
- * 24 MB of such room for 1 MB of samples; allocating it for a snapshot took 25–140 ms.
+ * to step, which a later cloneWorld makes whole again. The room is most of a world's
+ * sample memory, and allocating it was most of what was left of a snapshot's time.
  */
 export function cloneWorld(world: World, trimmed = false): World {
   return copy(world, { seen: new Map(), buffers: new Map(), trimmed }) as World;
@@ -89,8 +88,8 @@ function copy(x: unknown, c: Copying): unknown {
  * What a stroke is given when compiled and never changes after, shared as the
  * documents are: its drawn shape, and the solvers of its mesh and rigid segments
  * (factorized once; their scratch arrays are written before they are read in every
- * solve, so worlds stepped in turn may share them). A third of the medium scene's
- * snapshot time was the 73 meshes' solvers.
+ * solve, so worlds stepped in turn may share them). Copying the meshes' solvers was a
+ * large share of a snapshot's time.
  */
 const MADE_AT_COMPILE = new Set<string>(['drawn', 'drawnArc', 'mesh', 'segments']);
 

@@ -11,8 +11,8 @@
  * as dot products, back substitution as row updates (x_r = b_r / L_rr; b_k −= L_rk·x_r).
  * The Hermitian form is for 2D problems whose 2×2 blocks are all a·I + b·R (R the 90°
  * rotation), i.e. complex numbers: half the storage and loads of the real 2n × 2n.
- * Measured on meshRigidity's step-1 matrix of a 50 × 30 grid (2 × 1,452 unknowns):
- * one solve took 1.4 ms as a real band, 0.83 ms as a real envelope, 0.35 ms Hermitian.
+ * On meshRigidity's matrices a Hermitian envelope solves fastest of the three forms
+ * (bench/NOTES.md has the figures).
  */
 export interface EnvelopeMatrix {
   n: number;

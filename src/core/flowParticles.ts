@@ -87,8 +87,7 @@ const FIELDS = [
 export function createFlowParticles(capacity = 64): FlowParticles {
   const f = () => new Float64Array(capacity);
   // Every field in one literal: an object grown field by field with keyed stores
-  // goes to dictionary mode in V8, and the influence loop's reads of it halved the
-  // step's speed on the medium benchmark scene.
+  // goes to dictionary mode in V8, and the influence loop's reads of it are then slow.
   return {
     count: 0,
     capacity,

@@ -154,8 +154,7 @@ export function addVelocities(
         const field = cp?.grids[p.keyframe[i]];
         if (!cp || !field) continue;
         // gridField of fields.ts, inlined with the very same arithmetic (so the same
-        // bits): called, it got lx and ly boxed as heap numbers, ~190 kB of garbage a
-        // step on the medium bench scene.
+        // bits): called, it got lx and ly boxed as heap numbers, garbage every step.
         if (lx * lx + ly * ly < 1) {
           const n = cp.n;
           const gx = ((lx + 1) * (n - 1)) / 2;

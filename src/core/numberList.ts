@@ -9,8 +9,8 @@ export interface Column extends NumberRule {
 /**
  * A list of numbers or of number tuples: stroke points, brush paths, motion scripts,
  * custom particle fields. These hold almost all of a scene's values, and zod's general
- * tuple parsing costs ≈ 0.7 µs a point (≈ 300 ms for a 20-layer scene of 400k points),
- * so they are checked by one plain loop instead. `reference` is the same rule as an
+ * tuple parsing is slow over hundreds of thousands of points, so they are checked by
+ * one plain loop instead. `reference` is the same rule as an
  * ordinary zod schema: it gives the published JSON Schema, and a test checks that both
  * accept the same values.
  */
@@ -123,8 +123,8 @@ function checkList(ctx: Payload, spec: ListSpec): void {
   if (bad > ISSUES_PER_LIST) {
     push(ctx, [], `…and ${bad - ISSUES_PER_LIST} more bad ${spec.items} in this list`, v);
   }
-  // A fresh outer array, but the tuples are the input's own: copying 400k of them
-  // doubled the load time of a large scene (allocation and GC). The scene is plain data
+  // A fresh outer array, but the tuples are the input's own: copying them was much of
+  // the load time of a large scene (allocation and GC). The scene is plain data
   // that nothing mutates in place, and its input normally comes fresh from JSON.parse.
   ctx.value = v.slice();
 }

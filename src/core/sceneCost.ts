@@ -74,18 +74,9 @@ export type CostTerm = 'samples' | 'particles' | 'influence' | 'forces';
  * with other work (load average 3–6), rounded up by about 1.5× so that a machine
  * that much slower still steps the worst accepted scene in about a second.
  * scripts/cost-calibration.ts prints estimate against measurement per term and per
- * scene; re-run it after a change to the step. Measured (same scene, run to run,
- * moves up to 3× with the load):
- * - a line's sample (tint, elastic pull, stretch, rigidity, resampling, turn limit):
- *   0.2–0.4 µs, up to 0.9 µs under a custom field that folds lines over and over;
- * - a mesh vertex: 0.5 µs in meshes of 1,000 vertices, 0.8–2.3 µs in meshes of 3,600
- *   (the rigidity solve grows faster than the mesh: about n^1.2 per vertex);
- * - a live particle (emit, move): 0.4–1 µs at 60,000, and 1.2–1.5 µs at 450,000–660,000
- *   (caches), with its particle grid entries;
- * - a particle reaching a sample: 7–20 ns for a built-in field with the pairs the
- *   grid tests and misses (2–5 per pair in reach), 20–80 ns for a custom field (a
- *   lookup in its key-frame's grid, far off in memory: CUSTOM_FIELD_WEIGHT);
- * - a sample meeting a static force or a wind segment of its cell: 1.3–5.5 ns.
+ * scene; re-run it after a change to the step. The measured ranges per term are in
+ * bench/NOTES.md. A mesh vertex costs more the larger the mesh (the rigidity solve
+ * grows faster than the mesh: about n^1.2 per vertex, MESH_EXPONENT).
  */
 const SECONDS_PER = {
   sample: 4e-7,
@@ -112,8 +103,7 @@ const BYTES_PER_GRID_ENTRY = 4;
 const BYTES_PER_PARTICLE_GRID_ITEM = 2 * (4 + 8 * 8);
 /**
  * A mesh's own memory per vertex, at the mesh cap: its rigidity and stretch
- * factorizations, banded, so growing as n·√n (76 meshes of 3,600 vertices took
- * 360 MB here, 1.3 kB a vertex).
+ * factorizations, banded, so growing as n·√n (measured: bench/NOTES.md).
  */
 const BYTES_PER_MESH_VERTEX = 2000;
 /** The interior lattice's pitch (meshInterior.ts) before it grows to fit, px. */
@@ -388,7 +378,7 @@ const REACH_CELLS = 64;
  * (a custom field holding lines to its brush: 81 particles in reach a sample, where
  * evenly spread samples would meet 10), so the samples are taken to sit where the
  * brushes' paths overlap most, not spread evenly over the layer (which made custom
- * particles over lines drawn across their paths 6× dearer than estimated). Paths are
+ * particles over lines drawn across their paths far dearer than estimated). Paths are
  * added as their boxes widened by r on a coarse grid over the layer's reach (clipped
  * to the canvas and its size again on every side), with prefix sums: one box per
  * brush, whatever its path's length.

@@ -109,14 +109,13 @@ export const SCENE_LIMITS = {
    * bear (issue 15 found accepted scenes of 65 M live particles, 4.9 GB and still
    * growing). Refused: a step estimated over `maxStepSeconds` as drawn, or over
    * `maxGrownStepSeconds` once every line of a layer with brushes or forces has grown
-   * to its capacity (lines under a brush do: 1,000 lines under one swirl grew 7× in
-   * 45 frames, to their cap; under the bench's weak stress brushes, ×1.00 in 300), or
-   * a world over `maxWorldBytes`. The estimates carry a margin of about 1.5× over this
+   * to its capacity (lines under a swirl do, within tens of frames), or a world over
+   * `maxWorldBytes`. The estimates carry a margin of about 1.5× over this
    * project's machines, so the worst accepted scene of each kind steps in 0.1–1 s
    * here (scripts/cost-calibration.ts); the grown bound is a quarter higher, as few
-   * scenes grow every line to its cap, and so that the bench's stress scene (1.0 s
-   * grown, 60–115 ms measured) loads. Over the soft bounds, a scene loads with a
-   * warning naming the layer and what makes it heavy.
+   * scenes grow every line to its cap, and so that the bench's stress scene, whose
+   * weak brushes hardly grow its lines, loads (bench/NOTES.md). Over the soft bounds,
+   * a scene loads with a warning naming the layer and what makes it heavy.
    */
   maxStepSeconds: 1,
   maxGrownStepSeconds: 1.25,

@@ -9,8 +9,8 @@ import { applyBend } from './bend.ts';
  * moves the whole way. Repeated `iterations` times; each iteration corrects the
  * even pairs, then the odd ones. (Pairs of one parity share no sample, so their
  * corrections do not wait on each other; in stroke order each pair would need the
- * sample the previous pair just moved, which made the loop three times slower with
- * no better result.) Each iteration ends with the bending term (bend.ts), which keeps
+ * sample the previous pair just moved, which made the loop slower with no better
+ * result.) Each iteration ends with the bending term (bend.ts), which keeps
  * the pushes of compressed pairs from buckling the stroke into a sample-level sawtooth.
  */
 export function applyStretch(st: StrokeState, iterations: number): void {

@@ -103,8 +103,8 @@ export interface StrokeState {
 /**
  * A buffer's arrays as views on one ArrayBuffer: one allocation instead of nine. A
  * typed array's backing store is allocated outside V8's heap, each with a fixed cost
- * and external-memory accounting that brings garbage collections forward; compiling
- * the medium bench scene made ~8,000 of them, a third of its compile time.
+ * and external-memory accounting that brings garbage collections forward; one store
+ * per array was a large share of a scene's compile time (bench/NOTES.md).
  */
 export function allocSamples(capacity: number, textured: boolean): Samples {
   const c = capacity;

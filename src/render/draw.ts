@@ -57,8 +57,8 @@ export interface DrawOptions<Image = unknown> {
    * Lines at most this wide, in device px, are drawn as hairlines: one device px
    * wide, or their own width if thinner (fainter then), pen pressure left out. 0, the
    * default, draws every line at its width. Software rasterization fills a hairline
-   * about seven times faster than a line of 2–4 px (the stroker and the coverage of
-   * a thick path are what cost); the editor's draft playback uses it.
+   * much faster than a line of 2–4 px (the stroker and the coverage of a thick path
+   * are what cost); the editor's draft playback uses it.
    */
   hairline?: number;
 }

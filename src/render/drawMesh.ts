@@ -12,8 +12,8 @@ const SEAM_GROWTH = 0.5;
  * edges, so each is grown by about half a device pixel.
  *
  * Why a pattern fill: the clip and drawImage per triangle it replaced cost a clip
- * mask and a save/restore each, 20 ms a frame for cloth's 1,588 triangles in
- * software raster (a 60 Hz frame is 16.7).
+ * mask and a save/restore each, more than a 60 Hz frame for a textured cloth in
+ * software raster.
  */
 export function drawMesh<Image>(
   ctx: Canvas2D<Image>,
