@@ -1,5 +1,5 @@
 /**
- * Reading and writing scene files (DESIGN §2). Loading is tolerant and honest: the
+ * Reading and writing scene files (docs/ARCHITECTURE.md §3). Loading is tolerant and honest: the
  * input is `unknown`; missing fields get their defaults; unknown fields are kept and
  * written back; what cannot be repaired is reported, every error with its JSON path;
  * nothing throws, whatever the input.

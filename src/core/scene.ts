@@ -1,7 +1,7 @@
 /**
- * The scene document, version 2 (DESIGN §2: version 1 with its extensions, and a
- * layer's rigidity on an even scale; migrations.ts reads version 1): plain data, the
- * only thing saved.
+ * The scene document, version 2 (docs/ARCHITECTURE.md §3: version 1 with its
+ * extensions, and a layer's rigidity on an even scale; migrations.ts reads version 1):
+ * plain data, the only thing saved.
  * Units are canvas pixels with y pointing down; time is in frames.
  *
  * These types describe a document that has passed `loadScene`; every field is

@@ -1,7 +1,8 @@
 /**
- * The zod schema of scene format version 2 (DESIGN §2; version 1 is migrated): the single description of
- * what a valid document is, from which the loader validates and fills defaults and
- * from which `schema/scene.schema.json` is generated.
+ * The zod schema of scene format version 2 (docs/ARCHITECTURE.md §3; version 1 is
+ * migrated): the single description of what a valid document is, from which the
+ * loader validates and fills defaults and from which `schema/scene.schema.json` is
+ * generated.
  *
  * Every object is loose: fields this version does not know are kept and written back.
  * Checks that span objects (unique ids, particle references, the sample budget) are in

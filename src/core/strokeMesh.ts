@@ -5,9 +5,9 @@ import { createRigidRegions, holdRigidRegions, type RigidRegions } from './rigid
 /**
  * The mesh of a filled or textured stroke: its outline samples and interior
  * vertices, triangulated once when the stroke is compiled and kept while it
- * animates (DESIGN §3, the direction from turn 2). Every vertex is a point of the
- * material: the flow moves all of them, a texture's coordinates stay on them, and
- * the outline is never resampled, so the picture cannot slide along it.
+ * animates. Every vertex is a point of the material: the flow moves all of them, a
+ * texture's coordinates stay on them, and the outline is never resampled, so the
+ * picture cannot slide along it.
  *
  * Shape keeping acts on the mesh: stretch over its edges (each edge toward its rest
  * length, as the paper's stretch does for a line's pairs), and rigidity as Igarashi

@@ -30,7 +30,7 @@ import { carryMomentum, measureVelocity, stopInertia } from './inertia.ts';
 import { rigidityStrength } from './rigidityScale.ts';
 import { fitRigidBody } from './rigidBody.ts';
 
-/** The stages of one step, in order (DESIGN §3). */
+/** The stages of one step, in order (docs/ARCHITECTURE.md §2). */
 export const STAGES = [
   'motion',
   'emit',
@@ -118,8 +118,8 @@ export function reset(world: World): void {
 }
 
 /**
- * Advance one frame (DESIGN §3), layer by layer; layers that are not running stay
- * as they are. `probe`, if given, is called after each stage (benchmarks time them).
+ * Advance one frame, layer by layer; layers that are not running stay as they are.
+ * `probe`, if given, is called after each stage (benchmarks time them).
  */
 export function step(world: World, probe?: (stage: Stage) => void): void {
   const t = world.frame;

@@ -4,8 +4,8 @@ import { sceneCost } from '../core/sceneCost.ts';
 /**
  * The scene's layers in two groups of about equal estimated step time (core's
  * sceneCost of each layer alone), heaviest first into the lighter group; each
- * group keeps the layers' order. Layers are independent within a step (DESIGN §3:
- * particles never reach another layer), so the groups can step on two threads.
+ * group keeps the layers' order. Layers are independent within a step (particles
+ * never reach another layer), so the groups can step on two threads.
  */
 export function splitLayers(scene: Scene): [number[], number[]] {
   const cost = scene.layers.map((layer, i) => ({
