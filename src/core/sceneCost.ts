@@ -5,6 +5,9 @@ import type { SceneError } from './sceneError.ts';
 import { estimateSamples } from './checkSceneConsistency.ts';
 import { MAX_PARTICLES_PER_BRUSH } from './energyBrush.ts';
 import { meshesFills } from './materials.ts';
+import { INTERIOR_PITCH } from './meshInterior.ts';
+import { MAX_GRID_CELLS } from './particleGrid.ts';
+import { SAMPLE_SPACING } from './sampleStroke.ts';
 import {
   MAX_MESH_VERTICES,
   MAX_STROKE_CAPACITY,
@@ -71,18 +74,9 @@ export type CostTerm = 'samples' | 'particles' | 'influence' | 'forces';
  * with other work (load average 3–6), rounded up by about 1.5× so that a machine
  * that much slower still steps the worst accepted scene in about a second.
  * scripts/cost-calibration.ts prints estimate against measurement per term and per
- * scene; re-run it after a change to the step. Measured (same scene, run to run,
- * moves up to 3× with the load):
- * - a line's sample (tint, elastic pull, stretch, rigidity, resampling, turn limit):
- *   0.2–0.4 µs, up to 0.9 µs under a custom field that folds lines over and over;
- * - a mesh vertex: 0.5 µs in meshes of 1,000 vertices, 0.8–2.3 µs in meshes of 3,600
- *   (the rigidity solve grows faster than the mesh: about n^1.2 per vertex);
- * - a live particle (emit, move): 0.4–1 µs at 60,000, and 1.2–1.5 µs at 450,000–660,000
- *   (caches), with its particle grid entries;
- * - a particle reaching a sample: 7–20 ns for a built-in field with the pairs the
- *   grid tests and misses (2–5 per pair in reach), 20–80 ns for a custom field (a
- *   lookup in its key-frame's grid, far off in memory: CUSTOM_FIELD_WEIGHT);
- * - a sample meeting a static force or a wind segment of its cell: 1.3–5.5 ns.
+ * scene; re-run it after a change to the step. The measured ranges per term are in
+ * bench/NOTES.md. A mesh vertex costs more the larger the mesh (the rigidity solve
+ * grows faster than the mesh: about n^1.2 per vertex, MESH_EXPONENT).
  */
 const SECONDS_PER = {
   sample: 4e-7,
@@ -109,12 +103,13 @@ const BYTES_PER_GRID_ENTRY = 4;
 const BYTES_PER_PARTICLE_GRID_ITEM = 2 * (4 + 8 * 8);
 /**
  * A mesh's own memory per vertex, at the mesh cap: its rigidity and stretch
- * factorizations, banded, so growing as n·√n (76 meshes of 3,600 vertices took
- * 360 MB here, 1.3 kB a vertex).
+ * factorizations, banded, so growing as n·√n (measured: bench/NOTES.md).
  */
 const BYTES_PER_MESH_VERTEX = 2000;
-/** particleGrid.ts's MAX_CELLS: cells per side at most. */
-const PARTICLE_GRID_CELLS = 256;
+/** The interior lattice's pitch (meshInterior.ts) before it grows to fit, px. */
+const INTERIOR_SPACING = INTERIOR_PITCH * SAMPLE_SPACING;
+/** The area of one point of that triangular lattice: (√3/2)·h². */
+const INTERIOR_CELL_AREA = (Math.sqrt(3) / 2) * (INTERIOR_SPACING * INTERIOR_SPACING);
 
 export function sceneCost(scene: Scene): SceneCost {
   const cost: SceneCost = {
@@ -223,9 +218,7 @@ function layerCost(layer: Layer, scene: Scene) {
     if ((s.texture !== null || (s.fill !== null && meshFills)) && n >= 3) {
       const interior = Math.max(
         0,
-        Math.floor(
-          Math.min(MAX_MESH_VERTICES - n, polygonArea(s.points) / ((Math.sqrt(3) / 2) * 81)),
-        ),
+        Math.floor(Math.min(MAX_MESH_VERTICES - n, polygonArea(s.points) / INTERIOR_CELL_AREA)),
       );
       meshVertices += interior;
       strokeVertices[strokeVertices.length - 1] += interior;
@@ -365,9 +358,8 @@ function particleGridEntries(brushes: readonly BrushReach[], particles: number):
   }
   const w = span[2] - span[0];
   const h = span[3] - span[1];
-  const cell = Math.max(sumR / particles, Math.max(w, h) / PARTICLE_GRID_CELLS, 1e-3);
-  const cells =
-    Math.min(PARTICLE_GRID_CELLS, w / cell + 1) * Math.min(PARTICLE_GRID_CELLS, h / cell + 1);
+  const cell = Math.max(sumR / particles, Math.max(w, h) / MAX_GRID_CELLS, 1e-3);
+  const cells = Math.min(MAX_GRID_CELLS, w / cell + 1) * Math.min(MAX_GRID_CELLS, h / cell + 1);
   let items = 0;
   for (const b of brushes) {
     items += b.live * Math.min(cells, (Math.PI / 4) * ((2 * b.r) / cell + 1.5) ** 2);
@@ -386,7 +378,7 @@ const REACH_CELLS = 64;
  * (a custom field holding lines to its brush: 81 particles in reach a sample, where
  * evenly spread samples would meet 10), so the samples are taken to sit where the
  * brushes' paths overlap most, not spread evenly over the layer (which made custom
- * particles over lines drawn across their paths 6× dearer than estimated). Paths are
+ * particles over lines drawn across their paths far dearer than estimated). Paths are
  * added as their boxes widened by r on a coarse grid over the layer's reach (clipped
  * to the canvas and its size again on every side), with prefix sums: one box per
  * brush, whatever its path's length.
@@ -404,8 +396,9 @@ function reachGrid(
   const w = Math.max(1, x1 - x0);
   const h = Math.max(1, y1 - y0);
   // The particle grid tests every particle listed in a sample's cell, at least
-  // span / 256 wide (particleGrid.ts): tiny disks cost as if they were that large.
-  const minR = Math.max(w, h) / 512;
+  // span / MAX_GRID_CELLS wide (particleGrid.ts): tiny disks cost as if they were that
+  // large, half a cell in radius.
+  const minR = Math.max(w, h) / (2 * MAX_GRID_CELLS);
   const G = REACH_CELLS;
   const col = (x: number) => Math.min(G - 1, Math.max(0, Math.floor(((x - x0) / w) * G)));
   const row = (y: number) => Math.min(G - 1, Math.max(0, Math.floor(((y - y0) / h) * G)));
