@@ -4,6 +4,7 @@
  * JSON Schema converter.
  */
 import { toJSONSchema, type ZodType } from 'zod';
+import { SCENE_VERSION } from './scene.ts';
 import { NUMBER_LISTS, SceneSchema } from './sceneSchema.ts';
 
 /**
@@ -32,9 +33,10 @@ export function sceneJsonSchema(): Record<string, unknown> {
   const { $schema, ...rest } = body;
   return {
     $schema,
-    title: 'Energy Brushes scene, version 1',
+    title: `Energy Brushes scene, version ${SCENE_VERSION}`,
     description:
-      'A scene file of Energy Brushes (DESIGN.md §2). Units: canvas pixels, y down; time in frames. ' +
+      'A scene file of Energy Brushes (docs/ARCHITECTURE.md §3 in its repository). ' +
+      'Units: canvas pixels, y down; time in frames. ' +
       'Unknown fields are allowed and kept.',
     ...rest,
   };

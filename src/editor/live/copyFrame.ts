@@ -93,9 +93,9 @@ export function emptyFrame(width: number, height: number): FrameSnapshot {
 
 /**
  * With `strokes` false, the layers' strokes are left out (for a brush handle's hit test).
- * The copy's arrays are views on three buffers, one per element type: a copy of the
- * medium bench scene is then 3 allocations and, posted, 3 transfers, where an array
- * of its own per stroke made 2,000 of each and took 7 ms a frame between them.
+ * The copy's arrays are views on three buffers, one per element type: a copy is then
+ * 3 allocations and, posted, 3 transfers, not one of each per stroke
+ * (bench/NOTES.md).
  */
 export function copyFrame(frame: Frame, strokes = true): FrameSnapshot {
   const kept = frame.layers.map((layer) => (strokes ? layer.strokes : []));

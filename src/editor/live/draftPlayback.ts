@@ -1,7 +1,7 @@
 /**
  * Draft playback (issue 13): on a machine without a GPU the scene canvas is
  * rasterized in software, and a large scene's paint alone outlasts a display frame
- * (42 ms for the medium benchmark scene here). While playing, a draft paints the
+ * (bench/NOTES.md). While playing, a draft paints the
  * scene at half the resolution (a quarter of the pixels), its thin lines as hairlines,
  * and the page's compositor blows it up (scenePainter.ts); paused, the canvas is at
  * full quality again, and exports always are (they draw on their own).
@@ -23,8 +23,7 @@ export const DRAFT_SCALE = 0.5;
  * A painted frame that came more than this many of the scene's frame periods (a
  * 60 Hz display's, at most) after the one before missed the display period. The
  * time between frames, not a paint's 2D calls, is what says it: software raster
- * runs when the canvas commits, after the calls return (6 ms of calls for the medium
- * scene, 40 ms a frame).
+ * runs when the canvas commits, after the calls return.
  */
 export const FRAME_BUDGET = 1.3;
 

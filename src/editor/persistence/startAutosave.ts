@@ -290,8 +290,8 @@ export function startAutosave(store: EditorStore, delayMs: number = AUTOSAVE_DEL
 
 /**
  * The document as scene-file text, unindented: the same data `saveScene` writes and
- * the loader reads, at a fifth of its cost (3 ms instead of 16 ms on the medium
- * benchmark scene), since this runs on the main thread while the animation plays.
+ * the loader reads, at a fraction of its cost (bench/NOTES.md), since this runs on
+ * the main thread while the animation plays.
  */
 function sceneText(doc: Scene): string {
   return JSON.stringify(doc);
