@@ -1,6 +1,7 @@
 import {
   useEffect,
   useLayoutEffect,
+  useMemo,
   useRef,
   useState,
   type KeyboardEvent as ReactKeyboardEvent,
@@ -14,7 +15,15 @@ import { isTextEntry } from '../persistence/shortcuts.ts';
 import { modalOpen } from '../ui/modalOpen.ts';
 import { PauseIcon, PlayIcon, StepIcon } from '../ui/Icons.tsx';
 import { PLAYBACK_QUALITIES, type PlaybackQuality } from '../live/draftPlayback.ts';
-import { exportRange, rangeBetween, resolveRange, setExportRange } from './exportRange.ts';
+import {
+  endRangeAt,
+  exportRange,
+  rangeBetween,
+  resolveRange,
+  setExportRange,
+  startRangeAt,
+} from './exportRange.ts';
+import { Playhead } from './Playhead.ts';
 import { formatTime, frameToX, timelineSpan, timelineTicks, xToFrame } from './timelineScale.ts';
 import './timeline.css';
 
@@ -22,12 +31,6 @@ interface Props {
   store: EditorStore;
   sim: Simulation;
 }
-
-/**
- * How long a seek's frame stands for the current one if the simulation reports
- * others (ms): a step or playing may go on from it before it is ever reported alone.
- */
-const TARGET_MS = 250;
 
 /** What a pointer on the strip is dragging: the playhead, or one end of the export range. */
 type Drag = { kind: 'scrub' } | { kind: 'start' | 'end'; keep: number };
@@ -60,17 +63,7 @@ export function Timeline({ store, sim }: Props) {
   const [furthest, setFurthest] = useState(0);
   const span = timelineSpan(fps, Math.max(furthest, rangeLast + 1));
   const drag = useRef<Drag | null>(null);
-  /** The frame last asked for by a scrub or key, until the simulation shows it. */
-  const target = useRef<number | null>(null);
-  /** When it was asked for (performance.now()). */
-  const targetAt = useRef(0);
-
-  /**
-   * The frame shown, or about to be: the seeks and steps on their way to the worker
-   * first (they include the last seek asked for, and the steps after it), then the
-   * frame a drag or key asked for, then the one reported.
-   */
-  const current = () => sim.frameAsked ?? target.current ?? sim.frameNumber;
+  const playhead = useMemo(() => new Playhead(sim), [sim]);
 
   // The latest values, for the listeners installed once.
   const latest = useRef({ span, width, fps, range, rangeLast, playing });
@@ -92,15 +85,10 @@ export function Timeline({ store, sim }: Props) {
     const show = () => {
       queued = false;
       const frame = sim.frameNumber;
-      // Shown, or gone on from (a worker may report the seek and the steps after it as
-      // one frame); or, once the drag is over, overtaken by time.
-      const stale = drag.current === null && performance.now() - targetAt.current > TARGET_MS;
-      if (target.current === frame || sim.frameAsked === null || stale) {
-        target.current = null;
-      }
+      const follows = playhead.reported(drag.current !== null);
       if (counter.current) counter.current.value = `Frame ${frame}`;
       if (time.current) time.current.textContent = formatTime(frame, latest.current.fps);
-      if (target.current === null) placeHead(frame);
+      if (follows) placeHead(frame);
       // A render only when the strip must grow (doubling: once in a long while).
       if (frame > latest.current.span) setFurthest(frame);
     };
@@ -113,7 +101,7 @@ export function Timeline({ store, sim }: Props) {
     });
     return unsubscribe;
     // placeHead reads `latest`; the subscription is once per simulation.
-  }, [sim]);
+  }, [sim, playhead]);
 
   // The strip's width, for the mapping and the ticks.
   useLayoutEffect(() => {
@@ -127,15 +115,9 @@ export function Timeline({ store, sim }: Props) {
   }, []);
 
   // A new width or span moves the playhead with the ticks.
-  useLayoutEffect(() => placeHead(current()));
+  useLayoutEffect(() => placeHead(playhead.current()));
 
-  const seek = (frame: number) => {
-    const f = Math.max(0, Math.round(frame));
-    target.current = f === sim.frameNumber ? null : f;
-    targetAt.current = performance.now();
-    placeHead(f);
-    sim.seek(f);
-  };
+  const seek = (frame: number) => placeHead(playhead.seek(frame));
 
   // Keys: Home, End, ← / → (while paused), I / O for the export range's ends.
   useEffect(() => {
@@ -147,6 +129,7 @@ export function Timeline({ store, sim }: Props) {
       if (t && t !== track.current && t.closest('input, select, [role=slider], [role=listbox]'))
         return;
       const { playing, range, rangeLast, fps } = latest.current;
+      const current = () => playhead.current();
       const by = e.shiftKey ? 10 : 1;
       const key = e.key.length === 1 ? e.key.toLowerCase() : e.key;
       if (key === 'Home') seek(0);
@@ -154,20 +137,16 @@ export function Timeline({ store, sim }: Props) {
       else if (key === 'ArrowLeft' && !playing) seek(Math.max(0, current() - by));
       // On, as Next frame does: the live world steps (an edit made here carries on).
       else if (key === 'ArrowRight' && !playing) for (let i = 0; i < by; i++) sim.stepOnce();
-      else if (key === 'i' && !e.shiftKey) {
-        const f = current();
-        setExportRange(f, f <= rangeLast ? rangeLast - f + 1 : range.frames, fps);
-      } else if (key === 'o' && !e.shiftKey) {
-        const f = current();
-        if (f >= range.start) setExportRange(range.start, f - range.start + 1, fps);
-        else setExportRange(Math.max(0, f - range.frames + 1), Math.min(range.frames, f + 1), fps);
+      else if ((key === 'i' || key === 'o') && !e.shiftKey) {
+        const r = (key === 'i' ? startRangeAt : endRangeAt)(current(), range);
+        setExportRange(r.start, r.frames, fps);
       } else return;
       e.preventDefault();
     };
     window.addEventListener('keydown', onKey);
     return () => window.removeEventListener('keydown', onKey);
     // seek and current read refs only.
-  }, [sim]);
+  }, [sim, playhead]);
 
   const frameAt = (e: PointerEvent) => {
     const r = track.current!.getBoundingClientRect();

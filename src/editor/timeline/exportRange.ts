@@ -67,3 +67,24 @@ export function resolveRange(
 export function setExportRange(start: number, frames: number, fps: number): void {
   exportRange.setState(clampRange(start, frames, fps));
 }
+
+/** The range starting at `frame` (I on the timeline): its last frame kept if not before it, else its length. */
+export function startRangeAt(
+  frame: number,
+  range: { start: number; frames: number },
+): { start: number; frames: number } {
+  const last = range.start + range.frames - 1;
+  return { start: frame, frames: frame <= last ? last - frame + 1 : range.frames };
+}
+
+/** The range ending at `frame` (O on the timeline): its start kept if not after it, else its length. */
+export function endRangeAt(
+  frame: number,
+  range: { start: number; frames: number },
+): { start: number; frames: number } {
+  if (frame >= range.start) return { start: range.start, frames: frame - range.start + 1 };
+  return {
+    start: Math.max(0, frame - range.frames + 1),
+    frames: Math.min(range.frames, frame + 1),
+  };
+}
