@@ -6,14 +6,9 @@ import { textureDraft } from '../ui/textureDraft.ts';
 import { ImageCache } from './ImageCache.ts';
 import { paintScene, type ScenePaint } from './paintScene.ts';
 import { panState } from './panState.ts';
-import { modalOpen } from '../ui/modalOpen.ts';
+import { editorKeymap } from '../keys/bindings.ts';
+import { EDITOR_TOOLS, toolAction, toolById } from '../tools/editorTools.ts';
 import type { CanvasTool, ToolContext, ToolPointer } from './tools/CanvasTool.ts';
-import { ConstraintTool } from './tools/constraintTool.ts';
-import { EnergyBrushTool } from './tools/energyBrushTool.ts';
-import { MotionTool } from './tools/motionTool.ts';
-import { SelectTool } from './tools/selectTool.ts';
-import { StrokeTool } from './tools/strokeTool.ts';
-import { TextureTool } from './tools/textureTool.ts';
 import { drawsAnything } from './drawsAnything.ts';
 import {
   fitView,
@@ -130,9 +125,8 @@ export class CanvasController {
     this.listen(canvas, 'wheel', this.onWheel, { passive: false });
     // The middle button's autoscroll and the context menu would fight a pan.
     this.listen(canvas, 'auxclick', (e: MouseEvent) => e.preventDefault());
-    this.listen(window, 'keydown', this.onKeyDown);
-    this.listen(window, 'keyup', this.onKeyUp);
     this.listen(window, 'blur', () => this.setSpace(false));
+    this.registerKeys();
 
     this.disposers.push(store.subscribe((s, prev) => this.onStoreChange(s, prev)));
     this.disposers.push(textureDraft.subscribe(() => (this.dirty = true)));
@@ -353,20 +347,13 @@ export class CanvasController {
   /** The tool the store's tool and draw mode select (one instance each, kept). */
   private currentTool(): CanvasTool | null {
     const { tool, drawMode } = this.store.getState();
-    const key = tool === 'draw' ? `draw:${drawMode}` : tool;
+    const make = toolById(tool).canvasTool;
+    // The particle design tool works in its own canvas; here the scene is only shown.
+    if (make === null) return null;
+    const key = typeof make === 'function' ? tool : `${tool}:${drawMode}`;
     let t = this.tools.get(key);
     if (!t) {
-      const c = this.toolContext;
-      if (key === 'draw:brush') t = new StrokeTool(c);
-      else if (key === 'draw:select') t = new SelectTool(c);
-      else if (key === 'draw:anchor') t = new ConstraintTool(c, 'anchors');
-      else if (key === 'draw:rigidity') t = new ConstraintTool(c, 'rigid');
-      else if (key === 'draw:erase') t = new ConstraintTool(c, 'erase');
-      else if (key === 'draw:texture') t = new TextureTool(c);
-      else if (key === 'energy') t = new EnergyBrushTool(c);
-      else if (key === 'motion') t = new MotionTool(c);
-      // The particle design tool works in its own canvas; here the scene is only shown.
-      else return null;
+      t = typeof make === 'function' ? make(this.toolContext) : make[drawMode](this.toolContext);
       this.tools.set(key, t);
     }
     return t;
@@ -571,39 +558,38 @@ export class CanvasController {
 
   // ——— Keys ———
 
-  private readonly onKeyDown = (e: KeyboardEvent): void => {
-    if (e.key === 'Alt') this.setAlt(true);
-    if (isTyping(e.target) || modalOpen()) return;
-    if (e.code === 'Space') {
-      // A new press: no pan has happened with it yet (the shortcuts read this on keyup).
-      if (!e.repeat) panState.spaceDragged = false;
-      this.setSpace(true);
-    } else if (e.key === 'Escape' && this.gesture) {
+  /** The canvas's keys in the keymap: the tool keys, the hand, the view, Esc on a drag. */
+  private registerKeys(): void {
+    const register = (...args: Parameters<typeof editorKeymap.register>) =>
+      this.disposers.push(editorKeymap.register(...args));
+    for (const t of EDITOR_TOOLS) {
+      for (const k of t.keys) {
+        const patch =
+          k.drawMode === undefined ? { tool: t.id } : { tool: t.id, drawMode: k.drawMode };
+        register(toolAction(t.id, k.drawMode), () => this.store.getState().set(patch));
+      }
+    }
+    register('pan', {
+      down: (e) => {
+        // A new press: no pan has happened with it yet (the shortcuts read this on keyup).
+        if (!e.repeat) panState.spaceDragged = false;
+        this.setSpace(true);
+      },
+      up: () => this.setSpace(false),
+    });
+    register('newBrushFromHandle', { down: () => this.setAlt(true), up: () => this.setAlt(false) });
+    register('escape', () => {
+      if (!this.gesture) return;
       this.cancelGesture();
       this.updateCursor();
-    } else if (e.ctrlKey || e.metaKey || e.altKey) {
-      // Ctrl/Cmd with + − 0 is the browser's own page zoom: left to it.
-    } else if (e.key === '+' || e.key === '=') {
-      // By the character first: on some layouts + is Shift+1 itself.
-      e.preventDefault();
-      this.zoomStep(1);
-    } else if (e.key === '-' || e.key === '_') {
-      e.preventDefault();
-      this.zoomStep(-1);
-    } else if (e.code === 'Digit1' && e.shiftKey) {
-      // Shift+1, as in other design tools: the whole scene in view again.
-      e.preventDefault();
-      this.fit();
-    } else if (e.code === 'Digit0' && e.shiftKey) {
-      e.preventDefault();
-      this.actualSize();
-    }
-  };
-
-  private readonly onKeyUp = (e: KeyboardEvent): void => {
-    if (e.code === 'Space') this.setSpace(false);
-    if (e.key === 'Alt') this.setAlt(false);
-  };
+    });
+    register('zoom', (e) => {
+      this.zoomStep(e.key === '+' || e.key === '=' ? 1 : -1);
+      return true;
+    });
+    register('fit', () => (this.fit(), true));
+    register('actualSize', () => (this.actualSize(), true));
+  }
 
   /** Alt pressed or released over the canvas: the tool's hover (a handle's ring) follows at once. */
   private setAlt(held: boolean): void {
@@ -619,15 +605,6 @@ export class CanvasController {
     this.spaceHeld = held;
     this.updateCursor();
   }
-}
-
-/** Whether a key goes into a text field (then Space is a space, not the hand). */
-function isTyping(target: EventTarget | null): boolean {
-  if (!(target instanceof HTMLElement)) return false;
-  if (target.isContentEditable || target instanceof HTMLTextAreaElement) return true;
-  if (target instanceof HTMLSelectElement) return true;
-  if (!(target instanceof HTMLInputElement)) return false;
-  return !['checkbox', 'radio', 'range', 'button', 'submit', 'color', 'file'].includes(target.type);
 }
 
 /** Data URLs the document's strokes and the texture being placed use. */

@@ -9,8 +9,10 @@ import { createStore } from 'zustand/vanilla';
 import type { Draft } from 'immer';
 import type { ForceKind, Scene } from '../../core/index.ts';
 import { commit, commitReplace, emptyHistory, redo, undo, type History } from './history.ts';
+import type { ToolId } from '../tools/editorTools.ts';
 
-export type Tool = 'draw' | 'energy' | 'motion' | 'design';
+/** One of the global tools, as listed in `EDITOR_TOOLS`. */
+export type Tool = ToolId;
 /** What the pointer does in the Draw tool. */
 export type DrawMode = 'brush' | 'select' | 'anchor' | 'rigidity' | 'erase' | 'texture';
 

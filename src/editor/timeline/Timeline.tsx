@@ -11,8 +11,7 @@ import { useStore } from 'zustand';
 import type { Simulation } from '../live/Simulation.ts';
 import type { EditorStore } from '../state/editorStore.ts';
 import { defaultSettings } from '../export/exportSettings.ts';
-import { isTextEntry } from '../persistence/shortcuts.ts';
-import { modalOpen } from '../ui/modalOpen.ts';
+import { editorKeymap, keysOf } from '../keys/bindings.ts';
 import { PauseIcon, PlayIcon, StepIcon } from '../ui/Icons.tsx';
 import { PLAYBACK_QUALITIES, type PlaybackQuality } from '../live/draftPlayback.ts';
 import {
@@ -119,34 +118,37 @@ export function Timeline({ store, sim }: Props) {
 
   const seek = (frame: number) => placeHead(playhead.seek(frame));
 
-  // Keys: Home, End, ← / → (while paused), I / O for the export range's ends.
+  // The timeline's keys (the keymap keeps them from other sliders and from fields).
   useEffect(() => {
-    const onKey = (e: KeyboardEvent) => {
-      if (e.defaultPrevented || e.isComposing || modalOpen() || isTextEntry(e.target)) return;
-      if (e.ctrlKey || e.metaKey || e.altKey) return;
-      // Sliders and selects keep their arrows; the strip itself is the timeline's.
-      const t = e.target instanceof Element ? e.target : null;
-      if (t && t !== track.current && t.closest('input, select, [role=slider], [role=listbox]'))
-        return;
-      const { playing, range, rangeLast, fps } = latest.current;
-      const current = () => playhead.current();
-      const by = e.shiftKey ? 10 : 1;
-      const key = e.key.length === 1 ? e.key.toLowerCase() : e.key;
-      if (key === 'Home') seek(0);
-      else if (key === 'End') seek(rangeLast);
-      else if (key === 'ArrowLeft' && !playing) seek(Math.max(0, current() - by));
-      // On, as Next frame does: the live world steps (an edit made here carries on).
-      else if (key === 'ArrowRight' && !playing) for (let i = 0; i < by; i++) sim.stepOnce();
-      else if ((key === 'i' || key === 'o') && !e.shiftKey) {
-        const r = (key === 'i' ? startRangeAt : endRangeAt)(current(), range);
+    const keys = editorKeymap;
+    const unregister = [
+      keys.register('seekStart', () => (seek(0), true)),
+      keys.register('seekEnd', () => (seek(latest.current.rangeLast), true)),
+      keys.register('frameBackOn', (e) => {
+        if (latest.current.playing) return false;
+        const by = e.shiftKey ? 10 : 1;
+        if (e.key === 'ArrowLeft') seek(Math.max(0, playhead.current() - by));
+        // On, as Next frame does: the live world steps (an edit made here carries on).
+        else for (let i = 0; i < by; i++) sim.stepOnce();
+        return true;
+      }),
+      keys.register('rangeAtPlayhead', (e) => {
+        const { range, fps } = latest.current;
+        const f = playhead.current();
+        const r = e.key.toLowerCase() === 'i' ? startRangeAt(f, range) : endRangeAt(f, range);
         setExportRange(r.start, r.frames, fps);
-      } else return;
-      e.preventDefault();
-    };
-    window.addEventListener('keydown', onKey);
-    return () => window.removeEventListener('keydown', onKey);
-    // seek and current read refs only.
-  }, [sim, playhead]);
+        return true;
+      }),
+      // One frame on while paused, as the Next frame button.
+      keys.register('step', () => {
+        if (store.getState().playing) return false;
+        sim.stepOnce();
+        return true;
+      }),
+    ];
+    return () => unregister.forEach((u) => u());
+    // seek and playhead read refs only.
+  }, [store, sim, playhead]);
 
   const frameAt = (e: PointerEvent) => {
     const r = track.current!.getBoundingClientRect();
@@ -209,7 +211,7 @@ export function Timeline({ store, sim }: Props) {
         <button
           type="button"
           className={playing ? 'play playing' : 'play'}
-          title={playing ? 'Pause the animation (Space)' : 'Play the animation (Space)'}
+          title={`${playing ? 'Pause' : 'Play'} the animation (${keysOf('play')})`}
           onClick={() => store.getState().set({ playing: !playing })}
         >
           {playing ? <PauseIcon /> : <PlayIcon />}
@@ -218,7 +220,7 @@ export function Timeline({ store, sim }: Props) {
         <button
           type="button"
           aria-label="Next frame"
-          title="One frame on, while paused (. or →)"
+          title={`One frame on, while paused (${keysOf('step')} or →)`}
           disabled={playing}
           onClick={() => sim.stepOnce()}
         >
@@ -240,6 +242,8 @@ export function Timeline({ store, sim }: Props) {
         role="slider"
         tabIndex={0}
         aria-label="Timeline"
+        // Its keys are the keymap's timeline keys, unlike another slider's.
+        data-keymap=""
         aria-valuemin={0}
         aria-valuemax={span}
         aria-valuenow={0}

@@ -1,4 +1,6 @@
+import { useEffect } from 'react';
 import { EditorCanvas } from '../canvas/EditorCanvas.tsx';
+import { editorKeymap } from '../keys/bindings.ts';
 import type { Simulation } from '../live/Simulation.ts';
 import type { EditorStore } from '../state/editorStore.ts';
 import { ContextBar } from './ContextBar.tsx';
@@ -21,6 +23,8 @@ interface Props {
  * on the right.
  */
 export function App({ store, sim }: Props) {
+  // The one listener for the editor's keys; each part registers the actions it owns.
+  useEffect(() => editorKeymap.install(window), []);
   return (
     <div className="editor">
       <TopBar store={store} sim={sim} />

@@ -5,6 +5,7 @@ import { DrawToolbar } from './DrawToolbar.tsx';
 import { EnergyToolbar } from './EnergyToolbar.tsx';
 import { MotionToolbar } from './MotionToolbar.tsx';
 import { DesignPanel } from '../designer/DesignPanel.tsx';
+import { toolById } from '../tools/editorTools.ts';
 
 interface Props {
   store: EditorStore;
@@ -17,17 +18,10 @@ export function ContextBar({ store, sim }: Props) {
   // The designer is a workspace, not a bar: it takes the context bar's place and the layer panel's.
   if (tool === 'design') return <DesignPanel store={store} />;
   return (
-    <div className="context" role="toolbar" aria-label={`${TOOL_NAMES[tool]} options`}>
+    <div className="context" role="toolbar" aria-label={`${toolById(tool).name} options`}>
       {tool === 'draw' && <DrawToolbar store={store} />}
       {tool === 'energy' && <EnergyToolbar store={store} sim={sim} />}
       {tool === 'motion' && <MotionToolbar store={store} />}
     </div>
   );
 }
-
-const TOOL_NAMES = {
-  draw: 'Draw',
-  energy: 'Energy brush',
-  motion: 'Motion',
-  design: 'Flow particle design',
-} as const;

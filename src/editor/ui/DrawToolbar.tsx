@@ -5,6 +5,8 @@ import { ANCHOR_COLOR, RIGID_COLOR } from '../../render/index.ts';
 import type { Stroke } from '../../core/index.ts';
 import { findStroke, removeStroke, setStroke, setStrokeFill } from '../state/commands.ts';
 import type { DrawMode, DrawStyle, EditorStore } from '../state/editorStore.ts';
+import { withKeys } from '../keys/bindings.ts';
+import { toolAction } from '../tools/editorTools.ts';
 import { dragKey, endDrag } from './dragKey.ts';
 import { Section } from './Section.tsx';
 import { Slider, percent } from './Slider.tsx';
@@ -82,7 +84,10 @@ export function DrawToolbar({ store }: { store: EditorStore }) {
           </ToggleButton>
           <ToggleButton
             pressed={mode === 'select'}
-            title="Select a stroke to move it (drag) or change its look; Delete removes it (V)"
+            title={withKeys(
+              'Select a stroke to move it (drag) or change its look; Delete removes it',
+              toolAction('draw', 'select'),
+            )}
             onClick={() => setMode('select')}
           >
             Select

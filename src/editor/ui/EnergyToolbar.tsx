@@ -28,6 +28,7 @@ import {
   type BrushNumber,
 } from '../state/commands.ts';
 import type { EditorStore, ViewOptions } from '../state/editorStore.ts';
+import { withKeys } from '../keys/bindings.ts';
 import { brushDefaults, type BrushSettings } from './brushDefaults.ts';
 import { dragKey, endDrag } from './dragKey.ts';
 import { ForceKinds, SelectedForce } from './ForceControls.tsx';
@@ -226,7 +227,7 @@ export function EnergyToolbar({ store, sim }: Props) {
         <Section title="Recovery">
           <button
             type="button"
-            title="Put every stroke back to its drawn shape (R)"
+            title={withKeys('Put every stroke back to its drawn shape', 'reset')}
             onClick={() => sim.reset()}
           >
             <ResetIcon />

@@ -1,59 +1,30 @@
-import type { ReactNode } from 'react';
 import { useStore } from 'zustand';
-import type { EditorStore, Tool } from '../state/editorStore.ts';
-import { DesignIcon, DrawIcon, EnergyIcon, MotionIcon } from './Icons.tsx';
+import type { EditorStore } from '../state/editorStore.ts';
+import { withKeys } from '../keys/bindings.ts';
+import { EDITOR_TOOLS, toolAction } from '../tools/editorTools.ts';
 
-interface ToolEntry {
-  tool: Tool;
-  /** The accessible name (DESIGN §5). */
-  name: string;
-  /** What fits under the icon; always a part of the name, so speech input finds it. */
-  short: string;
-  hint: string;
-  icon: ReactNode;
+/** The tooltip: the hint, with the tool's first key if it has one. */
+function title(tool: (typeof EDITOR_TOOLS)[number]): string {
+  const key = tool.keys[0];
+  return key ? withKeys(tool.hint, toolAction(tool.id, key.drawMode)) : tool.hint;
 }
 
-const TOOLS: ToolEntry[] = [
-  { tool: 'draw', name: 'Draw', short: 'Draw', hint: 'Draw strokes (B)', icon: <DrawIcon /> },
-  {
-    tool: 'energy',
-    name: 'Energy brush',
-    short: 'Energy',
-    hint: 'Paint energy brushes that animate strokes (E)',
-    icon: <EnergyIcon />,
-  },
-  {
-    tool: 'motion',
-    name: 'Motion',
-    short: 'Motion',
-    hint: 'Record a motion path for a layer',
-    icon: <MotionIcon />,
-  },
-  {
-    tool: 'design',
-    name: 'Flow particle design',
-    short: 'Particle',
-    hint: 'Design custom flow particles',
-    icon: <DesignIcon />,
-  },
-];
-
-/** The global toolbar (Figure 9c): the four main tools, one of them active. */
+/** The global toolbar (Figure 9c): the editor's tools (`EDITOR_TOOLS`), one of them active. */
 export function GlobalToolbar({ store }: { store: EditorStore }) {
   const tool = useStore(store, (s) => s.tool);
   return (
     <div className="tools" role="toolbar" aria-orientation="vertical" aria-label="Tools">
-      {TOOLS.map((t) => (
+      {EDITOR_TOOLS.map((t) => (
         <button
-          key={t.tool}
+          key={t.id}
           type="button"
           className="tool"
           aria-label={t.name}
-          aria-pressed={tool === t.tool}
-          title={t.hint}
-          onClick={() => store.getState().set({ tool: t.tool })}
+          aria-pressed={tool === t.id}
+          title={title(t)}
+          onClick={() => store.getState().set({ tool: t.id })}
         >
-          {t.icon}
+          <t.icon />
           <span className="tool-name" aria-hidden="true">
             {t.short}
           </span>

@@ -1,75 +1,19 @@
 import { useEffect, useId, useState } from 'react';
-import { isTextEntry } from '../persistence/shortcuts.ts';
-import { modalOpen } from './modalOpen.ts';
+import { BINDINGS, editorKeymap, withKeys } from '../keys/bindings.ts';
+import type { Binding } from '../keys/keymap.ts';
 import { useModalDialog } from './useModalDialog.ts';
 
-/** The keys and gestures of the editor, by what they are for (⌘ on a Mac for Ctrl). */
-const SHORTCUTS: { group: string; rows: [keys: string, does: string][] }[] = [
-  {
-    group: 'Tools',
-    rows: [
-      ['B', 'Draw, with the brush'],
-      ['V', 'Draw, Select a stroke'],
-      ['E', 'Energy brush'],
-      ['Esc', 'Drop the selection (then, in Draw, back to the brush); stop a drag'],
-      ['Delete, Backspace', 'Remove the selected stroke, brush or force'],
-    ],
-  },
-  {
-    group: 'Energy brush',
-    rows: [
-      ['Drag a handle', 'Move the brush or force (drop it off the canvas: delete it)'],
-      ['Alt+drag on a handle', 'A new brush starting there (Option on a Mac)'],
-    ],
-  },
-  {
-    group: 'Animation',
-    rows: [
-      ['Space', 'Play / Pause'],
-      ['.', 'One frame on, while paused'],
-      ['R', 'Reset: every stroke back to its drawn shape'],
-    ],
-  },
-  {
-    group: 'Timeline',
-    rows: [
-      ['Drag on the timeline', 'Scrub to a frame (pauses): what playing to it shows'],
-      ['Home', 'Frame 0'],
-      ['End', 'The export range’s last frame'],
-      ['←  /  →', 'A frame back / on, while paused (Shift: 10 frames)'],
-      ['I  /  O', 'The export range starts / ends at the playhead'],
-      ['Drag a range end', 'Set the export range (the Export dialog’s Start and Duration)'],
-    ],
-  },
-  {
-    group: 'View',
-    rows: [
-      ['Space + drag, middle button drag', 'Pan'],
-      ['Wheel, two-finger pinch', 'Zoom around the pointer'],
-      ['+  /  −', 'Zoom in / out'],
-      ['Shift+0', 'Show at 100 %'],
-      ['Shift+1', 'Fit the whole scene'],
-    ],
-  },
-  {
-    group: 'Document',
-    rows: [
-      ['Ctrl+Z', 'Undo'],
-      ['Ctrl+Shift+Z (Ctrl+Y on Windows)', 'Redo'],
-      ['Ctrl+S', 'Save (Ctrl+Shift+S: save as)'],
-      ['Ctrl+O', 'Open'],
-      ['Ctrl+Alt+N', 'New scene (Undo brings the old one back)'],
-    ],
-  },
-  {
-    group: 'Layers (on a focused layer)',
-    rows: [
-      ['Alt+↑  /  Alt+↓', 'Move the layer up / down'],
-      ['F2, or double-click the name', 'Rename (Enter keeps the name, Esc cancels)'],
-      ['Enter', 'Make it the active layer'],
-    ],
-  },
-];
+/** The help's sections, in the keymap's order: what each key and gesture is for. */
+export function helpGroups(bindings: readonly Binding[]): { group: string; rows: Binding[] }[] {
+  const groups: { group: string; rows: Binding[] }[] = [];
+  for (const b of bindings) {
+    if (b.unlisted) continue;
+    let g = groups.find((g) => g.group === b.group);
+    if (!g) groups.push((g = { group: b.group, rows: [] }));
+    g.rows.push(b);
+  }
+  return groups;
+}
 
 /**
  * `Keyboard shortcuts` in the top bar (and the ? key): a dialog listing what the
@@ -77,17 +21,7 @@ const SHORTCUTS: { group: string; rows: [keys: string, does: string][] }[] = [
  */
 export function ShortcutsButton() {
   const [open, setOpen] = useState(false);
-  useEffect(() => {
-    const onKey = (e: KeyboardEvent) => {
-      if (e.key !== '?' || e.defaultPrevented || isTextEntry(e.target) || modalOpen()) return;
-      // AltGr (some layouts type ? with it) reports as Ctrl+Alt: not a shortcut.
-      if ((e.ctrlKey || e.metaKey || e.altKey) && !e.getModifierState('AltGraph')) return;
-      e.preventDefault();
-      setOpen(true);
-    };
-    window.addEventListener('keydown', onKey);
-    return () => window.removeEventListener('keydown', onKey);
-  }, []);
+  useEffect(() => editorKeymap.register('help', () => (setOpen(true), true)), []);
   return (
     <>
       <button
@@ -95,7 +29,7 @@ export function ShortcutsButton() {
         className="shortcuts-button"
         aria-haspopup="dialog"
         aria-label="Keyboard shortcuts"
-        title="Keyboard shortcuts (?)"
+        title={withKeys('Keyboard shortcuts', 'help')}
         onClick={() => setOpen(true)}
       >
         ?
@@ -105,7 +39,8 @@ export function ShortcutsButton() {
   );
 }
 
-function ShortcutsDialog({ onClose }: { onClose(): void }) {
+/** The dialog itself, listing `BINDINGS`. */
+export function ShortcutsDialog({ onClose }: { onClose(): void }) {
   const modal = useModalDialog(onClose);
   const id = useId();
   return (
@@ -124,14 +59,14 @@ function ShortcutsDialog({ onClose }: { onClose(): void }) {
           <span className="export-sub">⌘ for Ctrl on a Mac</span>
         </header>
         <div className="shortcuts-groups">
-          {SHORTCUTS.map(({ group, rows }) => (
+          {helpGroups(BINDINGS).map(({ group, rows }) => (
             <section key={group} aria-label={group}>
               <h3>{group}</h3>
               <dl>
-                {rows.map(([keys, does]) => (
-                  <div key={keys}>
-                    <dt>{keys}</dt>
-                    <dd>{does}</dd>
+                {rows.map((b) => (
+                  <div key={b.keys}>
+                    <dt>{b.keys}</dt>
+                    <dd>{b.description}</dd>
                   </div>
                 ))}
               </dl>

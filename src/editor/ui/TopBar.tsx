@@ -10,6 +10,7 @@ import type { Simulation } from '../live/Simulation.ts';
 import type { EditorStore } from '../state/editorStore.ts';
 import { ExportDialog } from '../export/ExportDialog.tsx';
 import { ExportProgress } from '../export/ExportProgress.tsx';
+import { keysOf } from '../keys/bindings.ts';
 import { ShortcutsButton } from './ShortcutsDialog.tsx';
 import {
   ExportIcon,
@@ -71,7 +72,7 @@ export function TopBar({ store, sim }: Props) {
       <div className="group" role="group" aria-label="File">
         <button
           type="button"
-          title="New scene: blank, one layer (Ctrl+Alt+N); Undo brings this one back"
+          title={`New scene: blank, one layer (${keysOf('newScene')}); Undo brings this one back`}
           onClick={() => startNewScene(store)}
         >
           <NewIcon />
