@@ -17,8 +17,10 @@ import {
   type Change,
   type History,
 } from './history.ts';
+import type { ToolId } from '../tools/editorTools.ts';
 
-export type Tool = 'draw' | 'energy' | 'motion' | 'design';
+/** One of the global tools, as listed in `EDITOR_TOOLS`. */
+export type Tool = ToolId;
 /** What the pointer does in the Draw tool. */
 export type DrawMode = 'brush' | 'select' | 'anchor' | 'rigidity' | 'erase' | 'texture';
 

@@ -1,6 +1,7 @@
 import {
   useEffect,
   useLayoutEffect,
+  useMemo,
   useRef,
   useState,
   type KeyboardEvent as ReactKeyboardEvent,
@@ -10,11 +11,18 @@ import { useStore } from 'zustand';
 import type { Simulation } from '../live/Simulation.ts';
 import type { EditorStore } from '../state/editorStore.ts';
 import { defaultSettings } from '../export/exportSettings.ts';
-import { isTextEntry } from '../persistence/shortcuts.ts';
-import { modalOpen } from '../ui/modalOpen.ts';
+import { editorKeymap, keysOf } from '../keys/bindings.ts';
 import { PauseIcon, PlayIcon, StepIcon } from '../ui/Icons.tsx';
 import { PLAYBACK_QUALITIES, type PlaybackQuality } from '../live/draftPlayback.ts';
-import { exportRange, rangeBetween, resolveRange, setExportRange } from './exportRange.ts';
+import {
+  endRangeAt,
+  exportRange,
+  rangeBetween,
+  resolveRange,
+  setExportRange,
+  startRangeAt,
+} from './exportRange.ts';
+import { Playhead } from './Playhead.ts';
 import { formatTime, frameToX, timelineSpan, timelineTicks, xToFrame } from './timelineScale.ts';
 import './timeline.css';
 
@@ -22,12 +30,6 @@ interface Props {
   store: EditorStore;
   sim: Simulation;
 }
-
-/**
- * How long a seek's frame stands for the current one if the simulation reports
- * others (ms): a step or playing may go on from it before it is ever reported alone.
- */
-const TARGET_MS = 250;
 
 /** What a pointer on the strip is dragging: the playhead, or one end of the export range. */
 type Drag = { kind: 'scrub' } | { kind: 'start' | 'end'; keep: number };
@@ -60,17 +62,7 @@ export function Timeline({ store, sim }: Props) {
   const [furthest, setFurthest] = useState(0);
   const span = timelineSpan(fps, Math.max(furthest, rangeLast + 1));
   const drag = useRef<Drag | null>(null);
-  /** The frame last asked for by a scrub or key, until the simulation shows it. */
-  const target = useRef<number | null>(null);
-  /** When it was asked for (performance.now()). */
-  const targetAt = useRef(0);
-
-  /**
-   * The frame shown, or about to be: the seeks and steps on their way to the worker
-   * first (they include the last seek asked for, and the steps after it), then the
-   * frame a drag or key asked for, then the one reported.
-   */
-  const current = () => sim.frameAsked ?? target.current ?? sim.frameNumber;
+  const playhead = useMemo(() => new Playhead(sim), [sim]);
 
   // The latest values, for the listeners installed once.
   const latest = useRef({ span, width, fps, range, rangeLast, playing });
@@ -92,15 +84,10 @@ export function Timeline({ store, sim }: Props) {
     const show = () => {
       queued = false;
       const frame = sim.frameNumber;
-      // Shown, or gone on from (a worker may report the seek and the steps after it as
-      // one frame); or, once the drag is over, overtaken by time.
-      const stale = drag.current === null && performance.now() - targetAt.current > TARGET_MS;
-      if (target.current === frame || sim.frameAsked === null || stale) {
-        target.current = null;
-      }
+      const follows = playhead.reported(drag.current !== null);
       if (counter.current) counter.current.value = `Frame ${frame}`;
       if (time.current) time.current.textContent = formatTime(frame, latest.current.fps);
-      if (target.current === null) placeHead(frame);
+      if (follows) placeHead(frame);
       // A render only when the strip must grow (doubling: once in a long while).
       if (frame > latest.current.span) setFurthest(frame);
     };
@@ -113,7 +100,7 @@ export function Timeline({ store, sim }: Props) {
     });
     return unsubscribe;
     // placeHead reads `latest`; the subscription is once per simulation.
-  }, [sim]);
+  }, [sim, playhead]);
 
   // The strip's width, for the mapping and the ticks.
   useLayoutEffect(() => {
@@ -127,47 +114,41 @@ export function Timeline({ store, sim }: Props) {
   }, []);
 
   // A new width or span moves the playhead with the ticks.
-  useLayoutEffect(() => placeHead(current()));
+  useLayoutEffect(() => placeHead(playhead.current()));
 
-  const seek = (frame: number) => {
-    const f = Math.max(0, Math.round(frame));
-    target.current = f === sim.frameNumber ? null : f;
-    targetAt.current = performance.now();
-    placeHead(f);
-    sim.seek(f);
-  };
+  const seek = (frame: number) => placeHead(playhead.seek(frame));
 
-  // Keys: Home, End, ← / → (while paused), I / O for the export range's ends.
+  // The timeline's keys (the keymap keeps them from other sliders and from fields).
   useEffect(() => {
-    const onKey = (e: KeyboardEvent) => {
-      if (e.defaultPrevented || e.isComposing || modalOpen() || isTextEntry(e.target)) return;
-      if (e.ctrlKey || e.metaKey || e.altKey) return;
-      // Sliders and selects keep their arrows; the strip itself is the timeline's.
-      const t = e.target instanceof Element ? e.target : null;
-      if (t && t !== track.current && t.closest('input, select, [role=slider], [role=listbox]'))
-        return;
-      const { playing, range, rangeLast, fps } = latest.current;
-      const by = e.shiftKey ? 10 : 1;
-      const key = e.key.length === 1 ? e.key.toLowerCase() : e.key;
-      if (key === 'Home') seek(0);
-      else if (key === 'End') seek(rangeLast);
-      else if (key === 'ArrowLeft' && !playing) seek(Math.max(0, current() - by));
-      // On, as Next frame does: the live world steps (an edit made here carries on).
-      else if (key === 'ArrowRight' && !playing) for (let i = 0; i < by; i++) sim.stepOnce();
-      else if (key === 'i' && !e.shiftKey) {
-        const f = current();
-        setExportRange(f, f <= rangeLast ? rangeLast - f + 1 : range.frames, fps);
-      } else if (key === 'o' && !e.shiftKey) {
-        const f = current();
-        if (f >= range.start) setExportRange(range.start, f - range.start + 1, fps);
-        else setExportRange(Math.max(0, f - range.frames + 1), Math.min(range.frames, f + 1), fps);
-      } else return;
-      e.preventDefault();
-    };
-    window.addEventListener('keydown', onKey);
-    return () => window.removeEventListener('keydown', onKey);
-    // seek and current read refs only.
-  }, [sim]);
+    const keys = editorKeymap;
+    const unregister = [
+      keys.register('seekStart', () => (seek(0), true)),
+      keys.register('seekEnd', () => (seek(latest.current.rangeLast), true)),
+      keys.register('frameBackOn', (e) => {
+        if (latest.current.playing) return false;
+        const by = e.shiftKey ? 10 : 1;
+        if (e.key === 'ArrowLeft') seek(Math.max(0, playhead.current() - by));
+        // On, as Next frame does: the live world steps (an edit made here carries on).
+        else for (let i = 0; i < by; i++) sim.stepOnce();
+        return true;
+      }),
+      keys.register('rangeAtPlayhead', (e) => {
+        const { range, fps } = latest.current;
+        const f = playhead.current();
+        const r = e.key.toLowerCase() === 'i' ? startRangeAt(f, range) : endRangeAt(f, range);
+        setExportRange(r.start, r.frames, fps);
+        return true;
+      }),
+      // One frame on while paused, as the Next frame button.
+      keys.register('step', () => {
+        if (store.getState().playing) return false;
+        sim.stepOnce();
+        return true;
+      }),
+    ];
+    return () => unregister.forEach((u) => u());
+    // seek and playhead read refs only.
+  }, [store, sim, playhead]);
 
   const frameAt = (e: PointerEvent) => {
     const r = track.current!.getBoundingClientRect();
@@ -230,7 +211,7 @@ export function Timeline({ store, sim }: Props) {
         <button
           type="button"
           className={playing ? 'play playing' : 'play'}
-          title={playing ? 'Pause the animation (Space)' : 'Play the animation (Space)'}
+          title={`${playing ? 'Pause' : 'Play'} the animation (${keysOf('play')})`}
           onClick={() => store.getState().set({ playing: !playing })}
         >
           {playing ? <PauseIcon /> : <PlayIcon />}
@@ -239,7 +220,7 @@ export function Timeline({ store, sim }: Props) {
         <button
           type="button"
           aria-label="Next frame"
-          title="One frame on, while paused (. or →)"
+          title={`One frame on, while paused (${keysOf('step')} or →)`}
           disabled={playing}
           onClick={() => sim.stepOnce()}
         >
@@ -261,6 +242,8 @@ export function Timeline({ store, sim }: Props) {
         role="slider"
         tabIndex={0}
         aria-label="Timeline"
+        // Its keys are the keymap's timeline keys, unlike another slider's.
+        data-keymap=""
         aria-valuemin={0}
         aria-valuemax={span}
         aria-valuenow={0}
