@@ -86,7 +86,7 @@ export class CanvasController {
 
   constructor(
     private readonly canvas: HTMLCanvasElement,
-    private readonly sceneCanvas: HTMLCanvasElement,
+    private sceneCanvas: HTMLCanvasElement,
     private readonly store: EditorStore,
     private readonly sim: Simulation,
   ) {
@@ -95,6 +95,7 @@ export class CanvasController {
     this.ctx = ctx;
     if (sim instanceof WorkerSimulation) {
       sim.attach(sceneCanvas);
+      sim.onCanvasLost = () => this.replaceSceneCanvas(sim);
     } else {
       this.sceneCtx = sceneCanvas.getContext('2d');
       if (!this.sceneCtx) throw new Error('This browser cannot draw on a canvas (no 2D context).');
@@ -133,9 +134,26 @@ export class CanvasController {
     this.raf = requestAnimationFrame(this.onFrame);
   }
 
+  /** The scene canvas element, which a restarted painter replaces (`replaceSceneCanvas`). */
+  get sceneElement(): HTMLCanvasElement {
+    return this.sceneCanvas;
+  }
+
+  /** The painter that had the scene canvas failed: a new element in its place, for the new one. */
+  private replaceSceneCanvas(sim: WorkerSimulation): void {
+    const fresh = this.sceneCanvas.cloneNode(false) as HTMLCanvasElement;
+    this.sceneCanvas.replaceWith(fresh);
+    this.sceneCanvas = fresh;
+    sim.attach(fresh);
+    this.sentPaint = '';
+  }
+
   dispose(): void {
     cancelAnimationFrame(this.raf);
-    if (this.sim instanceof WorkerSimulation) this.sim.detach();
+    if (this.sim instanceof WorkerSimulation) {
+      this.sim.onCanvasLost = null;
+      this.sim.detach();
+    }
     this.resizeObserver.disconnect();
     for (const d of this.disposers) d();
     this.gesture?.tool.cancel();

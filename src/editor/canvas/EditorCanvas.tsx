@@ -47,8 +47,9 @@ export function EditorCanvas({ store, sim }: Props) {
     w.__ebSim = sim;
     return () => {
       setController(null);
+      // The controller's element: a restarted painter may have replaced the first.
+      controller.sceneElement.remove();
       controller.dispose();
-      scene.remove();
     };
   }, [store, sim]);
 

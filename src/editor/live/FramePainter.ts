@@ -56,6 +56,7 @@ export class FramePainter {
   /** A message from the main thread. */
   receive(m: ToPainter): void {
     if (m.type === 'port') this.connect(m.port);
+    else if (m.type === 'ping') this.host.post({ type: 'pong', id: m.id }, []);
     else if (m.type === 'canvas') {
       this.canvas = m.canvas;
       this.ctx = m.canvas.getContext('2d');

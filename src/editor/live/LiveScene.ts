@@ -175,6 +175,9 @@ export class LiveScene {
       case 'port':
         this.connect(m.port);
         break;
+      case 'ping':
+        this.host.post({ type: 'pong', id: m.id });
+        return;
       case 'snapshot':
         // The copy shows the frame asked for last (and the canvas does too, soon).
         if (this.seekNow()) this.schedule();

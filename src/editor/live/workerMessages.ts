@@ -47,7 +47,9 @@ export type ToWorker =
   /** Whether each frame's report carries a copy of the frame, and how much of it. */
   | { type: 'needs'; needs: FrameNeeds }
   /** The scene worker's end of the channel to the painter. */
-  | { type: 'port'; port: MessagePort };
+  | { type: 'port'; port: MessagePort }
+  /** Are you there? Answered by a `pong` with the same id (WorkerSimulation's watchdog). */
+  | { type: 'ping'; id: number };
 
 /** Main thread → painter. */
 export type ToPainter =
@@ -55,7 +57,8 @@ export type ToPainter =
   | { type: 'canvas'; canvas: OffscreenCanvas }
   | { type: 'detach' }
   /** The painter's end of the channel to the scene worker. */
-  | { type: 'port'; port: MessagePort };
+  | { type: 'port'; port: MessagePort }
+  | { type: 'ping'; id: number };
 
 /** Scene worker → painter: a frame to paint, and what to report of it. */
 export interface FrameToPaint {
@@ -109,4 +112,6 @@ export type FromWorker =
   | { type: 'snapshot'; id: number; frame: FrameSnapshot }
   /** Patches did not apply: send the whole document. */
   | { type: 'need-doc' }
+  /** The answer to a `ping`. */
+  | { type: 'pong'; id: number }
   | { type: 'error'; message: string };
