@@ -53,6 +53,7 @@ export default tseslint.config(
       'src/playback/**/*.ts',
       'src/render/**/*.ts',
       'src/export/**/*.ts',
+      'src/clip/**/*.ts',
     ],
     rules: {
       'no-restricted-imports': [
@@ -62,6 +63,41 @@ export default tseslint.config(
             {
               group: ['**/player/*'],
               message: 'src/player is a leaf; move what is shared to src/playback.',
+            },
+          ],
+        },
+      ],
+    },
+  },
+  {
+    // A clip runs the simulation; an encoder takes the frames it is given. Neither
+    // knows the other, nor the apps that use both (the CLI and the editor).
+    files: ['src/clip/**/*.ts'],
+    rules: {
+      'no-restricted-imports': [
+        'error',
+        {
+          patterns: [
+            {
+              group: ['**/export/*', '**/render/*', '**/editor/*', '**/cli/*', '**/player/*'],
+              message: 'src/clip imports only src/core.',
+            },
+          ],
+        },
+      ],
+    },
+  },
+  {
+    files: ['src/export/**/*.ts'],
+    rules: {
+      'no-restricted-imports': [
+        'error',
+        {
+          patterns: [
+            {
+              group: ['**/clip/*', '**/editor/*', '**/cli/*', '**/player/*'],
+              message:
+                'src/export encodes the frames it is given: it imports only core and render.',
             },
           ],
         },

@@ -30,7 +30,7 @@ import {
   type Scene,
   type StrokeView,
 } from '../src/core/index.ts';
-import { matchByArcLength } from '../src/export/matchByArcLength.ts';
+import { matchByArcLength } from '../src/clip/matchByArcLength.ts';
 import { draw } from '../src/render/draw.ts';
 
 // ---- what is measured, and the targets ------------------------------------

@@ -32,7 +32,7 @@ import {
   type World,
 } from '../src/core/index.ts';
 import { isSimplePolygon } from '../src/core/isSimplePolygon.ts';
-import { polylineDistanceSum } from '../src/export/polylineDistance.ts';
+import { polylineDistanceSum } from '../src/clip/polylineDistance.ts';
 import {
   createLivelinessMeter,
   LIVELINESS_HEADER,

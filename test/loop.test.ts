@@ -1,13 +1,13 @@
 import { readdirSync, readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import { loadScene, type Scene } from '../src/core/index.ts';
-import { animationFrames } from '../src/export/animationFrames.ts';
-import { blendFrame } from '../src/export/blendFrame.ts';
-import { captureShape, meanDisplacement } from '../src/export/frameShape.ts';
-import { createLoopMeter, type LoopJump } from '../src/export/loopMeter.ts';
-import { matchByArcLength } from '../src/export/matchByArcLength.ts';
-import { planLoop, type LoopOptions } from '../src/export/planLoop.ts';
-import { polylineDistanceSum } from '../src/export/polylineDistance.ts';
+import { animationFrames } from '../src/clip/animationFrames.ts';
+import { blendFrame } from '../src/clip/blendFrame.ts';
+import { captureShape, meanDisplacement } from '../src/clip/frameShape.ts';
+import { createLoopMeter, type LoopJump } from '../src/clip/loopMeter.ts';
+import { matchByArcLength } from '../src/clip/matchByArcLength.ts';
+import { planLoop, type LoopOptions } from '../src/clip/planLoop.ts';
+import { polylineDistanceSum } from '../src/clip/polylineDistance.ts';
 import { brush as makeBrush, layer, scene as makeScene } from './support/makeScene.ts';
 
 const EXAMPLES = readdirSync(new URL('../examples/', import.meta.url)).filter((f) =>

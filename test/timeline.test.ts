@@ -24,8 +24,8 @@ import {
   xToFrame,
 } from '../src/editor/timeline/timelineScale.ts';
 import { MAX_FRAME } from '../src/playback/playbackRange.ts';
-import { animationFrames } from '../src/export/animationFrames.ts';
-import { planLoop } from '../src/export/planLoop.ts';
+import { animationFrames } from '../src/clip/animationFrames.ts';
+import { planLoop } from '../src/clip/planLoop.ts';
 
 function example(name: string): Scene {
   const r = loadScene(JSON.parse(readFileSync(`examples/${name}.json`, 'utf8')));

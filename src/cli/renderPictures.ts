@@ -1,8 +1,8 @@
 import { createCanvas, type Image } from '@napi-rs/canvas';
 import type { Scene } from '../core/index.ts';
-import { animationFrames } from '../export/animationFrames.ts';
-import { createLoopMeter, type LoopJump } from '../export/loopMeter.ts';
-import type { LoopPlan } from '../export/planLoop.ts';
+import { animationFrames } from '../clip/animationFrames.ts';
+import { createLoopMeter, type LoopJump } from '../clip/loopMeter.ts';
+import type { LoopPlan } from '../clip/planLoop.ts';
 import { draw } from '../render/draw.ts';
 
 /**

@@ -1,6 +1,6 @@
 import { availableParallelism, loadavg } from 'node:os';
 import { Worker } from 'node:worker_threads';
-import type { LoopJump } from '../export/loopMeter.ts';
+import type { LoopJump } from '../clip/loopMeter.ts';
 import type { Picture, PictureJob } from './renderPictures.ts';
 
 /** What the render worker posts, in this order: ready, then progress and pictures, then done. */

@@ -1,10 +1,10 @@
 import { mkdir, readdir, stat } from 'node:fs/promises';
 import { dirname, join, resolve } from 'node:path';
-import { animationFrames } from '../../export/animationFrames.ts';
+import { animationFrames } from '../../clip/animationFrames.ts';
 import { createGifEncoder } from '../../export/createGifEncoder.ts';
 import { createLottieBuilder } from '../../export/lottie.ts';
-import { createLoopMeter, describeLoopJump, type LoopJump } from '../../export/loopMeter.ts';
-import { describeLoop, planLoop } from '../../export/planLoop.ts';
+import { createLoopMeter, describeLoopJump, type LoopJump } from '../../clip/loopMeter.ts';
+import { describeLoop, planLoop } from '../../clip/planLoop.ts';
 import { svgFrame } from '../../export/svgFrame.ts';
 import { pngSequenceName } from '../../export/node/writePngSequence.ts';
 import { printable, type Scene } from '../../core/index.ts';

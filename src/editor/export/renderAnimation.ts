@@ -7,12 +7,12 @@
 import { zipSync } from 'fflate';
 import type { VideoCodec } from 'mediabunny';
 import type { Frame, Scene } from '../../core/index.ts';
-import { animationFrames } from '../../export/animationFrames.ts';
+import { animationFrames } from '../../clip/animationFrames.ts';
 import { createGifEncoder } from '../../export/createGifEncoder.ts';
 import { createLottieBuilder } from '../../export/lottie.ts';
 import { createVideoEncoder } from '../../export/createVideoEncoder.ts';
-import { createLoopMeter, describeLoopJump } from '../../export/loopMeter.ts';
-import { describeLoop, planLoop } from '../../export/planLoop.ts';
+import { createLoopMeter, describeLoopJump } from '../../clip/loopMeter.ts';
+import { describeLoop, planLoop } from '../../clip/planLoop.ts';
 import { draw } from '../../render/index.ts';
 import { decodeBitmap, textureUrls } from '../../playback/textures.ts';
 import { FORMATS, QUALITIES, outputSize, type ExportSettings } from './exportSettings.ts';
