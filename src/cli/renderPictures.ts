@@ -1,8 +1,7 @@
 import { createCanvas, type Image } from '@napi-rs/canvas';
 import type { Scene } from '../core/index.ts';
-import { animationFrames } from '../clip/animationFrames.ts';
-import { createLoopMeter, type LoopJump } from '../clip/loopMeter.ts';
-import type { LoopPlan } from '../clip/planLoop.ts';
+import { clipFrames, type Clip } from '../clip/clipFrames.ts';
+import type { LoopJump } from '../clip/loopMeter.ts';
 import { draw } from '../render/draw.ts';
 
 /**
@@ -11,16 +10,14 @@ import { draw } from '../render/draw.ts';
  */
 export interface PictureJob {
   scene: Scene;
-  loop: LoopPlan | null;
-  frames: number;
+  /** The frames, and which of them the output keeps (every k-th, or only the last). */
+  clip: Clip;
   /** Output pixels per scene px; the canvas is the scene's size times this, rounded. */
   scale: number;
   width: number;
   height: number;
   /** RGBA pixels (GIF, video) or a PNG file (PNG, PNG sequence) per kept frame. */
   format: 'rgba' | 'png';
-  /** Which frames the output keeps: every k-th from the first, or only the last. */
-  keep: number | 'last';
 }
 
 /** One kept frame's picture. */
@@ -28,11 +25,6 @@ export interface Picture {
   /** The frame's index in the render, 0-based. */
   index: number;
   bytes: Uint8Array;
-}
-
-/** Whether frame i (0-based) of `frames` goes into the output. */
-export function keeps(job: Pick<PictureJob, 'keep' | 'frames'>, i: number): boolean {
-  return job.keep === 'last' ? i === job.frames - 1 : i % job.keep === 0;
 }
 
 /**
@@ -47,19 +39,15 @@ export async function* renderPictures(
 ): AsyncGenerator<Picture, LoopJump | null, undefined> {
   const canvas = createCanvas(job.width, job.height);
   const ctx = canvas.getContext('2d');
-  const meter = job.loop ? createLoopMeter() : null;
-  let i = 0;
-  for (const frame of animationFrames(job.scene, job.loop, job.frames)) {
-    if (keeps(job, i)) {
-      draw(ctx, frame, { scale: job.scale, images });
-      meter?.add(frame);
-      const bytes =
-        job.format === 'png'
-          ? await canvas.encode('png')
-          : ctx.getImageData(0, 0, job.width, job.height).data;
-      yield { index: i, bytes: bytes as Uint8Array };
-    }
-    onFrame(++i);
+  const frames = clipFrames(job.scene, job.clip, onFrame);
+  for (;;) {
+    const next = frames.next();
+    if (next.done) return next.value;
+    draw(ctx, next.value.frame, { scale: job.scale, images });
+    const bytes =
+      job.format === 'png'
+        ? await canvas.encode('png')
+        : ctx.getImageData(0, 0, job.width, job.height).data;
+    yield { index: next.value.index, bytes: bytes as Uint8Array };
   }
-  return meter ? meter.result() : null;
 }

@@ -1,10 +1,10 @@
 import { mkdir, readdir, stat } from 'node:fs/promises';
 import { dirname, join, resolve } from 'node:path';
-import { animationFrames } from '../../clip/animationFrames.ts';
+import { clipFrames, planClip, type Clip } from '../../clip/clipFrames.ts';
+import { describeLoopJump, type LoopJump } from '../../clip/loopMeter.ts';
+import { describeLoop } from '../../clip/planLoop.ts';
 import { createGifEncoder } from '../../export/createGifEncoder.ts';
 import { createLottieBuilder } from '../../export/lottie.ts';
-import { createLoopMeter, describeLoopJump, type LoopJump } from '../../clip/loopMeter.ts';
-import { describeLoop, planLoop } from '../../clip/planLoop.ts';
 import { svgFrame } from '../../export/svgFrame.ts';
 import { pngSequenceName } from '../../export/node/writePngSequence.ts';
 import { printable, type Scene } from '../../core/index.ts';
@@ -90,13 +90,12 @@ async function renderTo(
 ): Promise<void> {
   const fps = options.fps ?? scene.fps;
   // A GIF above 50 fps keeps every k-th frame; a loop must be a whole number of those.
-  const loop = options.loop
-    ? planLoop(scene, {
-        minFrames: options.frames ?? undefined,
-        frameStep: kind === 'gif' ? gifFrameStep(fps) : 1,
-      })
-    : null;
-  const frames = loop ? loop.length : (options.frames ?? Math.max(1, Math.round(2 * scene.fps)));
+  const clip = planClip(scene, {
+    frames: options.frames ?? undefined,
+    keep: keepFor(kind, fps),
+    loop: options.loop,
+  });
+  const { loop, frames } = clip;
   const width = Math.round(scene.width * options.scale);
   const height = Math.round(scene.height * options.scale);
   if (width < 1 || height < 1 || width > MAX_SIDE || height > MAX_SIDE) {
@@ -115,21 +114,20 @@ async function renderTo(
   const images = await loadTextures(scene, file);
 
   if (kind === 'lottie') {
-    await renderLottie(io, scene, loop, frames, fps, options, images);
+    await renderLottie(io, scene, clip, fps, options, images);
     return;
   }
   if (kind === 'svg') {
-    await renderSvg(io, scene, loop, frames, options.out);
+    await renderSvg(io, scene, clip, options.out);
     return;
   }
   const job: PictureJob = {
     scene,
-    loop,
-    frames,
+    clip,
     scale: options.scale,
     width,
     height,
-    ...picturesFor(kind, fps),
+    format: kind === 'png' || kind === 'png-sequence' ? 'png' : 'rgba',
   };
   const sink = await createSink(kind, options.out, width, height, fps);
   const progress = progressBar(io.stderr, 'render', frames);
@@ -179,23 +177,26 @@ async function renderTo(
 /** `--out x.json`: the frames baked into a Lottie animation (see export/lottie.ts). */
 async function renderLottie(
   io: Io,
-  scene: Awaited<ReturnType<typeof readScene>>['scene'],
-  loop: ReturnType<typeof planLoop> | null,
-  frames: number,
+  scene: Scene,
+  clip: Clip,
   fps: number,
   options: RenderOptions,
   images: Awaited<ReturnType<typeof loadTextures>>,
 ): Promise<void> {
+  const { loop, frames } = clip;
   // The images give the textures their pixel size.
   const lottie = createLottieBuilder({ fps, scale: options.scale, images });
   const progress = progressBar(io.stderr, 'render', frames);
-  const meter = createLoopMeter();
+  let jump: LoopJump | null;
   try {
-    let i = 0;
-    for (const frame of animationFrames(scene, loop, frames)) {
-      lottie.add(frame);
-      if (loop) meter.add(frame);
-      progress.update(++i);
+    const taken = clipFrames(scene, clip, (done) => progress.update(done));
+    for (;;) {
+      const next = taken.next();
+      if (next.done) {
+        jump = next.value;
+        break;
+      }
+      lottie.add(next.value.frame);
     }
   } finally {
     progress.end();
@@ -210,33 +211,25 @@ async function renderLottie(
       `${json.w}×${json.h}, ${json.layers.length} layers, ${Math.round(bytes.length / 1024)} KiB ` +
       `(${Math.round(bytes.length / 1024 / seconds)} KiB per second)\n`,
   );
-  if (loop) {
-    io.stderr.write(`${describeLoop(loop, scene.fps)}\n${describeLoopJump(meter.result())}\n`);
+  if (loop && jump) {
+    io.stderr.write(`${describeLoop(loop, scene.fps)}\n${describeLoopJump(jump)}\n`);
   }
 }
 
 /** `--out x.svg`: the last frame as vector paths, at the scene's size (see export/svgFrame.ts). */
-async function renderSvg(
-  io: Io,
-  scene: Awaited<ReturnType<typeof readScene>>['scene'],
-  loop: ReturnType<typeof planLoop> | null,
-  frames: number,
-  out: string,
-): Promise<void> {
+async function renderSvg(io: Io, scene: Scene, clip: Clip, out: string): Promise<void> {
+  const { frames } = clip;
   const progress = progressBar(io.stderr, 'render', frames);
   let svg = '';
   let textures = 0;
   try {
-    let i = 0;
-    for (const frame of animationFrames(scene, loop, frames)) {
-      // A frame is a view of the world until its next step: write it out now.
-      if (++i === frames)
-        ({
-          svg,
-          skipped: { textures },
-        } = svgFrame(frame));
-      progress.update(i);
-    }
+    // The clip keeps only its last frame. A frame is a view of the world until its
+    // next step: write it out now.
+    for (const { frame } of clipFrames(scene, clip, (done) => progress.update(done)))
+      ({
+        svg,
+        skipped: { textures },
+      } = svgFrame(frame));
   } finally {
     progress.end();
   }
@@ -253,25 +246,10 @@ function gifFrameStep(fps: number): number {
   return Math.ceil(fps / GIF_MAX_FPS);
 }
 
-/**
- * The pictures an output takes: PNG files or RGBA pixels, of every frame, every k-th
- * (a GIF above 50 fps), or only the last (a PNG).
- */
-function picturesFor(
-  kind: Exclude<OutputKind, 'lottie' | 'svg'>,
-  fps: number,
-): Pick<PictureJob, 'format' | 'keep'> {
-  switch (kind) {
-    case 'png':
-      return { format: 'png', keep: 'last' };
-    case 'png-sequence':
-      return { format: 'png', keep: 1 };
-    case 'gif':
-      return { format: 'rgba', keep: gifFrameStep(fps) };
-    case 'webm':
-    case 'mp4':
-      return { format: 'rgba', keep: 1 };
-  }
+/** The frames an output keeps: every frame, every k-th (a GIF above 50 fps), or only the last (a still). */
+function keepFor(kind: OutputKind, fps: number): number | 'last' {
+  if (kind === 'png' || kind === 'svg') return 'last';
+  return kind === 'gif' ? gifFrameStep(fps) : 1;
 }
 
 async function createSink(

@@ -7,12 +7,12 @@
 import { zipSync } from 'fflate';
 import type { VideoCodec } from 'mediabunny';
 import type { Frame, Scene } from '../../core/index.ts';
-import { animationFrames } from '../../clip/animationFrames.ts';
+import { clipFrames, keptFrames, planClip } from '../../clip/clipFrames.ts';
+import { describeLoopJump, type LoopJump } from '../../clip/loopMeter.ts';
+import { describeLoop } from '../../clip/planLoop.ts';
 import { createGifEncoder } from '../../export/createGifEncoder.ts';
 import { createLottieBuilder } from '../../export/lottie.ts';
 import { createVideoEncoder } from '../../export/createVideoEncoder.ts';
-import { createLoopMeter, describeLoopJump } from '../../clip/loopMeter.ts';
-import { describeLoop, planLoop } from '../../clip/planLoop.ts';
 import { draw } from '../../render/index.ts';
 import { decodeBitmap, textureUrls } from '../../playback/textures.ts';
 import { FORMATS, QUALITIES, outputSize, type ExportSettings } from './exportSettings.ts';
@@ -62,17 +62,14 @@ export async function renderAnimation(
   const { width, height } = outputSize(scene, settings.scale);
   const k = Math.max(1, Math.round(settings.frameStep));
   const fps = scene.fps / k;
-  const sceneFrames = Math.max(1, Math.round(settings.seconds * scene.fps));
-  const start = Math.max(0, Math.round(settings.start ?? 0));
-  const loop = settings.loop
-    ? planLoop(scene, {
-        minFrames: sceneFrames,
-        frameStep: k,
-        warmup: start > 0 ? start : undefined,
-      })
-    : null;
-  const total = loop ? loop.length : sceneFrames;
-  const count = Math.ceil(total / k);
+  const clip = planClip(scene, {
+    frames: Math.max(1, Math.round(settings.seconds * scene.fps)),
+    start: settings.start,
+    keep: k,
+    loop: settings.loop,
+  });
+  const { loop } = clip;
+  const count = keptFrames(clip);
   const transparent = settings.transparent && FORMATS[format].transparency;
   const images = await decodeTextures(scene);
 
@@ -135,19 +132,21 @@ export async function renderAnimation(
     finish = () => video.finish();
   }
 
-  const meter = createLoopMeter();
-  let i = 0;
+  const frames = clipFrames(scene, clip);
   let written = 0;
-  for (const frame of animationFrames(scene, loop, total, start)) {
-    if (i % k === 0) {
-      if (lottie) lottie.add({ ...frame, background: settings.background });
-      else paint(ctx, frame, settings, transparent, images);
-      await add(written);
-      if (loop) meter.add(frame);
-      written++;
-      onProgress(written, count);
+  let jump: LoopJump | null;
+  for (;;) {
+    const next = frames.next();
+    if (next.done) {
+      jump = next.value;
+      break;
     }
-    i++;
+    const { frame } = next.value;
+    if (lottie) lottie.add({ ...frame, background: settings.background });
+    else paint(ctx, frame, settings, transparent, images);
+    await add(written);
+    written++;
+    onProgress(written, count);
   }
   const bytes = await finish();
   return {
@@ -159,7 +158,7 @@ export async function renderAnimation(
     height,
     fps,
     codec,
-    loop: loop ? `${describeLoop(loop, scene.fps)}; ${describeLoopJump(meter.result())}` : null,
+    loop: loop && jump ? `${describeLoop(loop, scene.fps)}; ${describeLoopJump(jump)}` : null,
     warnings,
   };
 }
