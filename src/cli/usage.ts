@@ -1,3 +1,6 @@
+import { SCENE_LIMITS } from '../core/sceneLimits.ts';
+import { OUTPUT_FORMAT_IDS, OUTPUT_FORMATS } from '../export/formats.ts';
+
 /** One usage line per command, shown by --help and in argument errors. */
 export const COMMAND_USAGE = {
   validate: 'validate FILE',
@@ -17,6 +20,31 @@ const OUTPUT_SAFETY = [
   'file it is refused unless --force is given.',
 ];
 
+/** The width `render`'s list of outputs is wrapped to, before the whole help's indent. */
+const WIDTH = 78;
+
+/** `render`'s outputs, one per line, from the table of formats: `  .gif     a GIF`. */
+function formatLines(): string[] {
+  const lines: string[] = [];
+  for (const f of OUTPUT_FORMAT_IDS) {
+    const { cliOut, cliHelp } = OUTPUT_FORMATS[f];
+    let line = `  ${(cliOut === 'folder' ? 'folder/' : cliOut).padEnd(8)}`;
+    let words = 0;
+    for (const word of cliHelp.split(' ')) {
+      if (words > 0 && line.length + 1 + word.length > WIDTH) {
+        lines.push(line);
+        // Under the first word: ` ${word}` adds the eleventh space.
+        line = ' '.repeat(10);
+        words = 0;
+      }
+      line += ` ${word}`;
+      words++;
+    }
+    lines.push(line);
+  }
+  return lines;
+}
+
 const DETAILS: Record<CommandName, string[]> = {
   validate: ['Checks a scene file; prints ok, or each error with its JSON path.'],
   simulate: [
@@ -26,12 +54,10 @@ const DETAILS: Record<CommandName, string[]> = {
     ...OUTPUT_SAFETY,
   ],
   render: [
-    'Renders N frames (default: 2 s at the scene fps) to OUT: a .gif, .webm or',
-    '.mp4 file, a .png or .svg of the last frame, a .json Lottie animation (each stroke',
-    'a shape layer key-framed every frame, a texture an image layer where its',
-    'mesh stays rigid), or a folder/ for frame-0000.png, ….',
-    '--fps sets the playback rate, 1 to 240 (default the scene fps; a GIF keeps',
-    'every k-th frame above 50), --scale the size.',
+    'Renders N frames (default: 2 s at the scene fps) to OUT, by its ending:',
+    ...formatLines(),
+    `--fps sets the playback rate, ${SCENE_LIMITS.minFps} to ${SCENE_LIMITS.maxFps} (default the scene fps; a GIF keeps`,
+    `every k-th frame above ${OUTPUT_FORMATS.gif.maxFps}), --scale the size.`,
     '--loop makes a seamless loop: after a warm-up, whole periods of the brushes',
     '(N rounded up to them), the last frames blended into the first; prints the',
     'jump at the seam beside the typical frame-to-frame step.',

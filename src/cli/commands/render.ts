@@ -4,13 +4,19 @@ import { clipFrames, planClip, type Clip } from '../../clip/clipFrames.ts';
 import { describeLoopJump, type LoopJump } from '../../clip/loopMeter.ts';
 import { describeLoop } from '../../clip/planLoop.ts';
 import { createGifEncoder } from '../../export/createGifEncoder.ts';
+import {
+  formatFrameStep,
+  MAX_OUTPUT_SIDE,
+  OUTPUT_FORMATS,
+  type OutputFormat,
+} from '../../export/formats.ts';
 import { createLottieBuilder } from '../../export/lottie.ts';
 import { svgFrame } from '../../export/svgFrame.ts';
 import { pngSequenceName } from '../../export/node/writePngSequence.ts';
 import { printable, type Scene } from '../../core/index.ts';
 import type { Io } from '../Io.ts';
 import { loadTextures } from '../loadTextures.ts';
-import { outputKind, type OutputKind } from '../outputKind.ts';
+import { outputKind } from '../outputKind.ts';
 import { progressBar } from '../progressBar.ts';
 import { readScene } from '../readScene.ts';
 import { renderPictures, type PictureJob } from '../renderPictures.ts';
@@ -33,21 +39,6 @@ export interface RenderOptions {
   threads: number;
 }
 
-/** Larger pictures are refused: encoders and memory give out long before. */
-const MAX_SIDE = 8192;
-/** GIF delays are whole hundredths and browsers stretch anything under 2, so 50 fps at most. */
-const GIF_MAX_FPS = 50;
-
-const KIND_NAMES: Record<OutputKind, string> = {
-  gif: 'a GIF',
-  webm: 'a WebM video',
-  mp4: 'an MP4 video',
-  png: 'a PNG',
-  svg: 'an SVG',
-  'png-sequence': 'a PNG frame',
-  lottie: 'a Lottie animation',
-};
-
 /** Takes each kept frame's picture (see picturesFor); `finish` writes the file. */
 interface Sink {
   /** Output frame rate (GIF may thin the frames out). */
@@ -68,9 +59,10 @@ export async function render(io: Io, file: string, options: RenderOptions): Prom
   const { scene, warnings } = await readScene(file);
   for (const w of warnings) io.stderr.write(`warning: ${w}\n`);
   const kind = await outputKind(options.out);
-  // The worker loads while this thread checks the output and sets up the encoder.
+  // The worker loads while this thread checks the output and sets up the encoder;
+  // it draws pictures, which vector formats do not take.
   const worker =
-    options.threads >= 2 && kind !== 'lottie' && kind !== 'svg' ? startRenderWorker() : null;
+    options.threads >= 2 && OUTPUT_FORMATS[kind].takes !== 'frame' ? startRenderWorker() : null;
   try {
     await renderTo(io, file, scene, kind, worker, options);
   } finally {
@@ -84,7 +76,7 @@ async function renderTo(
   io: Io,
   file: string,
   scene: Scene,
-  kind: OutputKind,
+  kind: OutputFormat,
   worker: RenderWorker | null,
   options: RenderOptions,
 ): Promise<void> {
@@ -98,9 +90,9 @@ async function renderTo(
   const { loop, frames } = clip;
   const width = Math.round(scene.width * options.scale);
   const height = Math.round(scene.height * options.scale);
-  if (width < 1 || height < 1 || width > MAX_SIDE || height > MAX_SIDE) {
+  if (width < 1 || height < 1 || width > MAX_OUTPUT_SIDE || height > MAX_OUTPUT_SIDE) {
     throw new UserError(
-      `--scale ${options.scale} makes a ${width}×${height} picture; each side must be 1 to ${MAX_SIDE} px`,
+      `--scale ${options.scale} makes a ${width}×${height} picture; each side must be 1 to ${MAX_OUTPUT_SIDE} px`,
     );
   }
   await checkWritable(options.out, kind);
@@ -108,7 +100,7 @@ async function renderTo(
     input: file,
     out: options.out,
     targets: kind === 'png-sequence' ? await sequenceTargets(options.out, frames) : [options.out],
-    what: KIND_NAMES[kind],
+    what: OUTPUT_FORMATS[kind].noun,
     force: options.force,
   });
   const images = await loadTextures(scene, file);
@@ -127,7 +119,7 @@ async function renderTo(
     scale: options.scale,
     width,
     height,
-    format: kind === 'png' || kind === 'png-sequence' ? 'png' : 'rgba',
+    format: OUTPUT_FORMATS[kind].takes === 'png' ? 'png' : 'rgba',
   };
   const sink = await createSink(kind, options.out, width, height, fps);
   const progress = progressBar(io.stderr, 'render', frames);
@@ -241,19 +233,13 @@ async function renderSvg(io: Io, scene: Scene, clip: Clip, out: string): Promise
   io.stderr.write(`wrote ${out}: frame ${frames - 1} as SVG, ${scene.width}×${scene.height}\n`);
 }
 
-/** Above 50 fps a GIF keeps every k-th frame, so it still plays in real time. */
-function gifFrameStep(fps: number): number {
-  return Math.ceil(fps / GIF_MAX_FPS);
-}
-
 /** The frames an output keeps: every frame, every k-th (a GIF above 50 fps), or only the last (a still). */
-function keepFor(kind: OutputKind, fps: number): number | 'last' {
-  if (kind === 'png' || kind === 'svg') return 'last';
-  return kind === 'gif' ? gifFrameStep(fps) : 1;
+function keepFor(kind: OutputFormat, fps: number): number | 'last' {
+  return OUTPUT_FORMATS[kind].animated ? formatFrameStep(kind, fps) : 'last';
 }
 
 async function createSink(
-  kind: Exclude<OutputKind, 'lottie' | 'svg'>,
+  kind: Exclude<OutputFormat, 'lottie' | 'svg'>,
   out: string,
   width: number,
   height: number,
@@ -277,7 +263,7 @@ async function createSink(
       };
     case 'gif': {
       // Above 50 fps keep every k-th frame, so the GIF still plays in real time.
-      const keep = gifFrameStep(fps);
+      const keep = formatFrameStep(kind, fps);
       const gif = createGifEncoder(width, height, fps / keep);
       return {
         fps: fps / keep,
@@ -312,7 +298,7 @@ async function sequenceTargets(folder: string, frames: number): Promise<string[]
 }
 
 /** Fails before the rendering, not after it, when the output cannot be written. */
-async function checkWritable(out: string, kind: OutputKind): Promise<void> {
+async function checkWritable(out: string, kind: OutputFormat): Promise<void> {
   // A PNG sequence's folder is created with its parents; a file needs its folder.
   if (kind === 'png-sequence') return;
   const folder = dirname(resolve(out));

@@ -17,7 +17,7 @@ import {
   FORMAT_ORDER,
   FORMATS,
   MAX_SECONDS,
-  MAX_SIDE,
+  MAX_EXPORT_SIDE,
   QUALITIES,
   SCALES,
   defaultSettings,
@@ -161,7 +161,7 @@ export function ExportDialog({ store, sim, onClose }: Props) {
         setBusy(true);
         const frame = drawableFrame(await sim.snapshot());
         const { svg } = svgFrame(frame);
-        const blob = new Blob([svg], { type: 'image/svg+xml' });
+        const blob = new Blob([svg], { type: FORMATS.svg.mime });
         downloadBlob(blob, `${fileBase}-frame-${String(frame.frame).padStart(4, '0')}.svg`);
       } else {
         const videoCodec =
@@ -294,7 +294,7 @@ export function ExportDialog({ store, sim, onClose }: Props) {
                       id={`${id}-width`}
                       value={width}
                       min={1}
-                      max={MAX_SIDE}
+                      max={MAX_EXPORT_SIDE}
                       unit="px"
                       onCommit={setWidth}
                     />
@@ -304,7 +304,7 @@ export function ExportDialog({ store, sim, onClose }: Props) {
                       id={`${id}-height`}
                       value={height}
                       min={1}
-                      max={MAX_SIDE}
+                      max={MAX_EXPORT_SIDE}
                       unit="px"
                       onCommit={setHeight}
                     />
@@ -648,7 +648,7 @@ function roundSeconds(s: number): number {
 function clampScale(scale: number, doc: { width: number; height: number }): number {
   return Math.max(
     1 / Math.max(doc.width, doc.height),
-    Math.min(scale, MAX_SIDE / Math.max(doc.width, doc.height)),
+    Math.min(scale, MAX_EXPORT_SIDE / Math.max(doc.width, doc.height)),
   );
 }
 

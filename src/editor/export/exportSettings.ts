@@ -2,8 +2,16 @@
  * What the export dialog asks for, and what each format can do. Plain data: it is
  * posted to the export worker as it is.
  */
+import { SCENE_LIMITS } from '../../core/sceneLimits.ts';
+import {
+  formatFrameStep,
+  OUTPUT_FORMAT_IDS,
+  OUTPUT_FORMATS,
+  type OutputFormat,
+  type OutputFormatInfo,
+} from '../../export/formats.ts';
 
-export type ExportFormat = 'gif' | 'mp4' | 'webm' | 'png-zip' | 'lottie' | 'png' | 'svg' | 'scene';
+export type ExportFormat = OutputFormat | 'scene';
 
 export type ExportQuality = 'draft' | 'good' | 'high' | 'best';
 
@@ -31,108 +39,29 @@ export interface ExportSettings {
   videoCodec: string | null;
 }
 
-export interface FormatInfo {
-  label: string;
-  /** What it is good for, shown under its name. */
-  hint: string;
-  extension: string;
-  /** Several frames (the timing settings apply). */
-  animated: boolean;
-  /** An alpha channel (GIF's is 1-bit). */
-  transparency: boolean;
-  /** Quality trades size for fidelity (PNG is lossless). */
-  lossy: boolean;
-  /** Highest frame rate the format plays at. */
-  maxFps: number;
-}
+/** What the dialog knows of a format: the table's entry (see export/formats.ts). */
+export type FormatInfo = Pick<
+  OutputFormatInfo,
+  'label' | 'hint' | 'extension' | 'mime' | 'animated' | 'transparency' | 'lossy' | 'maxFps'
+>;
 
+/** The output formats, and the scene file: the document itself, saved, not encoded. */
 export const FORMATS: Record<ExportFormat, FormatInfo> = {
-  gif: {
-    label: 'GIF',
-    hint: 'Plays everywhere; 256 colours, 1-bit transparency',
-    extension: 'gif',
-    animated: true,
-    transparency: true,
-    lossy: true,
-    // GIF delays are hundredths of a second, and browsers stretch anything under 2.
-    maxFps: 50,
-  },
-  mp4: {
-    label: 'MP4',
-    hint: 'Video for social posts and editing software',
-    extension: 'mp4',
-    animated: true,
-    transparency: false,
-    lossy: true,
-    maxFps: 240,
-  },
-  webm: {
-    label: 'WebM',
-    hint: 'Video for the web',
-    extension: 'webm',
-    animated: true,
-    transparency: false,
-    lossy: true,
-    maxFps: 240,
-  },
-  'png-zip': {
-    label: 'PNG sequence',
-    hint: 'One lossless image per frame, in a .zip',
-    extension: 'zip',
-    animated: true,
-    transparency: true,
-    lossy: false,
-    maxFps: 240,
-  },
-  lottie: {
-    label: 'Lottie',
-    hint: 'Vector animation (JSON) for web and app players; each stroke a path',
-    extension: 'json',
-    animated: true,
-    // The background is a layer that can be left out.
-    transparency: true,
-    lossy: false,
-    maxFps: 240,
-  },
-  png: {
-    label: 'PNG of this frame',
-    hint: 'The frame on the canvas now',
-    extension: 'png',
-    animated: false,
-    transparency: true,
-    lossy: false,
-    maxFps: 240,
-  },
-  svg: {
-    label: 'SVG frame',
-    hint: 'The frame on the canvas as vector paths, for Inkscape or Illustrator',
-    extension: 'svg',
-    animated: false,
-    transparency: false,
-    lossy: false,
-    maxFps: 240,
-  },
+  ...OUTPUT_FORMATS,
   scene: {
     label: 'Scene file',
     hint: 'The document, to open again or render on the command line',
     extension: 'json',
+    mime: 'application/json',
     animated: false,
     transparency: false,
     lossy: false,
-    maxFps: 240,
+    maxFps: SCENE_LIMITS.maxFps,
   },
 };
 
-export const FORMAT_ORDER: ExportFormat[] = [
-  'gif',
-  'mp4',
-  'webm',
-  'png-zip',
-  'lottie',
-  'png',
-  'svg',
-  'scene',
-];
+/** The dialog's options, in order. */
+export const FORMAT_ORDER: ExportFormat[] = [...OUTPUT_FORMAT_IDS, 'scene'];
 
 export const QUALITIES: { value: ExportQuality; label: string; gifColors: number }[] = [
   { value: 'draft', label: 'Draft', gifColors: 32 },
@@ -143,15 +72,19 @@ export const QUALITIES: { value: ExportQuality; label: string; gifColors: number
 
 export const SCALES = [0.25, 0.5, 0.75, 1, 1.5, 2];
 
-/** Longest export, seconds; longest side, px. */
+/** Longest export, seconds. */
 export const MAX_SECONDS = 60;
-export const MAX_SIDE = 4096;
+/**
+ * Longest side the dialog offers, px: half of what the encoders are given on the
+ * command line (MAX_OUTPUT_SIDE), as the pictures are drawn and held in a browser.
+ */
+export const MAX_EXPORT_SIDE = 4096;
 
 export function defaultSettings(scene: { background: string; fps: number }): ExportSettings {
   return {
     format: 'gif',
     scale: 0.5,
-    frameStep: Math.max(1, Math.ceil(scene.fps / FORMATS.gif.maxFps)),
+    frameStep: formatFrameStep('gif', scene.fps),
     seconds: 2,
     quality: 'best',
     background: scene.background,

@@ -11,6 +11,7 @@ import { clipFrames, keptFrames, planClip } from '../../clip/clipFrames.ts';
 import { describeLoopJump, type LoopJump } from '../../clip/loopMeter.ts';
 import { describeLoop } from '../../clip/planLoop.ts';
 import { createGifEncoder } from '../../export/createGifEncoder.ts';
+import { isAnimated } from '../../export/formats.ts';
 import { createLottieBuilder } from '../../export/lottie.ts';
 import { createVideoEncoder } from '../../export/createVideoEncoder.ts';
 import { draw } from '../../render/index.ts';
@@ -35,28 +36,14 @@ export interface ExportResult {
 
 export type ProgressReport = (done: number, total: number) => void;
 
-const MIME = {
-  gif: 'image/gif',
-  mp4: 'video/mp4',
-  webm: 'video/webm',
-  'png-zip': 'application/zip',
-  lottie: 'application/json',
-};
-
-/** Renders and encodes an animated export (GIF, MP4, WebM, PNG sequence). */
+/** Renders and encodes an animated export (GIF, MP4, WebM, PNG sequence, Lottie). */
 export async function renderAnimation(
   scene: Scene,
   settings: ExportSettings,
   onProgress: ProgressReport,
 ): Promise<ExportResult> {
   const format = settings.format;
-  if (
-    format !== 'gif' &&
-    format !== 'mp4' &&
-    format !== 'webm' &&
-    format !== 'png-zip' &&
-    format !== 'lottie'
-  ) {
+  if (!isAnimated(format)) {
     throw new Error(`${FORMATS[format].label} is not an animation`);
   }
   const { width, height } = outputSize(scene, settings.scale);
@@ -104,10 +91,10 @@ export async function renderAnimation(
     });
     add = async () => gif.addFrame(pixels());
     finish = async () => gif.finish();
-  } else if (format === 'png-zip') {
+  } else if (format === 'png-sequence') {
     const files: Record<string, Uint8Array> = {};
     add = async (i) => {
-      const blob = await canvas.convertToBlob({ type: 'image/png' });
+      const blob = await canvas.convertToBlob({ type: FORMATS.png.mime });
       files[`frame-${String(i).padStart(4, '0')}.png`] = new Uint8Array(await blob.arrayBuffer());
     };
     // PNGs are compressed already: store them (level 0) instead of deflating again.
@@ -151,7 +138,7 @@ export async function renderAnimation(
   const bytes = await finish();
   return {
     bytes,
-    mime: MIME[format],
+    mime: FORMATS[format].mime,
     extension: FORMATS[format].extension,
     frames: written,
     width,

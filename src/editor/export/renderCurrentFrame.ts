@@ -23,7 +23,9 @@ export async function renderCurrentFrame(
   const ctx = canvas.getContext('2d');
   if (!ctx) throw new Error('the browser gave no 2D canvas to draw the image on');
   paint(ctx, frame, settings, settings.transparent && FORMATS.png.transparency, images);
-  const blob = await new Promise<Blob | null>((resolve) => canvas.toBlob(resolve, 'image/png'));
+  const blob = await new Promise<Blob | null>((resolve) =>
+    canvas.toBlob(resolve, FORMATS.png.mime),
+  );
   if (!blob) throw new Error('the browser could not encode the PNG');
   return { blob, frame: frame.frame };
 }
