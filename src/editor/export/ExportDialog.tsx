@@ -3,7 +3,7 @@ import { drawableFrame } from '../live/copyFrame.ts';
 import { useEffect, useId, useMemo, useState, type ReactNode } from 'react';
 import { useStore } from 'zustand';
 import { BARELY_MOVES, measureMotion } from '../../clip/measureMotion.ts';
-import { planLoop, type LoopPlan } from '../../clip/planLoop.ts';
+import { planLoop } from '../../clip/planLoop.ts';
 import type { Scene } from '../../core/index.ts';
 import type { Simulation } from '../live/Simulation.ts';
 import { saveSceneFile } from '../persistence/index.ts';
@@ -12,6 +12,24 @@ import type { EditorStore } from '../state/editorStore.ts';
 import { exportRange, resolveRange, setExportRange } from '../timeline/exportRange.ts';
 import { useModalDialog } from '../ui/useModalDialog.ts';
 import { downloadBlob } from './downloadBlob.ts';
+import {
+  changeSettings,
+  clampSeconds,
+  exportAction,
+  exportSummary,
+  formatUnavailable,
+  hasPictureSize,
+  loopChosen,
+  openingSettings,
+  primaryLabel,
+  qualityNote,
+  rangeNote,
+  roundSeconds,
+  scaleForSide,
+  stillWarning as stillWarningFor,
+  toHex,
+  transparencyNote,
+} from './exportChoices.ts';
 import { exportJobs, startExport } from './exportJob.ts';
 import {
   FORMAT_ORDER,
@@ -20,11 +38,9 @@ import {
   MAX_EXPORT_SIDE,
   QUALITIES,
   SCALES,
-  defaultSettings,
   fpsLabel,
   frameRates,
   outputSize,
-  type ExportFormat,
   type ExportSettings,
 } from './exportSettings.ts';
 import { codecName, probeVideoSupport, type VideoSupport } from './probeVideoSupport.ts';
@@ -37,12 +53,6 @@ interface Props {
 }
 
 /**
- * The last settings used, so the dialog opens as it was left (for this page's life).
- * `loop` is remembered only once the person has set it; until then it follows the scene.
- */
-let remembered: Partial<ExportSettings> | null = null;
-
-/**
  * `Export…`: the format, size, timing and look of an export. A modal dialog while
  * choosing; the export itself runs in a worker behind the progress panel, so the
  * editor is free again as soon as Export is pressed.
@@ -50,10 +60,7 @@ let remembered: Partial<ExportSettings> | null = null;
 export function ExportDialog({ store, sim, onClose }: Props) {
   const doc = useStore(store, (s) => s.doc);
   const running = useStore(exportJobs, (s) => s.job?.status === 'running');
-  const [settings, setSettings] = useState<ExportSettings>(() => ({
-    ...defaultSettings(doc),
-    ...remembered,
-  }));
+  const [settings, setSettings] = useState<ExportSettings>(() => openingSettings(doc));
   // Duration as typed, before Enter or blur applies it: the summary follows it at once.
   const [typedSeconds, setTypedSeconds] = useState<number | null>(null);
   const [video, setVideo] = useState<Record<'mp4' | 'webm', VideoSupport> | null>(null);
@@ -71,16 +78,7 @@ export function ExportDialog({ store, sim, onClose }: Props) {
 
   const set = (patch: Partial<ExportSettings>) => {
     setError(null);
-    setSettings((s) => {
-      const next = { ...s, ...patch };
-      // A frame rate the new format cannot play becomes the fastest it can.
-      const allowed = frameRates(doc.fps, FORMATS[next.format].maxFps);
-      if (!allowed.some((r) => r.step === next.frameStep)) next.frameStep = allowed[0].step;
-      const loopSet = 'loop' in patch || (remembered !== null && 'loop' in remembered);
-      remembered = { ...next };
-      if (!loopSet) delete remembered.loop;
-      return next;
-    });
+    setSettings((s) => changeSettings(s, patch, doc.fps));
   };
   const seconds = typedSeconds ?? range.frames / doc.fps;
 
@@ -96,12 +94,7 @@ export function ExportDialog({ store, sim, onClose }: Props) {
     };
   }, [width, height]);
 
-  const unavailable = (f: ExportFormat): string | null => {
-    if (f !== 'mp4' && f !== 'webm') return null;
-    if (!video) return 'Checking this browser’s video encoders…';
-    return video[f].reason;
-  };
-  const blocked = unavailable(settings.format);
+  const blocked = formatUnavailable(settings.format, video);
 
   // The loop as it would be planned, whether or not Seamless loop is on: its motion
   // decides the default, and the note describes it.
@@ -128,19 +121,14 @@ export function ExportDialog({ store, sim, onClose }: Props) {
   // Seamless loop suits a scene that keeps moving after its warm-up; on one that has
   // settled by then it would export a still picture, so it starts off there (until
   // the person sets it).
-  const loopChosen = remembered !== null && 'loop' in remembered;
+  const loopSet = loopChosen();
   const loopStill = loopMotion !== null && loopMotion < BARELY_MOVES;
   useEffect(() => {
-    if (!loopChosen && loopStill) setSettings((s) => (s.loop ? { ...s, loop: false } : s));
-  }, [loopChosen, loopStill]);
+    if (!loopSet && loopStill) setSettings((s) => (s.loop ? { ...s, loop: false } : s));
+  }, [loopSet, loopStill]);
 
   const clipMotion = loopNote ? loopMotion : plainMotion;
-  const stillWarning =
-    !format.animated || clipMotion === null || clipMotion >= BARELY_MOVES
-      ? null
-      : loopNote && plainMotion !== null && plainMotion >= BARELY_MOVES
-        ? 'This loop barely moves: the scene has settled by the end of the warm-up. Turn off Seamless loop to export it from frame 0, as it settles.'
-        : 'This clip barely moves: it would look like a still picture. Add an energy brush, or set a layer running, to make the strokes move.';
+  const stillWarning = stillWarningFor(format.animated, loopNote !== null, loopMotion, plainMotion);
 
   const sceneFrames = loopNote ? loopNote.plan.length : plainFrames;
   const outFrames = Math.ceil(sceneFrames / settings.frameStep);
@@ -148,32 +136,30 @@ export function ExportDialog({ store, sim, onClose }: Props) {
 
   const submit = async () => {
     if (blocked || busy) return;
-    const fileBase = (currentFile.name ?? 'energy-brushes').replace(/\.json$/i, '');
+    const action = exportAction(settings, {
+      fileName: currentFile.name,
+      seconds,
+      start: range.start,
+      video,
+      width,
+      height,
+      frames: outFrames,
+    });
     try {
-      if (settings.format === 'scene') {
+      if (action.kind === 'save-scene') {
         setBusy(true);
         await saveSceneFile(store);
-      } else if (settings.format === 'png') {
+      } else if (action.kind === 'current-frame' && action.format === 'png') {
         setBusy(true);
         const { blob, frame } = await renderCurrentFrame(doc, sim, settings);
-        downloadBlob(blob, `${fileBase}-frame-${String(frame).padStart(4, '0')}.png`);
-      } else if (settings.format === 'svg') {
+        downloadBlob(blob, action.fileName(frame));
+      } else if (action.kind === 'current-frame') {
         setBusy(true);
         const frame = drawableFrame(await sim.snapshot());
         const { svg } = svgFrame(frame);
-        const blob = new Blob([svg], { type: FORMATS.svg.mime });
-        downloadBlob(blob, `${fileBase}-frame-${String(frame.frame).padStart(4, '0')}.svg`);
+        downloadBlob(new Blob([svg], { type: FORMATS.svg.mime }), action.fileName(frame.frame));
       } else {
-        const videoCodec =
-          settings.format === 'mp4' || settings.format === 'webm'
-            ? (video?.[settings.format].codec ?? null)
-            : null;
-        startExport(
-          doc,
-          { ...settings, seconds, start: range.start, videoCodec },
-          settings.loop ? `${fileBase}-loop` : fileBase,
-          `${format.label} · ${width} × ${height} · ${outFrames} frames`,
-        );
+        startExport(doc, action.settings, action.fileBase, action.title);
       }
       onClose();
     } catch (e) {
@@ -184,20 +170,10 @@ export function ExportDialog({ store, sim, onClose }: Props) {
   };
 
   const scaleIsPreset = SCALES.includes(settings.scale);
-  const setWidth = (w: number) => {
-    if (Number.isFinite(w) && w >= 1) set({ scale: clampScale(w / doc.width, doc) });
+  const setSide = (px: number, side: number) => {
+    const scale = scaleForSide(px, side, doc);
+    if (scale !== null) set({ scale });
   };
-  const setHeight = (h: number) => {
-    if (Number.isFinite(h) && h >= 1) set({ scale: clampScale(h / doc.height, doc) });
-  };
-  const primary =
-    settings.format === 'scene'
-      ? 'Save scene file'
-      : settings.format === 'png'
-        ? 'Export PNG'
-        : settings.format === 'svg'
-          ? 'Export SVG'
-          : `Export ${format.label}`;
 
   return (
     <dialog
@@ -224,7 +200,7 @@ export function ExportDialog({ store, sim, onClose }: Props) {
           <fieldset className="export-formats">
             <legend>Format</legend>
             {FORMAT_ORDER.map((f) => {
-              const off = unavailable(f);
+              const off = formatUnavailable(f, video);
               const support = f === 'mp4' || f === 'webm' ? video?.[f] : undefined;
               const codec = support?.codec ? codecName(support.codec) : null;
               return (
@@ -267,7 +243,7 @@ export function ExportDialog({ store, sim, onClose }: Props) {
                 </p>
               </Group>
             )}
-            {settings.format !== 'scene' && settings.format !== 'svg' && (
+            {hasPictureSize(settings.format) && (
               <Group title="Size">
                 <div className="export-row">
                   <Field label="Scale" id={`${id}-scale`}>
@@ -296,7 +272,7 @@ export function ExportDialog({ store, sim, onClose }: Props) {
                       min={1}
                       max={MAX_EXPORT_SIDE}
                       unit="px"
-                      onCommit={setWidth}
+                      onCommit={(w) => setSide(w, doc.width)}
                     />
                   </Field>
                   <Field label="Height" id={`${id}-height`}>
@@ -306,7 +282,7 @@ export function ExportDialog({ store, sim, onClose }: Props) {
                       min={1}
                       max={MAX_EXPORT_SIDE}
                       unit="px"
-                      onCommit={setHeight}
+                      onCommit={(h) => setSide(h, doc.height)}
                     />
                   </Field>
                 </div>
@@ -370,11 +346,11 @@ export function ExportDialog({ store, sim, onClose }: Props) {
                   Seamless loop
                 </label>
                 <p className="export-note" id={`${id}-loop-note`}>
-                  {loopNote
-                    ? loopSummary(loopNote.plan, doc.fps)
-                    : range.start > 0
-                      ? `Frames ${range.start}–${rangeLast} (the timeline’s export range); the ${range.start} before are a warm-up, simulated, not shown.`
-                      : `Frames 0–${rangeLast} (the timeline’s export range), from the strokes as drawn.`}
+                  {rangeNote(
+                    loopNote?.plan ?? null,
+                    { start: range.start, last: rangeLast },
+                    doc.fps,
+                  )}
                 </p>
                 {stillWarning && (
                   <p
@@ -388,7 +364,7 @@ export function ExportDialog({ store, sim, onClose }: Props) {
               </Group>
             )}
 
-            {settings.format !== 'scene' && settings.format !== 'svg' && (
+            {hasPictureSize(settings.format) && (
               <Group title="Look">
                 <div className="export-row">
                   {format.animated && (
@@ -434,19 +410,11 @@ export function ExportDialog({ store, sim, onClose }: Props) {
                   </label>
                 </div>
                 <p className="export-note" id={`${id}-transparent-note`}>
-                  {!format.transparency
-                    ? `${format.label} has no transparency: the background colour is painted.`
-                    : settings.format === 'gif'
-                      ? 'GIF transparency is all or nothing per pixel; soft edges get the nearest.'
-                      : 'The background colour, or none (an alpha channel).'}
+                  {transparencyNote(settings.format)}
                 </p>
                 {format.animated && (
                   <p className="export-note" id={`${id}-quality-note`}>
-                    {!format.lossy
-                      ? 'PNG is lossless: quality does not apply.'
-                      : settings.format === 'gif'
-                        ? 'Fewer colours make a smaller file.'
-                        : 'Higher quality spends more bits per second.'}
+                    {qualityNote(settings.format)}
                   </p>
                 )}
               </Group>
@@ -499,14 +467,8 @@ export function ExportDialog({ store, sim, onClose }: Props) {
               <span className="export-error" role="alert">
                 {error}
               </span>
-            ) : settings.format === 'scene' ? (
-              'The document as a .json scene file'
-            ) : settings.format === 'svg' ? (
-              `${doc.width} × ${doc.height} px, vector: one group per layer, one path per stroke`
-            ) : format.animated ? (
-              `${outFrames} frames · ${width} × ${height} px · ${fpsLabel(fps)} · ${(outFrames / fps).toFixed(2)} s`
             ) : (
-              `${width} × ${height} px`
+              exportSummary(settings.format, doc, { width, height, frames: outFrames, fps })
             )}
           </span>
           <button type="button" onClick={onClose}>
@@ -518,7 +480,7 @@ export function ExportDialog({ store, sim, onClose }: Props) {
             disabled={blocked !== null || busy || (format.animated && running)}
             title={format.animated && running ? 'Another export is running' : undefined}
           >
-            {primary}
+            {primaryLabel(settings.format)}
           </button>
         </footer>
       </form>
@@ -603,24 +565,6 @@ function NumberInput({
   );
 }
 
-function loopSummary(plan: LoopPlan, fps: number): string {
-  const s = (frames: number) => `${Math.round((frames / fps) * 100) / 100} s`;
-  const periods = plan.length / plan.period;
-  const span =
-    periods === 1
-      ? `one ${s(plan.period)} period of the brushes’ rhythm`
-      : `${periods} periods of ${s(plan.period)} of the brushes’ rhythm`;
-  const partial =
-    plan.partial.length > 0
-      ? ` ${plan.partial.length} ${plan.partial.length === 1 ? 'rhythm does' : 'rhythms do'} not fit whole; the blend covers ${plan.partial.length === 1 ? 'it' : 'them'}.`
-      : '';
-  return `${s(plan.length)}: ${span}, after a warm-up. The last ${s(plan.blend)} is blended into the start.${partial}`;
-}
-
-function clampSeconds(v: number): number {
-  return Math.min(MAX_SECONDS, Math.max(0.1, v));
-}
-
 /** Per scene frame, how much the scene moves; simulated a few milliseconds at a time. */
 function useClipMotion(doc: Scene, frames: number) {
   const profile = useMemo(() => measureMotion(doc), [doc]);
@@ -638,25 +582,4 @@ function useClipMotion(doc: Scene, frames: number) {
     return () => window.clearTimeout(timer);
   }, [profile, frames]);
   return frames > 0 && profile.frames() >= frames ? profile : null;
-}
-
-/** Seconds as a field shows them: to the hundredth (a frame at up to 100 fps). */
-function roundSeconds(s: number): number {
-  return Math.round(s * 100) / 100;
-}
-
-function clampScale(scale: number, doc: { width: number; height: number }): number {
-  return Math.max(
-    1 / Math.max(doc.width, doc.height),
-    Math.min(scale, MAX_EXPORT_SIDE / Math.max(doc.width, doc.height)),
-  );
-}
-
-/** `<input type=color>` takes #rrggbb only; other CSS colours show as black until picked. */
-function toHex(colour: string): string {
-  if (/^#[0-9a-f]{6}$/i.test(colour)) return colour.toLowerCase();
-  const short = /^#([0-9a-f])([0-9a-f])([0-9a-f])$/i.exec(colour);
-  if (short)
-    return `#${short[1]}${short[1]}${short[2]}${short[2]}${short[3]}${short[3]}`.toLowerCase();
-  return '#000000';
 }
