@@ -12,7 +12,7 @@ const LAYERS = {
   playback: ['core'],
   import: ['core'],
   parallel: ['core'],
-  clip: ['core', 'render'],
+  clip: ['core'],
   export: ['core', 'render'],
   player: ['core', 'render', 'playback'],
   'player-element': ['core', 'render', 'playback', 'player'],

@@ -7,12 +7,13 @@
 import { zipSync } from 'fflate';
 import type { VideoCodec } from 'mediabunny';
 import type { Frame, Scene } from '../../core/index.ts';
-import { animationFrames } from '../../export/animationFrames.ts';
+import { clipFrames, keptFrames, planClip } from '../../clip/clipFrames.ts';
+import { describeLoopJump, type LoopJump } from '../../clip/loopMeter.ts';
+import { describeLoop } from '../../clip/planLoop.ts';
 import { createGifEncoder } from '../../export/createGifEncoder.ts';
+import { isAnimated } from '../../export/formats.ts';
 import { createLottieBuilder } from '../../export/lottie.ts';
 import { createVideoEncoder } from '../../export/createVideoEncoder.ts';
-import { createLoopMeter, describeLoopJump } from '../../export/loopMeter.ts';
-import { describeLoop, planLoop } from '../../export/planLoop.ts';
 import { draw } from '../../render/index.ts';
 import { decodeBitmap, textureUrls } from '../../playback/textures.ts';
 import { FORMATS, QUALITIES, outputSize, type ExportSettings } from './exportSettings.ts';
@@ -35,44 +36,27 @@ export interface ExportResult {
 
 export type ProgressReport = (done: number, total: number) => void;
 
-const MIME = {
-  gif: 'image/gif',
-  mp4: 'video/mp4',
-  webm: 'video/webm',
-  'png-zip': 'application/zip',
-  lottie: 'application/json',
-};
-
-/** Renders and encodes an animated export (GIF, MP4, WebM, PNG sequence). */
+/** Renders and encodes an animated export (GIF, MP4, WebM, PNG sequence, Lottie). */
 export async function renderAnimation(
   scene: Scene,
   settings: ExportSettings,
   onProgress: ProgressReport,
 ): Promise<ExportResult> {
   const format = settings.format;
-  if (
-    format !== 'gif' &&
-    format !== 'mp4' &&
-    format !== 'webm' &&
-    format !== 'png-zip' &&
-    format !== 'lottie'
-  ) {
+  if (!isAnimated(format)) {
     throw new Error(`${FORMATS[format].label} is not an animation`);
   }
   const { width, height } = outputSize(scene, settings.scale);
   const k = Math.max(1, Math.round(settings.frameStep));
   const fps = scene.fps / k;
-  const sceneFrames = Math.max(1, Math.round(settings.seconds * scene.fps));
-  const start = Math.max(0, Math.round(settings.start ?? 0));
-  const loop = settings.loop
-    ? planLoop(scene, {
-        minFrames: sceneFrames,
-        frameStep: k,
-        warmup: start > 0 ? start : undefined,
-      })
-    : null;
-  const total = loop ? loop.length : sceneFrames;
-  const count = Math.ceil(total / k);
+  const clip = planClip(scene, {
+    frames: Math.max(1, Math.round(settings.seconds * scene.fps)),
+    start: settings.start,
+    keep: k,
+    loop: settings.loop,
+  });
+  const { loop } = clip;
+  const count = keptFrames(clip);
   const transparent = settings.transparent && FORMATS[format].transparency;
   const images = await decodeTextures(scene);
 
@@ -107,10 +91,10 @@ export async function renderAnimation(
     });
     add = async () => gif.addFrame(pixels());
     finish = async () => gif.finish();
-  } else if (format === 'png-zip') {
+  } else if (format === 'png-sequence') {
     const files: Record<string, Uint8Array> = {};
     add = async (i) => {
-      const blob = await canvas.convertToBlob({ type: 'image/png' });
+      const blob = await canvas.convertToBlob({ type: FORMATS.png.mime });
       files[`frame-${String(i).padStart(4, '0')}.png`] = new Uint8Array(await blob.arrayBuffer());
     };
     // PNGs are compressed already: store them (level 0) instead of deflating again.
@@ -135,31 +119,33 @@ export async function renderAnimation(
     finish = () => video.finish();
   }
 
-  const meter = createLoopMeter();
-  let i = 0;
+  const frames = clipFrames(scene, clip);
   let written = 0;
-  for (const frame of animationFrames(scene, loop, total, start)) {
-    if (i % k === 0) {
-      if (lottie) lottie.add({ ...frame, background: settings.background });
-      else paint(ctx, frame, settings, transparent, images);
-      await add(written);
-      if (loop) meter.add(frame);
-      written++;
-      onProgress(written, count);
+  let jump: LoopJump | null;
+  for (;;) {
+    const next = frames.next();
+    if (next.done) {
+      jump = next.value;
+      break;
     }
-    i++;
+    const { frame } = next.value;
+    if (lottie) lottie.add({ ...frame, background: settings.background });
+    else paint(ctx, frame, settings, transparent, images);
+    await add(written);
+    written++;
+    onProgress(written, count);
   }
   const bytes = await finish();
   return {
     bytes,
-    mime: MIME[format],
+    mime: FORMATS[format].mime,
     extension: FORMATS[format].extension,
     frames: written,
     width,
     height,
     fps,
     codec,
-    loop: loop ? `${describeLoop(loop, scene.fps)}; ${describeLoopJump(meter.result())}` : null,
+    loop: loop && jump ? `${describeLoop(loop, scene.fps)}; ${describeLoopJump(jump)}` : null,
     warnings,
   };
 }
