@@ -160,8 +160,13 @@ export class CanvasController {
     this.gesture = null;
   }
 
-  /** Called with the view whenever it changes (the zoom readout listens). */
-  onView: ((view: View) => void) | null = null;
+  private readonly viewListeners = new Set<() => void>();
+
+  /** Calls `listener` whenever the view changes (the zoom readout listens). */
+  subscribeView(listener: () => void): () => void {
+    this.viewListeners.add(listener);
+    return () => this.viewListeners.delete(listener);
+  }
 
   /** Fit the whole scene into the canvas again, as when the editor opens. */
   fit(): void {
@@ -341,7 +346,7 @@ export class CanvasController {
     this.view = view;
     this.fitted = fitted;
     this.invalidate();
-    this.onView?.(view);
+    for (const l of this.viewListeners) l();
     // For tests and tools outside: where the scene is on screen.
     const d = this.canvas.dataset;
     d.zoom = String(view.zoom);

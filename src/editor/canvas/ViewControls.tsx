@@ -1,4 +1,4 @@
-import { useEffect, useState } from 'react';
+import { useCallback, useSyncExternalStore } from 'react';
 import type { CanvasController } from './CanvasController.ts';
 
 /**
@@ -7,14 +7,8 @@ import type { CanvasController } from './CanvasController.ts';
  * The wheel, a pinch and the keys (+, −, Shift+0, Shift+1) do the same.
  */
 export function ViewControls({ controller }: { controller: CanvasController }) {
-  const [zoom, setZoom] = useState(controller.currentView.zoom);
-  useEffect(() => {
-    controller.onView = (view) => setZoom(view.zoom);
-    setZoom(controller.currentView.zoom);
-    return () => {
-      controller.onView = null;
-    };
-  }, [controller]);
+  const subscribe = useCallback((l: () => void) => controller.subscribeView(l), [controller]);
+  const zoom = useSyncExternalStore(subscribe, () => controller.currentView.zoom);
   const percent = Math.round(zoom * 100);
   return (
     <div className="view-controls" role="toolbar" aria-label="Zoom">

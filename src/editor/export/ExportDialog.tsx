@@ -123,9 +123,8 @@ export function ExportDialog({ store, sim, onClose }: Props) {
   // the person sets it).
   const loopSet = loopChosen();
   const loopStill = loopMotion !== null && loopMotion < BARELY_MOVES;
-  useEffect(() => {
-    if (!loopSet && loopStill) setSettings((s) => (s.loop ? { ...s, loop: false } : s));
-  }, [loopSet, loopStill]);
+  // Adjusted while rendering, as React advises for state that follows other values.
+  if (!loopSet && loopStill && settings.loop) setSettings({ ...settings, loop: false });
 
   const clipMotion = loopNote ? loopMotion : plainMotion;
   const stillWarning = stillWarningFor(format.animated, loopNote !== null, loopMotion, plainMotion);
@@ -529,7 +528,12 @@ function NumberInput({
   onDraft?(v: number | null): void;
 }) {
   const [text, setText] = useState(String(value));
-  useEffect(() => setText(String(value)), [value]);
+  // A new value from outside replaces what is typed (adjusted while rendering).
+  const [shown, setShown] = useState(value);
+  if (value !== shown) {
+    setShown(value);
+    setText(String(value));
+  }
   const commit = () => {
     const v = Number(text);
     if (text.trim() !== '' && Number.isFinite(v)) onCommit(v);

@@ -8,18 +8,18 @@ import { cancelExport, dismissExport, exportJobs } from './exportJob.ts';
  */
 export function ExportProgress() {
   const job = useStore(exportJobs, (s) => s.job);
-  const [, tick] = useState(0);
+  const [now, setNow] = useState(() => performance.now());
   // The elapsed time moves even while a long frame keeps progress still.
   useEffect(() => {
     if (job?.status !== 'running') return;
-    const timer = setInterval(() => tick((n) => n + 1), 500);
+    const timer = setInterval(() => setNow(performance.now()), 500);
     return () => clearInterval(timer);
   }, [job?.status]);
   if (!job) return null;
 
   const running = job.status === 'running';
   const fraction = job.total > 0 ? job.done / job.total : 0;
-  const elapsed = (performance.now() - job.startedAt) / 1000;
+  const elapsed = Math.max(0, now - job.startedAt) / 1000;
   return (
     <section className={`export-progress ${job.status}`} role="region" aria-label="Export status">
       <div className="export-progress-head">

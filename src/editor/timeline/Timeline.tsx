@@ -1,4 +1,5 @@
 import {
+  useCallback,
   useEffect,
   useLayoutEffect,
   useMemo,
@@ -66,9 +67,11 @@ export function Timeline({ store, sim }: Props) {
 
   // The latest values, for the listeners installed once.
   const latest = useRef({ span, width, fps, range, rangeLast, playing });
-  latest.current = { span, width, fps, range, rangeLast, playing };
+  useLayoutEffect(() => {
+    latest.current = { span, width, fps, range, rangeLast, playing };
+  });
 
-  const placeHead = (frame: number) => {
+  const placeHead = useCallback((frame: number) => {
     const { span, width, fps } = latest.current;
     if (head.current)
       head.current.style.transform = `translateX(${frameToX(frame, span, width)}px)`;
@@ -76,7 +79,7 @@ export function Timeline({ store, sim }: Props) {
       track.current.setAttribute('aria-valuenow', String(frame));
       track.current.setAttribute('aria-valuetext', `Frame ${frame}, ${formatTime(frame, fps)}`);
     }
-  };
+  }, []);
 
   // Follow the simulation's frames.
   useEffect(() => {
@@ -99,8 +102,7 @@ export function Timeline({ store, sim }: Props) {
       requestAnimationFrame(show);
     });
     return unsubscribe;
-    // placeHead reads `latest`; the subscription is once per simulation.
-  }, [sim, playhead]);
+  }, [sim, playhead, placeHead]);
 
   // The strip's width, for the mapping and the ticks.
   useLayoutEffect(() => {
@@ -116,7 +118,10 @@ export function Timeline({ store, sim }: Props) {
   // A new width or span moves the playhead with the ticks.
   useLayoutEffect(() => placeHead(playhead.current()));
 
-  const seek = (frame: number) => placeHead(playhead.seek(frame));
+  const seek = useCallback(
+    (frame: number) => placeHead(playhead.seek(frame)),
+    [placeHead, playhead],
+  );
 
   // The timeline's keys (the keymap keeps them from other sliders and from fields).
   useEffect(() => {
@@ -147,8 +152,7 @@ export function Timeline({ store, sim }: Props) {
       }),
     ];
     return () => unregister.forEach((u) => u());
-    // seek and playhead read refs only.
-  }, [store, sim, playhead]);
+  }, [store, sim, playhead, seek]);
 
   const frameAt = (e: PointerEvent) => {
     const r = track.current!.getBoundingClientRect();
