@@ -12,7 +12,7 @@ import {
   type World,
 } from '../src/core/index.ts';
 // The workload count reads the world's internals (grids, strokes); only benchmarks may.
-import type { LayerState } from '../src/core/world.ts';
+import type { LayerState } from '../src/core/sim/world.ts';
 
 export interface Stats {
   median: number;

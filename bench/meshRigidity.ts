@@ -1,5 +1,5 @@
 /**
- * Timing of the mesh rigidity solver (src/core/meshRigidity.ts): creation (ordering,
+ * Timing of the mesh rigidity solver (src/core/strokes/meshRigidity.ts): creation (ordering,
  * assembly, both factorizations) and one solve, on flag-like meshes of ~500, 1,500,
  * 4,000 and 8,192 vertices, anchored along the left side (the pole).
  * Two meshes per size: a regular grid (two triangles per cell) and the Delaunay
@@ -12,7 +12,7 @@
  */
 import { performance } from 'node:perf_hooks';
 import Delaunator from 'delaunator';
-import { createMeshRigidity, solveMeshRigidity } from '../src/core/meshRigidity.ts';
+import { createMeshRigidity, solveMeshRigidity } from '../src/core/strokes/meshRigidity.ts';
 import { stats } from './measure.ts';
 
 interface Mesh {

@@ -1,7 +1,7 @@
 /**
  * Issue 22's default-made scenes: what a newcomer makes with the editor's defaults
  * and one Material recipe, touching no slider: the README's walk-throughs. Built in
- * code from the same defaults the editor uses (src/core/sceneDefaults.ts for layers
+ * code from the same defaults the editor uses (src/core/format/sceneDefaults.ts for layers
  * and strokes, the Energy toolbar's new-brush settings for brushes, MATERIALS for the
  * recipe), so they change when the defaults do.
  *

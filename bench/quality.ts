@@ -31,7 +31,7 @@ import {
   type Scene,
   type World,
 } from '../src/core/index.ts';
-import { isSimplePolygon } from '../src/core/isSimplePolygon.ts';
+import { isSimplePolygon } from '../src/core/math/isSimplePolygon.ts';
 import { polylineDistanceSum } from '../src/export/polylineDistance.ts';
 import {
   createLivelinessMeter,

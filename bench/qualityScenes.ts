@@ -1,6 +1,6 @@
 /**
  * The test scenes of issue 11 ("Shapes that hold and motion that lives"), built in
- * code from the editor's defaults (src/core/sceneDefaults.ts) so they change when
+ * code from the editor's defaults (src/core/format/sceneDefaults.ts) so they change when
  * the defaults do: what an artist gets who draws them with the editor's tools.
  *
  * (a) flag: a filled 300×180 rectangle anchored along its pole side, one default

@@ -17,13 +17,13 @@ import os from 'node:os';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 import type { World } from '../src/core/index.ts';
-import type { LayerState } from '../src/core/world.ts';
-import type { StrokeState } from '../src/core/strokeState.ts';
-import { addVelocities } from '../src/core/influence.ts';
-import { influenceKernel } from '../src/core/influenceKernel.ts';
-import { applyStretch } from '../src/core/stretch.ts';
-import { applyBend } from '../src/core/bend.ts';
-import { stretchMesh } from '../src/core/strokeMesh.ts';
+import type { LayerState } from '../src/core/sim/world.ts';
+import type { StrokeState } from '../src/core/strokes/strokeState.ts';
+import { addVelocities } from '../src/core/particles/influence.ts';
+import { influenceKernel } from '../src/core/particles/influenceKernel.ts';
+import { applyStretch } from '../src/core/strokes/stretch.ts';
+import { applyBend } from '../src/core/strokes/bend.ts';
+import { stretchMesh } from '../src/core/strokes/strokeMesh.ts';
 import { stats } from './measure.ts';
 
 /** Agreement asked of C and JS: |c − js| ≤ TOLERANCE·(|js| + 1e-6·max|js|). */

@@ -1,5 +1,5 @@
 import { expect, test } from '@playwright/test';
-import { isCssColor } from '../src/core/isCssColor.ts';
+import { isCssColor } from '../src/core/format/isCssColor.ts';
 import { canvasTakes, COLOR_CORPUS, REFUSED_ON_PURPOSE } from '../test/support/colorCorpus.ts';
 
 /*

@@ -21,7 +21,11 @@ interface Kernel {
 
 /** The kernels: AssemblyScript source → generated module and the constant it exports. */
 export const KERNELS: Kernel[] = [
-  { source: 'wasm/influence.ts', out: 'src/core/wasm/influenceWasm.ts', name: 'INFLUENCE_WASM' },
+  {
+    source: 'wasm/influence.ts',
+    out: 'src/core/particles/wasm/influenceWasm.ts',
+    name: 'INFLUENCE_WASM',
+  },
 ];
 
 const FLAGS = ['-O3', '--noAssert', '--runtime', 'stub', '--enable', 'simd'];

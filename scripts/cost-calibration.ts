@@ -24,13 +24,13 @@
  */
 import { readFileSync } from 'node:fs';
 import { loadavg } from 'node:os';
-import { compile, step, STAGES, type Stage, type World } from '../src/core/world.ts';
-import { buildParticleGrid } from '../src/core/particleGrid.ts';
-import { packParticleItems } from '../src/core/influence.ts';
-import { addForceVelocity } from '../src/core/staticForces.ts';
+import { compile, step, STAGES, type Stage, type World } from '../src/core/sim/world.ts';
+import { buildParticleGrid } from '../src/core/particles/particleGrid.ts';
+import { packParticleItems } from '../src/core/particles/influence.ts';
+import { addForceVelocity } from '../src/core/sim/staticForces.ts';
 import { COST_SCENES, largestAccepted, verdict, type Verdict } from '../test/support/costScenes.ts';
 import { hostileCorpus } from '../test/support/hostileCorpus.ts';
-import type { SceneCost } from '../src/core/sceneCost.ts';
+import type { SceneCost } from '../src/core/load/sceneCost.ts';
 
 const args = process.argv.slice(2);
 const opt = (name: string, d: number) => {

@@ -1,11 +1,11 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import { readFileSync } from 'node:fs';
-import { compileStroke, type StrokeState } from '../src/core/strokeState.ts';
-import { resampleStroke } from '../src/core/resample.ts';
-import { applyStretch } from '../src/core/stretch.ts';
-import { applyBend } from '../src/core/bend.ts';
-import { limitTurns } from '../src/core/limitTurns.ts';
+import { compileStroke, type StrokeState } from '../src/core/strokes/strokeState.ts';
+import { resampleStroke } from '../src/core/strokes/resample.ts';
+import { applyStretch } from '../src/core/strokes/stretch.ts';
+import { applyBend } from '../src/core/strokes/bend.ts';
+import { limitTurns } from '../src/core/strokes/limitTurns.ts';
 import { compile, parseSceneText, step, type Point } from '../src/core/index.ts';
 import { stroke } from './support/makeScene.ts';
 

@@ -1,10 +1,10 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
-import { compileStroke, MAX_STROKE_CAPACITY } from '../src/core/strokeState.ts';
-import { resampleStroke } from '../src/core/resample.ts';
-import { applyStretch } from '../src/core/stretch.ts';
-import { solveRigidSegment } from '../src/core/rigidity.ts';
-import { sampleStroke } from '../src/core/sampleStroke.ts';
+import { compileStroke, MAX_STROKE_CAPACITY } from '../src/core/strokes/strokeState.ts';
+import { resampleStroke } from '../src/core/strokes/resample.ts';
+import { applyStretch } from '../src/core/strokes/stretch.ts';
+import { solveRigidSegment } from '../src/core/strokes/rigidity.ts';
+import { sampleStroke } from '../src/core/strokes/sampleStroke.ts';
 import { line, stroke } from './support/makeScene.ts';
 
 function length(xy: Float64Array, n: number): number {

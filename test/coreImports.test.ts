@@ -88,8 +88,8 @@ describe('imports inside src/', () => {
 
   it('reads the source files and their imports', () => {
     expect(files.length).toBeGreaterThan(100);
-    const world = importGraph(files).get(join(src, 'core/world.ts'))!;
-    expect(world.map((p) => relative(src, p))).toContain('core/strokeState.ts');
+    const world = importGraph(files).get(join(src, 'core/sim/world.ts'))!;
+    expect(world.map((p) => relative(src, p))).toContain('core/strokes/strokeState.ts');
   });
 
   it('form no cycle beyond the known ones', () => {

@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { emptyScene, PARTICLE_PRESETS, type Scene } from '../src/core/index.ts';
-import { defaultLayer } from '../src/core/sceneDefaults.ts';
+import { defaultLayer } from '../src/core/format/sceneDefaults.ts';
 import { addParticles, newBrush, saveParticle, addBrush } from '../src/editor/state/commands.ts';
 import { createEditorStore } from '../src/editor/state/editorStore.ts';
 import { Designer } from '../src/editor/designer/designer.ts';

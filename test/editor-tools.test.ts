@@ -9,7 +9,7 @@ import {
   type Point,
   type Scene,
 } from '../src/core/index.ts';
-import { inRanges, sampleStroke } from '../src/core/sampleStroke.ts';
+import { inRanges, sampleStroke } from '../src/core/strokes/sampleStroke.ts';
 import {
   arcFractions,
   densifyPath,

@@ -3,8 +3,8 @@
  * give the same bits, so the example hashes stay and the reference keeps its meaning.
  */
 import { describe, expect, it } from 'vitest';
-import { compileStroke, type StrokeState } from '../src/core/strokeState.ts';
-import { applyBend, applyBendJacobi } from '../src/core/bend.ts';
+import { compileStroke, type StrokeState } from '../src/core/strokes/strokeState.ts';
+import { applyBend, applyBendJacobi } from '../src/core/strokes/bend.ts';
 import type { Point } from '../src/core/index.ts';
 import { stroke } from './support/makeScene.ts';
 

@@ -7,12 +7,12 @@ import {
   swirlField,
   windField,
   type Vec,
-} from '../src/core/fields.ts';
+} from '../src/core/math/fields.ts';
 import {
   divergenceNorm,
   gridDivergence,
   projectDivergenceFree,
-} from '../src/core/projectDivergenceFree.ts';
+} from '../src/core/math/projectDivergenceFree.ts';
 
 type Field = (x: number, y: number, out: Vec) => void;
 

@@ -17,14 +17,14 @@ import {
   type Scene,
   type World,
 } from '../src/core/index.ts';
-import { compileStrokeAt } from '../src/core/world.ts';
+import { compileStrokeAt } from '../src/core/sim/world.ts';
 import {
   createStrokeMesh,
   stretchMesh,
   TETHER_SLACK,
   type StrokeMesh,
-} from '../src/core/strokeMesh.ts';
-import { signedArea } from '../src/core/meshInterior.ts';
+} from '../src/core/strokes/strokeMesh.ts';
+import { signedArea } from '../src/core/strokes/meshInterior.ts';
 import { brush, layer, scene, stroke } from './support/makeScene.ts';
 
 /** The corners of an axis-aligned rectangle, clockwise on screen (y down). */

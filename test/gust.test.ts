@@ -13,7 +13,7 @@ import {
   type Scene,
   type World,
 } from '../src/core/index.ts';
-import { compileBrush, gustFactor, type BrushState } from '../src/core/energyBrush.ts';
+import { compileBrush, gustFactor, type BrushState } from '../src/core/particles/energyBrush.ts';
 import { brush, layer, line, scene, stroke } from './support/makeScene.ts';
 
 /** A wind brush along a 2000 px path (no particle reaches its end in 600 frames). */
@@ -161,7 +161,7 @@ describe('gustFactor', () => {
     expect(apart).toBeGreaterThan(0.5);
   });
 
-  // BUG (src/core/energyBrush.ts, gustSwells): the phases are the bare FNV-1a hash of
+  // BUG (src/core/particles/energyBrush.ts, gustSwells): the phases are the bare FNV-1a hash of
   // the id, whose last character only reaches the high bits through one multiply, so
   // ids that differ in their last character, as the editor's b1, b2, b3 … do
   // (freshId), get phases a few hundredths of a turn apart: a scene's brushes gust

@@ -8,7 +8,7 @@ import { readdirSync, readFileSync } from 'node:fs';
 import { createCanvas } from '@napi-rs/canvas';
 import { describe, expect, it } from 'vitest';
 import { loadScene, parseSceneText, SCENE_LIMITS } from '../src/core/index.ts';
-import { readImageHeader } from '../src/core/imageHeader.ts';
+import { readImageHeader } from '../src/core/load/imageHeader.ts';
 import { createGifEncoder } from '../src/export/createGifEncoder.ts';
 
 const url = (bytes: Uint8Array, mime = 'png') =>

@@ -24,9 +24,9 @@ import {
   enableInertia,
   MAX_CARRIED_SPEED,
   measureVelocity,
-} from '../src/core/inertia.ts';
-import { compileStroke, type StrokeState } from '../src/core/strokeState.ts';
-import { resampleStroke } from '../src/core/resample.ts';
+} from '../src/core/sim/inertia.ts';
+import { compileStroke, type StrokeState } from '../src/core/strokes/strokeState.ts';
+import { resampleStroke } from '../src/core/strokes/resample.ts';
 import { brush, layer, line, scene, stroke } from './support/makeScene.ts';
 
 /**
@@ -366,7 +366,7 @@ describe('carryMomentum and measureVelocity', () => {
     expect(moving).toBeGreaterThan(100);
   });
 
-  // BUG (src/core/inertia.ts, the cap in carryMomentum): a NaN or infinite velocity
+  // BUG (src/core/sim/inertia.ts, the cap in carryMomentum): a NaN or infinite velocity
   // gets k = 0, but NaN·0 and ∞·0 are NaN, so the sample's position becomes NaN
   // instead of the velocity being dropped as the comment says. Marked as failing
   // until it is fixed; then drop `.fails`.

@@ -1,25 +1,25 @@
 import { describe, expect, it } from 'vitest';
-import type { BrushState, CompiledParticle } from '../src/core/energyBrush.ts';
+import type { BrushState, CompiledParticle } from '../src/core/particles/energyBrush.ts';
 import {
   createFlowParticles,
   reserveParticle,
   type FlowParticles,
-} from '../src/core/flowParticles.ts';
+} from '../src/core/particles/flowParticles.ts';
 import {
   CUSTOM_FIELD_CODE,
   PARTICLE_KINDS,
   particleKind,
   type NormalizedField,
   type ParticleKindEntry,
-} from '../src/core/particleKinds.ts';
+} from '../src/core/format/particleKinds.ts';
 import {
   buildParticleGrid,
   createParticleGrid,
   type ParticleGrid,
-} from '../src/core/particleGrid.ts';
-import { addVelocities, addVelocity, packParticleItems } from '../src/core/influence.ts';
-import { gridField, type Vec } from '../src/core/fields.ts';
-import { createRng, nextRandom } from '../src/core/rng.ts';
+} from '../src/core/particles/particleGrid.ts';
+import { addVelocities, addVelocity, packParticleItems } from '../src/core/particles/influence.ts';
+import { gridField, type Vec } from '../src/core/math/fields.ts';
+import { createRng, nextRandom } from '../src/core/math/rng.ts';
 
 /** Every built-in field, by its code. */
 const BUILTIN_FIELDS = new Map<number, NormalizedField>(

@@ -1,10 +1,14 @@
 import { afterEach, describe, expect, it } from 'vitest';
 import fc from 'fast-check';
-import { compile, step, type LayerState, type World } from '../src/core/world.ts';
-import { addVelocities } from '../src/core/influence.ts';
-import { decodeBase64, influenceKernel, useInfluenceKernel } from '../src/core/influenceKernel.ts';
-import type { Scene } from '../src/core/scene.ts';
-import { PARTICLE_KINDS, type ParticleKindEntry } from '../src/core/particleKinds.ts';
+import { compile, step, type LayerState, type World } from '../src/core/sim/world.ts';
+import { addVelocities } from '../src/core/particles/influence.ts';
+import {
+  decodeBase64,
+  influenceKernel,
+  useInfluenceKernel,
+} from '../src/core/particles/influenceKernel.ts';
+import type { Scene } from '../src/core/format/scene.ts';
+import { PARTICLE_KINDS, type ParticleKindEntry } from '../src/core/format/particleKinds.ts';
 import { sceneArb } from './support/sceneArb.ts';
 import { brush, layer, line, scene, stroke } from './support/makeScene.ts';
 

@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import { createCanvas } from '@napi-rs/canvas';
-import { isCssColor } from '../src/core/isCssColor.ts';
-import { loadScene } from '../src/core/loadScene.ts';
+import { isCssColor } from '../src/core/format/isCssColor.ts';
+import { loadScene } from '../src/core/load/loadScene.ts';
 import {
   canvasTakes,
   COLOR_CORPUS,

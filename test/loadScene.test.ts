@@ -9,15 +9,15 @@ import {
   SCENE_LIMITS,
   type LoadResult,
   type SceneError,
-} from '../src/core/loadScene.ts';
+} from '../src/core/load/loadScene.ts';
 import {
   defaultBrush,
   defaultLayer,
   defaultParticle,
   defaultStroke,
   emptyScene,
-} from '../src/core/sceneDefaults.ts';
-import { formatPath } from '../src/core/sceneError.ts';
+} from '../src/core/format/sceneDefaults.ts';
+import { formatPath } from '../src/core/format/sceneError.ts';
 import {
   BrushSchema,
   ForceSchema,
@@ -33,9 +33,9 @@ import {
   SceneSchema,
   StrokeSchema,
   TextureSchema,
-} from '../src/core/sceneSchema.ts';
-import { SCENE_VERSION, type Scene } from '../src/core/scene.ts';
-import { migrateScene } from '../src/core/migrations.ts';
+} from '../src/core/format/sceneSchema.ts';
+import { SCENE_VERSION, type Scene } from '../src/core/format/scene.ts';
+import { migrateScene } from '../src/core/format/migrations.ts';
 
 const fixture = (name: string): Record<string, unknown> =>
   JSON.parse(readFileSync(new URL(`./fixtures/scenes/${name}`, import.meta.url), 'utf8'));

@@ -5,9 +5,9 @@
  * did not, brushing Rigidity over a flag's pole side marked its top edge.
  */
 import { describe, expect, it } from 'vitest';
-import { compileStroke, compiledStart } from '../src/core/strokeState.ts';
-import { sampleStroke } from '../src/core/sampleStroke.ts';
-import { defaultStroke } from '../src/core/sceneDefaults.ts';
+import { compileStroke, compiledStart } from '../src/core/strokes/strokeState.ts';
+import { sampleStroke } from '../src/core/strokes/sampleStroke.ts';
+import { defaultStroke } from '../src/core/format/sceneDefaults.ts';
 import type { Range, Stroke } from '../src/core/index.ts';
 
 function flag(anchors: Range[], rigid: Range[] = []): Stroke {

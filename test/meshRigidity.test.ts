@@ -1,14 +1,14 @@
 import { describe, expect, it } from 'vitest';
 import { fc, test } from '@fast-check/vitest';
 import Delaunator from 'delaunator';
-import { createMeshRigidity, solveMeshRigidity } from '../src/core/meshRigidity.ts';
-import { bandOrdering } from '../src/core/bandOrdering.ts';
+import { createMeshRigidity, solveMeshRigidity } from '../src/core/strokes/meshRigidity.ts';
+import { bandOrdering } from '../src/core/math/bandOrdering.ts';
 import {
   addToEnvelope,
   createEnvelopeMatrix,
   factorEnvelope,
   solveEnvelopePairs,
-} from '../src/core/envelopeCholesky.ts';
+} from '../src/core/math/envelopeCholesky.ts';
 
 interface Mesh {
   rest: Float64Array;

@@ -1,8 +1,8 @@
 import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
-import { MIGRATIONS, migrateScene, type Migration } from '../src/core/migrations.ts';
-import { loadScene, loadSceneWith } from '../src/core/loadScene.ts';
-import { SCENE_VERSION } from '../src/core/scene.ts';
+import { MIGRATIONS, migrateScene, type Migration } from '../src/core/format/migrations.ts';
+import { loadScene, loadSceneWith } from '../src/core/load/loadScene.ts';
+import { SCENE_VERSION } from '../src/core/format/scene.ts';
 
 const fixture = (name: string): Record<string, unknown> =>
   JSON.parse(readFileSync(new URL(`./fixtures/scenes/${name}`, import.meta.url), 'utf8'));

@@ -7,7 +7,7 @@
  */
 import { describe, expect, it } from 'vitest';
 import { compile, emptyScene, frameOf, step, type Scene } from '../src/core/index.ts';
-import { motionOffset } from '../src/core/motion.ts';
+import { motionOffset } from '../src/core/sim/motion.ts';
 import { traceFrame, type TraceFrame } from '../src/cli/traceFrame.ts';
 import { createEditorStore } from '../src/editor/state/editorStore.ts';
 import { LiveSimulation } from '../src/editor/live/LiveSimulation.ts';

@@ -1,8 +1,12 @@
 import { describe, expect, it } from 'vitest';
-import { depositStroke, eraseSegment } from '../src/core/sketchField.ts';
-import { gridField } from '../src/core/fields.ts';
-import { divergenceNorm, projectDivergenceFree } from '../src/core/projectDivergenceFree.ts';
-import { PARTICLE_PRESETS, presetParticle, presetSketch } from '../src/core/particlePresets.ts';
+import { depositStroke, eraseSegment } from '../src/core/particles/sketchField.ts';
+import { gridField } from '../src/core/math/fields.ts';
+import { divergenceNorm, projectDivergenceFree } from '../src/core/math/projectDivergenceFree.ts';
+import {
+  PARTICLE_PRESETS,
+  presetParticle,
+  presetSketch,
+} from '../src/core/particles/particlePresets.ts';
 
 const n = 16;
 const at = (f: ArrayLike<number>, x: number, y: number) => {

@@ -5,10 +5,10 @@ import {
   parseParticleFileText,
   saveParticleFile,
   PARTICLE_FILE_FORMAT,
-} from '../src/core/particleFile.ts';
-import { PARTICLE_PRESETS, presetParticle } from '../src/core/particlePresets.ts';
-import { loadScene } from '../src/core/loadScene.ts';
-import type { CustomParticle } from '../src/core/scene.ts';
+} from '../src/core/load/particleFile.ts';
+import { PARTICLE_PRESETS, presetParticle } from '../src/core/particles/particlePresets.ts';
+import { loadScene } from '../src/core/load/loadScene.ts';
+import type { CustomParticle } from '../src/core/format/scene.ts';
 
 const HEAD = { format: PARTICLE_FILE_FORMAT, version: 1 };
 const small = (over: Partial<CustomParticle> = {}): CustomParticle => ({

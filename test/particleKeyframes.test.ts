@@ -1,8 +1,8 @@
 import { describe, expect, it } from 'vitest';
-import { compile, frameOf, step, type World } from '../src/core/world.ts';
-import { patchWorld } from '../src/core/patchWorld.ts';
-import { PARTICLE_PRESETS, presetParticle } from '../src/core/particlePresets.ts';
-import type { CustomParticle, Scene } from '../src/core/scene.ts';
+import { compile, frameOf, step, type World } from '../src/core/sim/world.ts';
+import { patchWorld } from '../src/core/sim/patchWorld.ts';
+import { PARTICLE_PRESETS, presetParticle } from '../src/core/particles/particlePresets.ts';
+import type { CustomParticle, Scene } from '../src/core/format/scene.ts';
 import { brush, layer, line, scene, stroke } from './support/makeScene.ts';
 
 /** A uniform field: every node of an n = 2 grid carries (vx, vy), so bilinear lookup gives it everywhere. */

@@ -9,10 +9,10 @@ import {
   particleKind,
   type KindField,
   type ParticleKindEntry,
-} from '../src/core/particleKinds.ts';
-import { compileBrush } from '../src/core/energyBrush.ts';
-import { defaultBrush, emptyScene } from '../src/core/sceneDefaults.ts';
-import { HEX_COLOR } from '../src/core/parseColor.ts';
+} from '../src/core/format/particleKinds.ts';
+import { compileBrush } from '../src/core/particles/energyBrush.ts';
+import { defaultBrush, emptyScene } from '../src/core/format/sceneDefaults.ts';
+import { HEX_COLOR } from '../src/core/math/parseColor.ts';
 import { PARTICLE_COLORS as RENDER_COLORS } from '../src/render/index.ts';
 import { PARTICLE_ICONS } from '../src/render/drawParticles.ts';
 import { particleIdFor } from '../src/editor/designer/designDraft.ts';
@@ -74,7 +74,7 @@ describe('the table of particle kinds', () => {
   });
 
   it("is where the kernels' field codes come from", () => {
-    for (const path of ['src/core/influence.ts', 'wasm/influence.ts']) {
+    for (const path of ['src/core/particles/influence.ts', 'wasm/influence.ts']) {
       const consts = codeConstants(path);
       for (const [name, field] of KINDS.flatMap(namedFields)) {
         expect(consts.get(name), `${path}: ${name}`).toBe(field.code);

@@ -1,13 +1,13 @@
 import { describe, expect, it } from 'vitest';
 import { readFileSync } from 'node:fs';
 import { parseSceneText } from '../src/core/index.ts';
-import { addVelocity, packParticleItems } from '../src/core/influence.ts';
-import { buildParticleGrid, createParticleGrid } from '../src/core/particleGrid.ts';
-import { addForceVelocity } from '../src/core/staticForces.ts';
-import { compile, frameOf, step, type World } from '../src/core/world.ts';
-import { patchWorld } from '../src/core/patchWorld.ts';
+import { addVelocity, packParticleItems } from '../src/core/particles/influence.ts';
+import { buildParticleGrid, createParticleGrid } from '../src/core/particles/particleGrid.ts';
+import { addForceVelocity } from '../src/core/sim/staticForces.ts';
+import { compile, frameOf, step, type World } from '../src/core/sim/world.ts';
+import { patchWorld } from '../src/core/sim/patchWorld.ts';
 import { brush, layer, line, scene, stroke } from './support/makeScene.ts';
-import type { Scene } from '../src/core/scene.ts';
+import type { Scene } from '../src/core/format/scene.ts';
 
 function base(): Scene {
   return scene({

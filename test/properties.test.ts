@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
-import { compile, frameOf, particleCount, step } from '../src/core/world.ts';
-import type { Scene } from '../src/core/scene.ts';
+import { compile, frameOf, particleCount, step } from '../src/core/sim/world.ts';
+import type { Scene } from '../src/core/format/scene.ts';
 import { sceneArb } from './support/sceneArb.ts';
 
 const fraction = fc.double({ min: 0, max: 1, noNaN: true });

@@ -1,8 +1,8 @@
 import { describe, expect, it } from 'vitest';
-import { compile, frameOf, step, type World } from '../src/core/world.ts';
-import { patchWorld } from '../src/core/patchWorld.ts';
-import { formatSceneError, loadScene } from '../src/core/loadScene.ts';
-import type { Layer, Scene, Stroke } from '../src/core/scene.ts';
+import { compile, frameOf, step, type World } from '../src/core/sim/world.ts';
+import { patchWorld } from '../src/core/sim/patchWorld.ts';
+import { formatSceneError, loadScene } from '../src/core/load/loadScene.ts';
+import type { Layer, Scene, Stroke } from '../src/core/format/scene.ts';
 import { brush, layer, scene, stroke } from './support/makeScene.ts';
 
 /** A leaf: a closed almond about (cx, cy), 60 px long, pointing along +x. */

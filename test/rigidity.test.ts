@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { compile, step } from '../src/core/index.ts';
-import { compileStrokeAt } from '../src/core/world.ts';
+import { compileStrokeAt } from '../src/core/sim/world.ts';
 import {
   flagFigures,
   paintedFlagScene,
@@ -8,7 +8,7 @@ import {
   rigidRunDistortion,
   vSwirlScene,
 } from '../bench/rigidHold.ts';
-import { defaultStroke } from '../src/core/sceneDefaults.ts';
+import { defaultStroke } from '../src/core/format/sceneDefaults.ts';
 
 // Issue 23, items 1 and 2: painted rigidity keeps what the artist painted.
 describe('rigidity that holds (issue 23)', () => {

@@ -5,13 +5,13 @@
 import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import { compile, frameOf, loadScene, step, type Scene } from '../src/core/index.ts';
-import { MIGRATIONS, migrateScene } from '../src/core/migrations.ts';
+import { MIGRATIONS, migrateScene } from '../src/core/format/migrations.ts';
 import {
   RIGIDITY_BIAS,
   rigidityFromStrength,
   rigidityStrength,
-} from '../src/core/rigidityScale.ts';
-import { SCENE_VERSION } from '../src/core/scene.ts';
+} from '../src/core/format/rigidityScale.ts';
+import { SCENE_VERSION } from '../src/core/format/scene.ts';
 import { newcomerFlag } from '../bench/newcomerScenes.ts';
 
 const fixture = (name: string): Record<string, unknown> =>

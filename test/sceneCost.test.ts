@@ -1,9 +1,9 @@
 import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
-import { formatSceneError, parseSceneText } from '../src/core/loadScene.ts';
-import { sceneCost } from '../src/core/sceneCost.ts';
-import { SCENE_LIMITS } from '../src/core/sceneLimits.ts';
-import { compile, step } from '../src/core/world.ts';
+import { formatSceneError, parseSceneText } from '../src/core/load/loadScene.ts';
+import { sceneCost } from '../src/core/load/sceneCost.ts';
+import { SCENE_LIMITS } from '../src/core/format/sceneLimits.ts';
+import { compile, step } from '../src/core/sim/world.ts';
 import { COST_SCENES, largestAccepted, verdict } from './support/costScenes.ts';
 import { hostileCorpus, pngClaiming } from './support/hostileCorpus.ts';
 

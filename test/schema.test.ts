@@ -1,19 +1,19 @@
 import { readdirSync, readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
-import { NUMBER_LISTS } from '../src/core/sceneSchema.ts';
-import { sceneJsonSchema } from '../src/core/sceneJsonSchema.ts';
+import { NUMBER_LISTS } from '../src/core/format/sceneSchema.ts';
+import { sceneJsonSchema } from '../src/core/format/sceneJsonSchema.ts';
 import {
   numberProblem,
   numberSchema,
   zodIssueMessage,
   type NumberRule,
-} from '../src/core/numberRule.ts';
-import { isCssColor } from '../src/core/isCssColor.ts';
-import { estimateSamples } from '../src/core/checkSceneConsistency.ts';
-import { loadScene, formatSceneError, SCENE_LIMITS } from '../src/core/loadScene.ts';
-import { sampleStroke, SAMPLE_SPACING } from '../src/core/sampleStroke.ts';
-import type { Point } from '../src/core/scene.ts';
+} from '../src/core/format/numberRule.ts';
+import { isCssColor } from '../src/core/format/isCssColor.ts';
+import { estimateSamples } from '../src/core/load/checkSceneConsistency.ts';
+import { loadScene, formatSceneError, SCENE_LIMITS } from '../src/core/load/loadScene.ts';
+import { sampleStroke, SAMPLE_SPACING } from '../src/core/strokes/sampleStroke.ts';
+import type { Point } from '../src/core/format/scene.ts';
 
 const root = new URL('../', import.meta.url);
 const committed = JSON.parse(readFileSync(new URL('schema/scene.schema.json', root), 'utf8'));

@@ -1,9 +1,9 @@
 import { describe, expect, it } from 'vitest';
-import { compile, frameOf, step, type World } from '../src/core/world.ts';
-import { patchWorld } from '../src/core/patchWorld.ts';
-import { loadScene } from '../src/core/loadScene.ts';
-import { defaultForce } from '../src/core/sceneDefaults.ts';
-import type { StaticForce } from '../src/core/scene.ts';
+import { compile, frameOf, step, type World } from '../src/core/sim/world.ts';
+import { patchWorld } from '../src/core/sim/patchWorld.ts';
+import { loadScene } from '../src/core/load/loadScene.ts';
+import { defaultForce } from '../src/core/format/sceneDefaults.ts';
+import type { StaticForce } from '../src/core/format/scene.ts';
 import { brush, layer, line, scene, stroke } from './support/makeScene.ts';
 
 // Static forces (gravity, steady wind, attractor, repeller): the physics they promise
@@ -303,7 +303,7 @@ describe('static forces in the scene file', () => {
   });
 
   it('round-trip through save and load unchanged', async () => {
-    const { saveScene } = await import('../src/core/loadScene.ts');
+    const { saveScene } = await import('../src/core/load/loadScene.ts');
     const doc = scene({
       layers: [
         layer({

@@ -1,8 +1,8 @@
 import { describe, expect, it } from 'vitest';
-import { compile, frameOf, reset, step, STAGES, type World } from '../src/core/world.ts';
-import { keyframeAt, compileParticle } from '../src/core/energyBrush.ts';
+import { compile, frameOf, reset, step, STAGES, type World } from '../src/core/sim/world.ts';
+import { keyframeAt, compileParticle } from '../src/core/particles/energyBrush.ts';
 import { brush, layer, line, scene, stroke } from './support/makeScene.ts';
-import type { Scene } from '../src/core/scene.ts';
+import type { Scene } from '../src/core/format/scene.ts';
 
 function run(w: World, frames: number): void {
   for (let f = 0; f < frames; f++) step(w);

@@ -1,16 +1,16 @@
 import { describe, expect, it } from 'vitest';
-import { meshInterior, signedArea } from '../src/core/meshInterior.ts';
-import { stretchMesh } from '../src/core/strokeMesh.ts';
-import { sampleStroke } from '../src/core/sampleStroke.ts';
-import { compileStrokeAt, compile, frameOf, step, type World } from '../src/core/world.ts';
-import { patchWorld } from '../src/core/patchWorld.ts';
-import { triangulateOutline } from '../src/core/triangulate.ts';
-import { isSimplePolygon } from '../src/core/isSimplePolygon.ts';
-import { motionOffset } from '../src/core/motion.ts';
+import { meshInterior, signedArea } from '../src/core/strokes/meshInterior.ts';
+import { stretchMesh } from '../src/core/strokes/strokeMesh.ts';
+import { sampleStroke } from '../src/core/strokes/sampleStroke.ts';
+import { compileStrokeAt, compile, frameOf, step, type World } from '../src/core/sim/world.ts';
+import { patchWorld } from '../src/core/sim/patchWorld.ts';
+import { triangulateOutline } from '../src/core/strokes/triangulate.ts';
+import { isSimplePolygon } from '../src/core/math/isSimplePolygon.ts';
+import { motionOffset } from '../src/core/sim/motion.ts';
 import { blendFrame } from '../src/export/blendFrame.ts';
 import { captureShape } from '../src/export/frameShape.ts';
-import type { Layer, Point, Scene, Stroke } from '../src/core/scene.ts';
-import type { StrokeView } from '../src/core/frame.ts';
+import type { Layer, Point, Scene, Stroke } from '../src/core/format/scene.ts';
+import type { StrokeView } from '../src/core/sim/frame.ts';
 import { brush, layer, scene, stroke } from './support/makeScene.ts';
 
 /** The corners of an axis-aligned rectangle, clockwise on screen (y down). */

@@ -2,7 +2,7 @@ import { mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
-import { formatSceneError, parseSceneText } from '../src/core/loadScene.ts';
+import { formatSceneError, parseSceneText } from '../src/core/load/loadScene.ts';
 import { runCliIn } from './support/runCli.ts';
 
 /*

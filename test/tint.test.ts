@@ -1,11 +1,11 @@
 import { createCanvas } from '@napi-rs/canvas';
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { compile, frameOf, step, type World } from '../src/core/world.ts';
-import { patchWorld } from '../src/core/patchWorld.ts';
-import { loadScene } from '../src/core/loadScene.ts';
-import { compileTint, tintAt } from '../src/core/tint.ts';
-import type { EnergyBrush, Scene, Tint } from '../src/core/scene.ts';
+import { compile, frameOf, step, type World } from '../src/core/sim/world.ts';
+import { patchWorld } from '../src/core/sim/patchWorld.ts';
+import { loadScene } from '../src/core/load/loadScene.ts';
+import { compileTint, tintAt } from '../src/core/particles/particleTint.ts';
+import type { EnergyBrush, Scene, Tint } from '../src/core/format/scene.ts';
 import { draw } from '../src/render/draw.ts';
 import { traceFrame } from '../src/cli/traceFrame.ts';
 import { brush, layer, line, scene, stroke } from './support/makeScene.ts';

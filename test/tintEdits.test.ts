@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { loadScene } from '../src/core/loadScene.ts';
+import { loadScene } from '../src/core/load/loadScene.ts';
 import {
   addStop,
   moveStop,
@@ -7,7 +7,7 @@ import {
   TINT_PRESETS,
   tintGradientCss,
 } from '../src/editor/ui/tintEdits.ts';
-import type { Tint } from '../src/core/scene.ts';
+import type { Tint } from '../src/core/format/scene.ts';
 import { brush, layer, scene } from './support/makeScene.ts';
 
 const two: Tint = {

@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
-import { compileStroke } from '../src/core/strokeState.ts';
-import { triangulateOutline } from '../src/core/triangulate.ts';
+import { compileStroke } from '../src/core/strokes/strokeState.ts';
+import { triangulateOutline } from '../src/core/strokes/triangulate.ts';
 import { stroke } from './support/makeScene.ts';
 
 describe('triangulating fills', () => {

@@ -5,9 +5,9 @@ import {
   addWindScan,
   compileForces,
   type CompiledForce,
-} from '../src/core/staticForces.ts';
-import { defaultForce } from '../src/core/sceneDefaults.ts';
-import type { Vec } from '../src/core/fields.ts';
+} from '../src/core/sim/staticForces.ts';
+import { defaultForce } from '../src/core/format/sceneDefaults.ts';
+import type { Vec } from '../src/core/math/fields.ts';
 
 /*
  * Issue 15 item 3: a steady wind's path is indexed by a grid of segments, so a sample's

@@ -1,7 +1,7 @@
-// AssemblyScript: the influence loop of src/core/influence.ts (addVelocities) in
+// AssemblyScript: the influence loop of src/core/particles/influence.ts (addVelocities) in
 // WebAssembly SIMD, two samples of the same grid cell at a time in the lanes of
-// f64x2. Built by scripts/build-wasm.ts into src/core/wasm/influenceWasm.ts; run by
-// src/core/influenceKernel.ts.
+// f64x2. Built by scripts/build-wasm.ts into src/core/particles/wasm/influenceWasm.ts; run by
+// src/core/particles/influenceKernel.ts.
 //
 // The same bits as the JS loop, by construction: each lane is one sample, summing
 // the particles of its cell in the JS order with the JS arithmetic (WebAssembly has
@@ -23,7 +23,7 @@ const KIND = 48;
 const FIELD = 56;
 const STRIDE = 64;
 
-// The field codes of src/core/particleKinds.ts, copied (this compiles alone):
+// The field codes of src/core/format/particleKinds.ts, copied (this compiles alone):
 // test/particleKinds.test.ts holds them equal.
 const WIND: f64 = 0;
 const SWIRL_CW: f64 = 1;

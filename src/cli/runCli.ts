@@ -1,8 +1,8 @@
 import { readFileSync } from 'node:fs';
 import { parseArgs } from 'node:util';
-import { printable } from '../core/printable.ts';
+import { printable } from '../core/format/printable.ts';
 import type { Io } from './Io.ts';
-import { SCENE_LIMITS } from '../core/sceneLimits.ts';
+import { SCENE_LIMITS } from '../core/format/sceneLimits.ts';
 import {
   joinNegativeValues,
   parseIntegerFlag,

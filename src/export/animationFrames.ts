@@ -1,6 +1,6 @@
 // From the files, not core/index.ts: the render worker loads this, and the index
 // brings the scene loader (zod), a third of a second to load in a worker.
-import { compile, frameOf, step } from '../core/world.ts';
+import { compile, frameOf, step } from '../core/sim/world.ts';
 import type { Frame, Scene } from '../core/index.ts';
 import { blendFrame } from './blendFrame.ts';
 import { captureShape, type FrameShape } from './frameShape.ts';

@@ -1,8 +1,8 @@
-import { defaultLayer, defaultStroke, emptyScene } from '../core/sceneDefaults.ts';
-import { isCssColor } from '../core/isCssColor.ts';
-import { SCENE_LIMITS } from '../core/sceneLimits.ts';
-import { SAMPLE_SPACING } from '../core/sampleStroke.ts';
-import type { Layer, Scene, Stroke } from '../core/scene.ts';
+import { defaultLayer, defaultStroke, emptyScene } from '../core/format/sceneDefaults.ts';
+import { isCssColor } from '../core/format/isCssColor.ts';
+import { SCENE_LIMITS } from '../core/format/sceneLimits.ts';
+import { SAMPLE_SPACING } from '../core/strokes/sampleStroke.ts';
+import type { Layer, Scene, Stroke } from '../core/format/scene.ts';
 import { flattenPath, transformScale } from './flattenPath.ts';
 import {
   gradientColors,

@@ -1,4 +1,4 @@
-import { isCssColor } from '../core/isCssColor.ts';
+import { isCssColor } from '../core/format/isCssColor.ts';
 import { localName, type SvgElement } from './svgTree.ts';
 import type { SvgWarnings } from './svgWarnings.ts';
 

@@ -1,6 +1,6 @@
 import { once } from 'node:events';
 import { Worker } from 'node:worker_threads';
-import { compile, step, type World } from '../core/world.ts';
+import { compile, step, type World } from '../core/sim/world.ts';
 import type { Scene } from '../core/index.ts';
 import { splitLayers, withLayers } from './splitLayers.ts';
 import { ASKED, DONE, QUIT, REPORT, SLOTS, type LayerPositions } from './stepProtocol.ts';

@@ -1,5 +1,5 @@
 import type { Scene } from '../core/index.ts';
-import { sceneCost } from '../core/sceneCost.ts';
+import { sceneCost } from '../core/load/sceneCost.ts';
 
 /**
  * The scene's layers in two groups of about equal estimated step time (core's

@@ -5,7 +5,7 @@
  * steps, so a step costs no message, only a wake-up.
  */
 import { parentPort, workerData } from 'node:worker_threads';
-import { compile, step } from '../core/world.ts';
+import { compile, step } from '../core/sim/world.ts';
 import type { Scene } from '../core/index.ts';
 import { ASKED, DONE, QUIT, REPORT, type LayerPositions } from './stepProtocol.ts';
 

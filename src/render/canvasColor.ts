@@ -1,5 +1,5 @@
 // Not core/index.ts, which brings the scene loader into the render worker.
-import { parseHexColor, type Rgba } from '../core/parseColor.ts';
+import { parseHexColor, type Rgba } from '../core/math/parseColor.ts';
 import type { Canvas2D } from './Canvas2D.ts';
 
 const RGBA = /^rgba?\(\s*([\d.]+)\s*,\s*([\d.]+)\s*,\s*([\d.]+)\s*(?:,\s*([\d.]+)\s*)?\)$/;

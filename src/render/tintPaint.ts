@@ -1,5 +1,5 @@
 // Not core/index.ts, which brings the scene loader into the render worker.
-import { TINT_STRIDE } from '../core/tint.ts';
+import { TINT_STRIDE } from '../core/strokes/sampleTint.ts';
 import type { StrokeView } from '../core/index.ts';
 import { canvasColor } from './canvasColor.ts';
 import type { Canvas2D } from './Canvas2D.ts';

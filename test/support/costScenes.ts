@@ -7,9 +7,9 @@
  * model's steady state within a short warm-up instead of the 1,024 frames a parked
  * brush takes; the strokes lie across the brushes' paths, where particles reach them.
  */
-import { parseSceneText } from '../../src/core/loadScene.ts';
-import { sceneCost, type SceneCost } from '../../src/core/sceneCost.ts';
-import type { Scene } from '../../src/core/scene.ts';
+import { parseSceneText } from '../../src/core/load/loadScene.ts';
+import { sceneCost, type SceneCost } from '../../src/core/load/sceneCost.ts';
+import type { Scene } from '../../src/core/format/scene.ts';
 
 type Json = Record<string, unknown>;
 

@@ -8,7 +8,7 @@ import {
   type Layer,
   type Scene,
   type Stroke,
-} from '../../src/core/scene.ts';
+} from '../../src/core/format/scene.ts';
 
 export function stroke(over: Partial<Stroke> & Pick<Stroke, 'points'>): Stroke {
   return {

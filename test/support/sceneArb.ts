@@ -1,6 +1,6 @@
 /** Random valid scene documents for property tests (built directly, not through the loader). */
 import fc from 'fast-check';
-import type { EnergyBrush, Scene, StaticForce, Stroke, Tint } from '../../src/core/scene.ts';
+import type { EnergyBrush, Scene, StaticForce, Stroke, Tint } from '../../src/core/format/scene.ts';
 import { brush, layer, scene, stroke } from './makeScene.ts';
 
 // Mostly ordinary coordinates, sometimes fast-check's extreme doubles (denormals, exact

@@ -4,8 +4,8 @@
  * test/hostileCorpus.test.ts and scripts/hostile-corpus.ts.
  */
 import { createCanvas } from '@napi-rs/canvas';
-import { parseSceneText } from '../../src/core/loadScene.ts';
-import { compile, frameOf, step } from '../../src/core/world.ts';
+import { parseSceneText } from '../../src/core/load/loadScene.ts';
+import { compile, frameOf, step } from '../../src/core/sim/world.ts';
 import { draw } from '../../src/render/draw.ts';
 import { loadTextures } from '../../src/cli/loadTextures.ts';
 import { UserError } from '../../src/cli/UserError.ts';

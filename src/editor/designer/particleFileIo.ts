@@ -1,5 +1,5 @@
 /**
- * Export and import of particle files (src/core/particleFile.ts) from the designer:
+ * Export and import of particle files (src/core/load/particleFile.ts) from the designer:
  * export downloads the current design; import adds a file's particles to the
  * document as one undoable command (renaming ids the scene already uses) and opens
  * the first for editing. A file that fails to load changes nothing and says why.

@@ -1,6 +1,6 @@
 import type { Point, Range } from '../../../core/index.ts';
-import { sampleStroke } from '../../../core/sampleStroke.ts';
-import { compiledStart } from '../../../core/strokeState.ts';
+import { sampleStroke } from '../../../core/strokes/sampleStroke.ts';
+import { compiledStart } from '../../../core/strokes/strokeState.ts';
 import { ANCHOR_COLOR, RIGID_COLOR } from '../../../render/index.ts';
 import { findLayer, paintConstraint } from '../../state/commands.ts';
 import {
