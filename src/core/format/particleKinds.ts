@@ -49,6 +49,9 @@ export const CUSTOM_FIELD_CODE = 4;
 
 export type BuiltinParticle = (typeof PARTICLE_KINDS)[number]['id'];
 
+/** What a frame's particle is: a built-in kind, or a custom particle. */
+export type ParticleKind = BuiltinParticle | 'custom';
+
 export const BUILTIN_PARTICLES: readonly BuiltinParticle[] = PARTICLE_KINDS.map((k) => k.id);
 
 /** Colours of the built-in kinds; custom particles bring their own. */

@@ -1,4 +1,5 @@
-import { SAMPLE_SPACING } from '../strokes/sampleStroke.ts';
+/** The paper's sampling distance, in px (strokes/sampleStroke.ts samples at it). */
+export const SAMPLE_SPACING = 6;
 
 /**
  * What a scene file may hold. A document over any of these is refused with an error

@@ -1,11 +1,15 @@
 import type { CustomParticle, EnergyBrush, Fade, Scene } from '../format/scene.ts';
-import type { ParticleKind } from '../sim/frame.ts';
 import { createRng, hashString, jitter, type Rng } from '../math/rng.ts';
 import { compactParticles, reserveParticle, type FlowParticles } from './flowParticles.ts';
 import { length } from '../math/length.ts';
 import { compileTint, tintAt, type CompiledTint } from './particleTint.ts';
 import { TINT_STRIDE } from '../strokes/sampleTint.ts';
-import { CUSTOM_FIELD_CODE, kindField, particleKind } from '../format/particleKinds.ts';
+import {
+  CUSTOM_FIELD_CODE,
+  kindField,
+  particleKind,
+  type ParticleKind,
+} from '../format/particleKinds.ts';
 
 /**
  * What a brush whose particle the scene lacks emits (the loader refuses such a brush;

@@ -4,9 +4,9 @@
  * copy what you keep.
  */
 
-import type { BuiltinParticle } from '../format/particleKinds.ts';
+import type { ParticleKind } from '../format/particleKinds.ts';
 
-export type ParticleKind = BuiltinParticle | 'custom';
+export type { ParticleKind } from '../format/particleKinds.ts';
 
 export interface StrokeView {
   id: string;

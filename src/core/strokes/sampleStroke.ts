@@ -1,8 +1,9 @@
 import type { Point } from '../format/scene.ts';
 import { length } from '../math/length.ts';
+import { SAMPLE_SPACING } from '../format/sceneLimits.ts';
 
-/** The paper's sampling distance, in px. */
-export const SAMPLE_SPACING = 6;
+// The paper's sampling distance is the format's (a limit counts samples by it).
+export { SAMPLE_SPACING } from '../format/sceneLimits.ts';
 
 /** Samples of a drawn stroke, at equal arc-length steps. */
 export interface StrokeSamples {
