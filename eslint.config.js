@@ -31,6 +31,23 @@ const layerZones = Object.entries(LAYERS).flatMap(([area, allowed]) =>
     })),
 );
 
+/**
+ * The core's floors (docs/ARCHITECTURE.md §1), bottom up: each folder of src/core may
+ * import only the floors below it and itself, so the arrows inside the core run one way
+ * too. `index.ts`, the public face, sits above them all and no floor imports it.
+ */
+const CORE_FLOORS = ['math', 'format', 'strokes', 'particles', 'sim', 'load'];
+
+const floorZones = CORE_FLOORS.flatMap((floor, i) => {
+  const below = CORE_FLOORS.slice(0, i);
+  const message = `src/core/${floor} may import only ${[...below, floor].map((f) => `src/core/${f}`).join(', ')} (docs/ARCHITECTURE.md §1).`;
+  return [...CORE_FLOORS.slice(i + 1), 'index.ts'].map((above) => ({
+    target: `./src/core/${floor}`,
+    from: `./src/core/${above}`,
+    message,
+  }));
+});
+
 export default tseslint.config(
   {
     ignores: ['node_modules', 'dist', 'dist-*', 'out', 'test-results', 'playwright-report', '.tmp'],
@@ -42,7 +59,7 @@ export default tseslint.config(
     plugins: { 'import-x': importX },
     settings: { 'import-x/resolver-next': [createNodeResolver()] },
     rules: {
-      'import-x/no-restricted-paths': ['error', { zones: layerZones }],
+      'import-x/no-restricted-paths': ['error', { zones: [...layerZones, ...floorZones] }],
       'import-x/no-cycle': 'error',
     },
   },
