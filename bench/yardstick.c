@@ -1,6 +1,6 @@
 /*
  * The C yardstick (issue 13, item 1): the influence and stretch stages' inner loops,
- * ported line for line from src/core/influence.ts (addVelocities), stretch.ts
+ * ported line for line from src/core/particles/influence.ts (addVelocities), stretch.ts
  * (applyStretch), strokeMesh.ts (stretchMesh) and bend.ts (applyBend), run on the
  * scene data that bench/yardstick.ts writes from a live world. Same arithmetic in the
  * same order, so with -ffp-contract=off only exp() may differ from V8's (by an ulp).

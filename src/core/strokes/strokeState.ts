@@ -37,7 +37,7 @@ export interface Samples {
   /** Texture coordinates [u, v, …] or null. */
   uv: Float64Array | null;
   /**
-   * Colour state, TINT_STRIDE numbers per sample (see tint.ts), and the rate at which
+   * Colour state, TINT_STRIDE numbers per sample (see sampleTint.ts), and the rate at which
    * each sample recovers its own colour; null until a tinting particle's layer needs them.
    */
   tint: Float64Array | null;
