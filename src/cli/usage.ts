@@ -1,4 +1,4 @@
-import { SCENE_LIMITS } from '../core/sceneLimits.ts';
+import { SCENE_LIMITS } from '../core/format/sceneLimits.ts';
 import { OUTPUT_FORMAT_IDS, OUTPUT_FORMATS } from '../export/formats.ts';
 
 /** One usage line per command, shown by --help and in argument errors. */

@@ -3,7 +3,7 @@
  * for which, its messages and help) and the editor's export dialog (its options, the
  * file it downloads) both derive from it. What each encoder does stays in its file.
  */
-import { SCENE_LIMITS } from '../core/sceneLimits.ts';
+import { SCENE_LIMITS } from '../core/format/sceneLimits.ts';
 
 export interface OutputFormatInfo {
   /** Its name in the export dialog (the option's accessible name). */

@@ -2,7 +2,7 @@
  * What the export dialog asks for, and what each format can do. Plain data: it is
  * posted to the export worker as it is.
  */
-import { SCENE_LIMITS } from '../../core/sceneLimits.ts';
+import { SCENE_LIMITS } from '../../core/format/sceneLimits.ts';
 import {
   formatFrameStep,
   OUTPUT_FORMAT_IDS,
