@@ -1,7 +1,8 @@
 #!/usr/bin/env node
 /**
  * `npm start`: installs the dependencies if they are missing, builds the page and
- * serves it on 127.0.0.1 (PORT, default 5173), where the default example plays.
+ * serves it on 127.0.0.1, where the default example plays: on PORT if it is set
+ * (and then only there), else on 5173 or the next free port after it.
  */
 import { spawnSync } from 'node:child_process';
 import { existsSync, statSync } from 'node:fs';
@@ -12,7 +13,8 @@ const root = join(dirname(fileURLToPath(import.meta.url)), '..');
 process.chdir(root);
 
 const HOST = '127.0.0.1';
-const port = Number(process.env.PORT ?? 5173);
+const portAsked = process.env.PORT !== undefined && process.env.PORT !== '';
+const port = Number(portAsked ? process.env.PORT : 5173);
 if (!Number.isInteger(port) || port <= 0 || port > 65535) {
   console.error(`PORT must be a port number, not "${process.env.PORT}".`);
   process.exit(1);
@@ -55,7 +57,7 @@ try {
   console.log('Building the page…');
   await vite.build({ logLevel: 'warn' });
   const server = await vite.preview({
-    preview: { host: HOST, port, strictPort: true, open: false },
+    preview: { host: HOST, port, strictPort: portAsked, open: false },
     logLevel: 'warn',
   });
   const url = server.resolvedUrls?.local[0] ?? `http://${HOST}:${port}/`;
@@ -71,7 +73,9 @@ try {
 } catch (e) {
   const message = e instanceof Error ? e.message : String(e);
   if (/EADDRINUSE|already in use/i.test(message)) {
-    console.error(`Port ${port} is taken; run with another one, e.g. PORT=5174 npm start.`);
+    console.error(
+      `Port ${port} (PORT) is taken; choose another, or leave PORT unset for any free one.`,
+    );
   } else {
     console.error(`Could not start: ${message}`);
   }

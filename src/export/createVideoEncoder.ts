@@ -1,15 +1,4 @@
-import {
-  BufferTarget,
-  Mp4OutputFormat,
-  Output,
-  QUALITY_HIGH,
-  VideoSample,
-  VideoSampleSource,
-  WebMOutputFormat,
-  getFirstEncodableVideoCodec,
-  type Quality,
-  type VideoCodec,
-} from 'mediabunny';
+import type { Quality, VideoCodec, VideoSample } from 'mediabunny';
 import type { RGBAPixels } from './RGBAPixels.ts';
 
 export type VideoContainer = 'mp4' | 'webm';
@@ -67,6 +56,17 @@ export async function createVideoEncoder(
   }
   if (!(fps > 0 && Number.isFinite(fps)))
     throw new RangeError(`video fps must be positive, got ${fps}`);
+  // Loaded when a video is made: the editor's page then carries none of it until then.
+  const {
+    BufferTarget,
+    Mp4OutputFormat,
+    Output,
+    QUALITY_HIGH,
+    VideoSample,
+    VideoSampleSource,
+    WebMOutputFormat,
+    getFirstEncodableVideoCodec,
+  } = await import('mediabunny');
   const w = width + (width % 2);
   const h = height + (height % 2);
   const bitrate = options.bitrate ?? QUALITY_HIGH;
