@@ -125,3 +125,80 @@ describe('video (mediabunny + @napi-rs/webcodecs)', () => {
     expect([p.width, p.height, p.reds.length]).toEqual([32, 18, 3]);
   });
 });
+
+/** The `colr` box of an MP4 (nclx): primaries, transfer, matrix, full range. */
+function colrOf(mp4: Uint8Array) {
+  const b = Buffer.from(mp4);
+  const at = b.indexOf(Buffer.from('colrnclx'));
+  if (at < 0) throw new Error('no nclx colr box');
+  return {
+    primaries: b.readUInt16BE(at + 8),
+    transfer: b.readUInt16BE(at + 10),
+    matrix: b.readUInt16BE(at + 12),
+    fullRange: (b[at + 14]! & 0x80) !== 0,
+  };
+}
+
+describe('video colour', () => {
+  beforeAll(async () => {
+    await installWebCodecs();
+  });
+
+  // What ffmpeg and players read: the file's tag and its stored numbers must agree.
+  it('tags MP4 as BT.709 limited range and stores white at 235, black at 16', async () => {
+    const w = 32;
+    const h = 32;
+    const colours: [number, number, number][] = [
+      [255, 255, 255],
+      [0, 0, 0],
+      [255, 0, 0],
+      [0, 128, 255],
+    ];
+    const enc = await createVideoEncoder('mp4', w, h, 30);
+    for (const [r, g, b] of colours) {
+      const rgba = new Uint8Array(w * h * 4);
+      for (let p = 0; p < w * h; p++) rgba.set([r, g, b, 255], 4 * p);
+      await enc.addFrame(rgba);
+    }
+    const mp4 = await enc.finish();
+    // ISO/IEC 23091-2: BT.709 is 1 for all three; matrix 0 would say "RGB, not YUV".
+    expect(colrOf(mp4)).toEqual({ primaries: 1, transfer: 1, matrix: 1, fullRange: false });
+    const planes = await decodeCentres(mp4, w, h);
+    expect(Math.abs(planes[0]![0]! - 235)).toBeLessThanOrEqual(1);
+    expect(Math.abs(planes[1]![0]! - 16)).toBeLessThanOrEqual(1);
+    // Read as the tag says (what ffmpeg does), each colour comes back, lossy: within a
+    // few levels. (Node's decoder converts with BT.601 whatever the tag, so the
+    // inverse is done here.)
+    for (const [i, c] of colours.entries()) {
+      const back = bt709LimitedToRgb(planes[i]!);
+      for (let k = 0; k < 3; k++) expect(Math.abs(back[k]! - c[k]!)).toBeLessThanOrEqual(4);
+    }
+  });
+});
+
+/** R, G, B (0–255) of a BT.709 limited-range Y', Cb, Cr. */
+function bt709LimitedToRgb([y, cb, cr]: number[]): number[] {
+  const [kr, kb] = [0.2126, 0.0722];
+  const l = (y! - 16) / 219;
+  const r = l + (2 * (1 - kr) * (cr! - 128)) / 224;
+  const b = l + (2 * (1 - kb) * (cb! - 128)) / 224;
+  const g = (l - kr * r - kb * b) / (1 - kr - kb);
+  return [r, g, b].map((v) => 255 * v);
+}
+
+/** Each frame's centre as stored: Y', Cb, Cr. */
+async function decodeCentres(bytes: Uint8Array, w: number, h: number): Promise<number[][]> {
+  const { ALL_FORMATS, BufferSource, Input, VideoSampleSink } = await import('mediabunny');
+  const input = new Input({ source: new BufferSource(bytes), formats: ALL_FORMATS });
+  const track = (await input.getPrimaryVideoTrack())!;
+  const planes: number[][] = [];
+  const c = (h / 2) * w + w / 2;
+  for await (const sample of new VideoSampleSink(track).samples()) {
+    const raw = new Uint8Array(sample.allocationSize({ format: 'I420' }));
+    await sample.copyTo(raw, { format: 'I420' });
+    const cc = (h / 4) * (w / 2) + w / 4;
+    planes.push([raw[c]!, raw[w * h + cc]!, raw[w * h + (w * h) / 4 + cc]!]);
+    sample.close();
+  }
+  return planes;
+}

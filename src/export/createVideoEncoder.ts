@@ -1,5 +1,6 @@
 import type { Quality, VideoCodec, VideoSample } from 'mediabunny';
 import type { RGBAPixels } from './RGBAPixels.ts';
+import { rgbaToI420, VIDEO_COLOR_SPACE } from './rgbaToI420.ts';
 
 export type VideoContainer = 'mp4' | 'webm';
 
@@ -102,6 +103,7 @@ export async function createVideoEncoder(
   await output.start();
 
   const padded = w !== width || h !== height ? new Uint8Array(w * h * 4) : null;
+  const planes = new Uint8Array((w * h * 3) / 2);
   let index = 0;
   const addSample = async (sample: VideoSample) => {
     try {
@@ -129,12 +131,13 @@ export async function createVideoEncoder(
       // Every sample carries its duration: without one the container cannot
       // know how long the last frame lasts, and players drop it.
       await addSample(
-        new VideoSample(data, {
-          format: 'RGBA',
+        new VideoSample(rgbaToI420(data, w, h, planes), {
+          format: 'I420',
           codedWidth: w,
           codedHeight: h,
           timestamp: index / fps,
           duration: 1 / fps,
+          colorSpace: VIDEO_COLOR_SPACE,
         }),
       );
     },
