@@ -29,6 +29,27 @@ describe('energy-brushes import', () => {
     expect((await run('validate', 'scene.json')).stdout).toBe('ok\n');
   });
 
+  it('scales an icon-sized drawing up to a working size, and says so', async () => {
+    // An emoji's size: one 80 px brush would cover it, and it would have few samples.
+    writeFileSync(
+      join(dir, 'emoji.svg'),
+      `<svg xmlns="http://www.w3.org/2000/svg" width="128" height="128" viewBox="0 0 128 128">
+        <path d="M20 100 L64 20 L108 100 Z" fill="#f43"/></svg>`,
+    );
+    const r = await run('import', 'emoji.svg', '--out', 'emoji.json');
+    expect(r.code).toBe(0);
+    expect(r.stderr).toContain('the drawing is 128×128 px, scaled to 800×800');
+    expect(r.stderr).toContain('wrote emoji.json: 1 layers, 1 strokes, 800×800');
+    // Rendered as it is, nothing moves: the render says so instead of a silent still.
+    const still = await run('render', 'emoji.json', '--out', 'emoji.gif', '--frames', '4');
+    expect(still.code).toBe(0);
+    expect(still.stderr).toMatch(/warning: emoji\.json: nothing in the scene moves/);
+    // A scene with a brush gets no such warning.
+    writeFileSync(join(dir, 'grass.json'), JSON.stringify(GRASS_SCENE));
+    const moving = await run('render', 'grass.json', '--out', 'grass.gif', '--frames', '4');
+    expect(moving.stderr).not.toMatch(/nothing in the scene moves/);
+  });
+
   it('takes a size and a sampling, and prints to stdout without --out', async () => {
     const r = await run('import', 'drawing.svg', '--width', '800', '--spacing', '3');
     expect(r.code).toBe(0);
@@ -63,8 +84,10 @@ describe('render --out frame.svg', () => {
     expect(r.stderr).toContain('wrote frame.svg: frame 19 as SVG, 160×120');
     const svg = readFileSync(join(dir, 'frame.svg'), 'utf8');
     expect(svg).toContain('inkscape:label="Grass"');
-    const back = await run('import', 'frame.svg');
+    // At the scene's own size: a drawing this small would otherwise be scaled up.
+    const back = await run('import', 'frame.svg', '--width', '160');
     const scene = JSON.parse(back.stdout);
+    expect([scene.width, scene.height]).toEqual([160, 120]);
     expect(scene.layers[0].strokes).toHaveLength(1);
     expect(scene.layers[0].strokes[0]).toMatchObject({ color: '#15803d', width: 4 });
   });

@@ -89,7 +89,13 @@ export function importSvg(text: string, options: SvgImportOptions = {}): SvgImpo
   const gradients = gradientColors(root);
 
   const box = viewBox(root);
-  const [width, height] = sceneSize(root, box, options);
+  const [width, height, drawn] = sceneSize(root, box, options);
+  if (drawn) {
+    warn.add(
+      'size',
+      `the drawing is ${drawn[0]}×${drawn[1]} px, scaled to ${width}×${height} so that the samples (6 px apart) and brushes (80 px) suit it; --width or --height sets another size`,
+    );
+  }
   const spacing = options.spacing ?? SAMPLE_SPACING;
   if (!(spacing > 0)) throw new SvgError('the sampling spacing must be above 0');
   // Fit the viewBox in the scene, centred, aspect kept.
@@ -257,21 +263,36 @@ function absoluteLength(text: string | undefined): number {
 }
 
 /**
+ * A drawing smaller than this on its longer side (an icon, an emoji) is scaled up to
+ * SMALL_DRAWING_SIDE: the method works in scene px (samples 6 px apart, brushes 80 px
+ * wide), and at 128 px a shape has too few samples and one brush covers it all.
+ */
+const MIN_DRAWING_SIDE = 400;
+/** The bundled examples' width. */
+const SMALL_DRAWING_SIDE = 800;
+
+/**
  * The scene size: as asked, else the drawing's own size in px (its width and
- * height, else its viewBox), scaled to 1280 px on its longer side when that is
- * under 64 px (an icon) or over the canvas limit; else 1280×720.
+ * height, else its viewBox), scaled to SMALL_DRAWING_SIDE on its longer side when
+ * that is under MIN_DRAWING_SIDE, or to 1280 px when over the canvas limit; else
+ * 1280×720. The third value is the drawing's own size when it was scaled up.
  */
 function sceneSize(
   root: SvgElement,
   box: { w: number; h: number } | null,
   options: SvgImportOptions,
-): [number, number] {
+): [number, number, [number, number] | null] {
   let w = absoluteLength(root.attrs.width);
   let h = absoluteLength(root.attrs.height);
   if (!(w > 0 && h > 0) && box) [w, h] = [box.w, box.h];
   if (!(w > 0 && h > 0)) [w, h] = [1280, 720];
   const longer = Math.max(w, h);
-  if (longer < 64 || longer > SCENE_LIMITS.maxCanvasSize)
+  const sized = options.width !== undefined || options.height !== undefined;
+  let drawn: [number, number] | null = null;
+  if (longer < MIN_DRAWING_SIDE && !sized) {
+    drawn = [Math.round(w), Math.round(h)];
+    [w, h] = [(w * SMALL_DRAWING_SIDE) / longer, (h * SMALL_DRAWING_SIDE) / longer];
+  } else if (longer > SCENE_LIMITS.maxCanvasSize)
     [w, h] = [(w * 1280) / longer, (h * 1280) / longer];
   if (options.width !== undefined && options.height === undefined)
     [w, h] = [options.width, (h * options.width) / w];
@@ -279,7 +300,7 @@ function sceneSize(
     [w, h] = [(w * options.height) / h, options.height];
   else if (options.width !== undefined && options.height !== undefined)
     [w, h] = [options.width, options.height];
-  return [clampSize(w), clampSize(h)];
+  return [clampSize(w), clampSize(h), drawn];
 }
 
 /** The root's viewBox, else its width and height from 0, else null. */

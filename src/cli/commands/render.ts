@@ -59,6 +59,11 @@ export async function render(io: Io, file: string, options: RenderOptions): Prom
   const { scene, warnings } = await readScene(file);
   for (const w of warnings) io.stderr.write(`warning: ${w}\n`);
   const kind = await outputKind(options.out);
+  if (OUTPUT_FORMATS[kind].animated && !sceneMoves(scene)) {
+    io.stderr.write(
+      `warning: ${file}: nothing in the scene moves (no running layer has an energy brush, a force or a motion), so every frame is the same picture\n`,
+    );
+  }
   // The worker loads while this thread checks the output and sets up the encoder;
   // it draws pictures, which vector formats do not take.
   const worker =
@@ -321,4 +326,11 @@ function ordinal(n: number): string {
   const tens = n % 100;
   const suffix = tens >= 11 && tens <= 13 ? 'th' : (['th', 'st', 'nd', 'rd'][n % 10] ?? 'th');
   return `${n}${suffix}`;
+}
+
+/** Whether anything can move: a running layer with a brush, a static force or a motion. */
+export function sceneMoves(scene: Scene): boolean {
+  return scene.layers.some(
+    (l) => l.running && (l.brushes.length > 0 || (l.forces ?? []).length > 0 || l.motion !== null),
+  );
 }
