@@ -29,7 +29,7 @@ import {
   type Scene,
   type Stroke,
 } from '../src/core/index.ts';
-import { newBrushSettings } from '../src/editor/ui/brushDefaults.ts';
+import { newBrushSettings } from '../src/editor/state/brushDefaults.ts';
 
 /** A layer as the editor makes it, set to a material by the Material menu. */
 function layerOf(material: MaterialName): Layer {

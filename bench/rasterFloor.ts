@@ -21,7 +21,7 @@ export interface RasterFloorRow {
   time: Stats;
 }
 
-/** The editor's live-view tolerance (src/editor/canvas/paintScene.ts). */
+/** The editor's live-view tolerance (src/editor/live/paintScene.ts). */
 const LIVE_TOLERANCE = 0.25;
 
 /** Skia in Node: `n` timed draws of each way (a pixel read makes each one finish). */

@@ -19,22 +19,22 @@ import {
   mergeRanges,
   polylineRangesNear,
   touchedSamples,
-} from '../src/editor/canvas/constraintRanges.ts';
-import { hitBrushHandle } from '../src/editor/canvas/hitBrushHandle.ts';
-import { polylineLength, simplifyPoints } from '../src/editor/canvas/simplifyPoints.ts';
+} from '../src/editor/tools/constraintRanges.ts';
+import { hitBrushHandle } from '../src/editor/tools/hitBrushHandle.ts';
+import { polylineLength, simplifyPoints } from '../src/editor/tools/simplifyPoints.ts';
 import {
   placementPart,
   polygonArea,
   resizePlacement,
-} from '../src/editor/canvas/texturePlacement.ts';
-import type { ToolContext, ToolPointer } from '../src/editor/canvas/tools/CanvasTool.ts';
-import { ConstraintTool } from '../src/editor/canvas/tools/constraintTool.ts';
-import { EnergyBrushTool } from '../src/editor/canvas/tools/energyBrushTool.ts';
-import { MotionTool } from '../src/editor/canvas/tools/motionTool.ts';
-import { SelectTool } from '../src/editor/canvas/tools/selectTool.ts';
-import { StrokeTool } from '../src/editor/canvas/tools/strokeTool.ts';
-import { hitStroke } from '../src/editor/canvas/hitStroke.ts';
-import { TextureTool } from '../src/editor/canvas/tools/textureTool.ts';
+} from '../src/editor/tools/texturePlacement.ts';
+import type { ToolContext, ToolPointer } from '../src/editor/tools/CanvasTool.ts';
+import { ConstraintTool } from '../src/editor/tools/constraintTool.ts';
+import { EnergyBrushTool } from '../src/editor/tools/energyBrushTool.ts';
+import { MotionTool } from '../src/editor/tools/motionTool.ts';
+import { SelectTool } from '../src/editor/tools/selectTool.ts';
+import { StrokeTool } from '../src/editor/tools/strokeTool.ts';
+import { hitStroke } from '../src/editor/tools/hitStroke.ts';
+import { TextureTool } from '../src/editor/tools/textureTool.ts';
 import {
   MAX_ZOOM,
   MIN_ZOOM,
@@ -45,10 +45,10 @@ import {
   wheelZoomFactor,
   zoomAt,
   type View,
-} from '../src/editor/canvas/view.ts';
+} from '../src/editor/tools/view.ts';
 import { LiveSimulation } from '../src/editor/live/LiveSimulation.ts';
 import { createEditorStore } from '../src/editor/state/editorStore.ts';
-import { textureDraft } from '../src/editor/ui/textureDraft.ts';
+import { textureDraft } from '../src/editor/state/textureDraft.ts';
 
 const finite = (min: number, max: number) => fc.double({ min, max, noNaN: true });
 const viewArb = fc.record({

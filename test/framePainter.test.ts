@@ -10,7 +10,7 @@ import { copyFrame } from '../src/editor/live/copyFrame.ts';
 import { DRAFT_SCALE } from '../src/editor/live/draftPlayback.ts';
 import { FramePainter, type SceneWorkerPort } from '../src/editor/live/FramePainter.ts';
 import type { FrameToPaint, FromPainter, FromWorker } from '../src/editor/live/workerMessages.ts';
-import type { ScenePaint } from '../src/editor/canvas/paintScene.ts';
+import type { ScenePaint } from '../src/editor/live/paintScene.ts';
 
 function example(name: string): Scene {
   const r = loadScene(JSON.parse(readFileSync(`examples/${name}.json`, 'utf8')));

@@ -14,7 +14,7 @@ import type {
   FromWorker,
   ToWorker,
 } from '../src/editor/live/workerMessages.ts';
-import type { ScenePaint } from '../src/editor/canvas/paintScene.ts';
+import type { ScenePaint } from '../src/editor/live/paintScene.ts';
 import * as cmd from '../src/editor/state/commands.ts';
 import { createEditorStore } from '../src/editor/state/editorStore.ts';
 

@@ -11,7 +11,7 @@ import { motionOffset } from '../src/core/sim/motion.ts';
 import { traceFrame, type TraceFrame } from '../src/cli/traceFrame.ts';
 import { createEditorStore } from '../src/editor/state/editorStore.ts';
 import { LiveSimulation } from '../src/editor/live/LiveSimulation.ts';
-import { MotionTool } from '../src/editor/canvas/tools/motionTool.ts';
+import { MotionTool } from '../src/editor/tools/motionTool.ts';
 import { setMotionSpeed } from '../src/editor/state/commands.ts';
 import { brush, layer, stroke } from './support/makeScene.ts';
 

@@ -4,7 +4,7 @@
  */
 import { describe, expect, it } from 'vitest';
 import { Playhead, TARGET_MS, type SeekableSimulation } from '../src/editor/timeline/Playhead.ts';
-import { endRangeAt, startRangeAt } from '../src/editor/timeline/exportRange.ts';
+import { endRangeAt, startRangeAt } from '../src/editor/export/exportRange.ts';
 
 /** A simulation that answers seeks when told to, as a worker does. */
 function lateSim() {

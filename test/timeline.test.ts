@@ -15,7 +15,7 @@ import {
   maxRangeFrames,
   rangeBetween,
   resolveRange,
-} from '../src/editor/timeline/exportRange.ts';
+} from '../src/editor/export/exportRange.ts';
 import {
   formatTime,
   frameToX,

@@ -6,7 +6,7 @@ import {
   removeStop,
   TINT_PRESETS,
   tintGradientCss,
-} from '../src/editor/ui/tintEdits.ts';
+} from '../src/editor/controls/tintEdits.ts';
 import type { Tint } from '../src/core/format/scene.ts';
 import { brush, layer, scene } from './support/makeScene.ts';
 

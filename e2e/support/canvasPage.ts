@@ -169,7 +169,7 @@ export function countGreenish(
   return n;
 }
 
-/** What a scene paint shows (see ScenePaint in src/editor/canvas/paintScene.ts). */
+/** What a scene paint shows (see ScenePaint in src/editor/live/paintScene.ts). */
 export interface ShownPaint {
   showFill?: boolean;
   showParticles?: boolean;

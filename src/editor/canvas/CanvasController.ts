@@ -2,13 +2,13 @@ import { LiveSimulation } from '../live/LiveSimulation.ts';
 import type { FrameNeeds, Simulation } from '../live/Simulation.ts';
 import { WorkerSimulation } from '../live/WorkerSimulation.ts';
 import type { EditorState, EditorStore } from '../state/editorStore.ts';
-import { textureDraft } from '../ui/textureDraft.ts';
+import { textureDraft } from '../state/textureDraft.ts';
 import { ImageCache } from './ImageCache.ts';
-import { paintScene, type ScenePaint } from './paintScene.ts';
-import { panState } from './panState.ts';
+import { paintScene, type ScenePaint } from '../live/paintScene.ts';
+import { panState } from '../keys/panState.ts';
 import { editorKeymap } from '../keys/bindings.ts';
 import { EDITOR_TOOLS, toolAction, toolById } from '../tools/editorTools.ts';
-import type { CanvasTool, ToolContext, ToolPointer } from './tools/CanvasTool.ts';
+import type { CanvasTool, ToolContext, ToolPointer } from '../tools/CanvasTool.ts';
 import { drawsAnything } from './drawsAnything.ts';
 import {
   fitView,
@@ -18,9 +18,9 @@ import {
   zoomAt,
   type Vec,
   type View,
-} from './view.ts';
+} from '../tools/view.ts';
 
-export { PASTEBOARD } from './paintScene.ts';
+export { PASTEBOARD } from '../live/paintScene.ts';
 
 type Pan = { pointerId: number; last: Vec };
 type Pinch = { ids: [number, number]; last: { centre: Vec; distance: number } };

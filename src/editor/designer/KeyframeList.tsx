@@ -1,7 +1,13 @@
 import { useEffect, useRef } from 'react';
 import { useStore } from 'zustand';
 import { SCENE_LIMITS } from '../../core/index.ts';
-import { ArrowDownIcon, ArrowUpIcon, DuplicateIcon, PlusIcon, TrashIcon } from '../ui/Icons.tsx';
+import {
+  ArrowDownIcon,
+  ArrowUpIcon,
+  DuplicateIcon,
+  PlusIcon,
+  TrashIcon,
+} from '../controls/Icons.tsx';
 import {
   addKeyframe,
   duplicateKeyframe,

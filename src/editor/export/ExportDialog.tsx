@@ -9,8 +9,8 @@ import type { Simulation } from '../live/Simulation.ts';
 import { saveSceneFile } from '../persistence/index.ts';
 import { currentFile } from '../persistence/sceneFile.ts';
 import type { EditorStore } from '../state/editorStore.ts';
-import { exportRange, resolveRange, setExportRange } from '../timeline/exportRange.ts';
-import { useModalDialog } from '../ui/useModalDialog.ts';
+import { exportRange, resolveRange, setExportRange } from './exportRange.ts';
+import { useModalDialog } from '../controls/useModalDialog.ts';
 import { downloadBlob } from './downloadBlob.ts';
 import {
   changeSettings,

@@ -1,5 +1,5 @@
 import { EDITOR_TOOLS, toolAction } from '../tools/editorTools.ts';
-import { modalOpen } from '../ui/modalOpen.ts';
+import { modalOpen } from './modalOpen.ts';
 import { createKeymap, type Binding } from './keymap.ts';
 
 /** Actions a part of the editor handles; `tool:…` are the tool keys (`EDITOR_TOOLS`). */

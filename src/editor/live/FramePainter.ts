@@ -1,4 +1,4 @@
-import { paintScene, type ScenePaint } from '../canvas/paintScene.ts';
+import { paintScene, type ScenePaint } from './paintScene.ts';
 import { drawableFrame, frameBuffers, type FrameSnapshot } from './copyFrame.ts';
 import { DRAFT_SCALE, DraftChooser, frameBudgetMs } from './draftPlayback.ts';
 import type { FrameToPaint, FromPainter, FromWorker, ToPainter } from './workerMessages.ts';

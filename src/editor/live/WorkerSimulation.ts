@@ -1,6 +1,6 @@
 import type { Scene } from '../../core/index.ts';
 import type { DocChange, EditorStore } from '../state/editorStore.ts';
-import type { ScenePaint } from '../canvas/paintScene.ts';
+import type { ScenePaint } from './paintScene.ts';
 import { emptyFrame, type FrameSnapshot } from './copyFrame.ts';
 import type { FrameNeeds, Simulation } from './Simulation.ts';
 import type { FromWorker, ToPainter, ToWorker } from './workerMessages.ts';

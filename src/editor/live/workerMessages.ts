@@ -1,7 +1,7 @@
 import type { Patch } from 'immer';
 import type { Scene } from '../../core/index.ts';
 import type { FieldSamples, FrameSnapshot } from './copyFrame.ts';
-import type { ScenePaint } from '../canvas/paintScene.ts';
+import type { ScenePaint } from './paintScene.ts';
 import type { FrameNeeds } from './Simulation.ts';
 
 /**

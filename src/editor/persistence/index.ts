@@ -9,6 +9,6 @@ export {
 } from './startAutosave.ts';
 export { openSceneFile } from './openSceneFile.ts';
 export { saveSceneFile } from './saveSceneFile.ts';
-export { installShortcuts } from './shortcuts.ts';
+export { installShortcuts } from '../keys/shortcuts.ts';
 export { startNewScene } from './startNewScene.ts';
 export { importSvgFile, importSvgPicked, isSvgFile } from './importSvgFile.ts';

@@ -13,7 +13,7 @@ import type { Simulation } from '../live/Simulation.ts';
 import type { EditorStore } from '../state/editorStore.ts';
 import { defaultSettings } from '../export/exportSettings.ts';
 import { editorKeymap, keysOf } from '../keys/bindings.ts';
-import { PauseIcon, PlayIcon, StepIcon } from '../ui/Icons.tsx';
+import { PauseIcon, PlayIcon, StepIcon } from '../controls/Icons.tsx';
 import { PLAYBACK_QUALITIES, type PlaybackQuality } from '../live/draftPlayback.ts';
 import {
   endRangeAt,
@@ -22,7 +22,7 @@ import {
   resolveRange,
   setExportRange,
   startRangeAt,
-} from './exportRange.ts';
+} from '../export/exportRange.ts';
 import { Playhead } from './Playhead.ts';
 import { formatTime, frameToX, timelineSpan, timelineTicks, xToFrame } from './timelineScale.ts';
 import './timeline.css';

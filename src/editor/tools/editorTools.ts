@@ -1,13 +1,13 @@
 import type { ComponentType } from 'react';
-import type { CanvasTool, ToolContext } from '../canvas/tools/CanvasTool.ts';
-import { ConstraintTool } from '../canvas/tools/constraintTool.ts';
-import { EnergyBrushTool } from '../canvas/tools/energyBrushTool.ts';
-import { MotionTool } from '../canvas/tools/motionTool.ts';
-import { SelectTool } from '../canvas/tools/selectTool.ts';
-import { StrokeTool } from '../canvas/tools/strokeTool.ts';
-import { TextureTool } from '../canvas/tools/textureTool.ts';
+import type { CanvasTool, ToolContext } from './CanvasTool.ts';
+import { ConstraintTool } from './constraintTool.ts';
+import { EnergyBrushTool } from './energyBrushTool.ts';
+import { MotionTool } from './motionTool.ts';
+import { SelectTool } from './selectTool.ts';
+import { StrokeTool } from './strokeTool.ts';
+import { TextureTool } from './textureTool.ts';
 import type { DrawMode } from '../state/editorStore.ts';
-import { DesignIcon, DrawIcon, EnergyIcon, MotionIcon } from '../ui/Icons.tsx';
+import { DesignIcon, DrawIcon, EnergyIcon, MotionIcon } from '../controls/Icons.tsx';
 
 type MakeTool = (c: ToolContext) => CanvasTool;
 

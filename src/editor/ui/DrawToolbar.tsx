@@ -7,11 +7,11 @@ import { findStroke, removeStroke, setStroke, setStrokeFill } from '../state/com
 import type { DrawMode, DrawStyle, EditorStore } from '../state/editorStore.ts';
 import { withKeys } from '../keys/bindings.ts';
 import { toolAction } from '../tools/editorTools.ts';
-import { dragKey, endDrag } from './dragKey.ts';
-import { Section } from './Section.tsx';
-import { Slider, percent } from './Slider.tsx';
-import { ToggleButton } from './ToggleButton.tsx';
-import { placeTexture } from './textureDraft.ts';
+import { dragKey, endDrag } from '../controls/dragKey.ts';
+import { Section } from '../controls/Section.tsx';
+import { Slider, percent } from '../controls/Slider.tsx';
+import { ToggleButton } from '../controls/ToggleButton.tsx';
+import { placeTexture } from '../state/textureDraft.ts';
 
 /** The fill colour offered before the user picks one. */
 const FIRST_FILL = '#93c5fd';

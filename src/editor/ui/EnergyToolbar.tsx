@@ -29,14 +29,14 @@ import {
 } from '../state/commands.ts';
 import type { EditorStore, ViewOptions } from '../state/editorStore.ts';
 import { withKeys } from '../keys/bindings.ts';
-import { brushDefaults, type BrushSettings } from './brushDefaults.ts';
-import { dragKey, endDrag } from './dragKey.ts';
+import { brushDefaults, type BrushSettings } from '../state/brushDefaults.ts';
+import { dragKey, endDrag } from '../controls/dragKey.ts';
 import { ForceKinds, SelectedForce } from './ForceControls.tsx';
-import { ResetIcon } from './Icons.tsx';
-import { Section } from './Section.tsx';
-import { Slider, percent } from './Slider.tsx';
-import { ToggleButton } from './ToggleButton.tsx';
-import { TintPopover } from './TintPopover.tsx';
+import { ResetIcon } from '../controls/Icons.tsx';
+import { Section } from '../controls/Section.tsx';
+import { Slider, percent } from '../controls/Slider.tsx';
+import { ToggleButton } from '../controls/ToggleButton.tsx';
+import { TintPopover } from '../controls/TintPopover.tsx';
 
 interface Props {
   store: EditorStore;

@@ -1,13 +1,13 @@
 import { useStore } from 'zustand';
 import type { ForceKind, StaticForce } from '../../core/index.ts';
 import { FORCE_COLORS } from '../../render/index.ts';
-import { FORCE_NAMES } from '../canvas/tools/energyBrushTool.ts';
+import { FORCE_NAMES } from '../tools/energyBrushTool.ts';
 import { removeForce, setForce } from '../state/commands.ts';
 import type { EditorStore } from '../state/editorStore.ts';
-import { dragKey, endDrag } from './dragKey.ts';
-import { Section } from './Section.tsx';
-import { Slider } from './Slider.tsx';
-import { ToggleButton } from './ToggleButton.tsx';
+import { dragKey, endDrag } from '../controls/dragKey.ts';
+import { Section } from '../controls/Section.tsx';
+import { Slider } from '../controls/Slider.tsx';
+import { ToggleButton } from '../controls/ToggleButton.tsx';
 
 const KINDS: { kind: ForceKind; hint: string }[] = [
   {

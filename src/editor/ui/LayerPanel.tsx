@@ -11,7 +11,7 @@ import {
   setLayer,
 } from '../state/commands.ts';
 import type { EditorStore } from '../state/editorStore.ts';
-import { ArrowDownIcon, ArrowUpIcon, ClearIcon, PlusIcon, TrashIcon } from './Icons.tsx';
+import { ArrowDownIcon, ArrowUpIcon, ClearIcon, PlusIcon, TrashIcon } from '../controls/Icons.tsx';
 
 /*
  * The layer panel (the paper's "Layer panel"). The list shows the front layer on

@@ -1,7 +1,7 @@
 import { useEffect, useEffectEvent } from 'react';
 import { useStore } from 'zustand';
 import type { EditorState, EditorStore } from '../state/editorStore.ts';
-import { CloseIcon } from './Icons.tsx';
+import { CloseIcon } from '../controls/Icons.tsx';
 
 type Message = EditorState['messages'][number];
 

@@ -1,9 +1,9 @@
 import { useStore } from 'zustand';
 import type { EditorStore } from '../state/editorStore.ts';
 import { setMotion, setMotionSpeed } from '../state/commands.ts';
-import { Section } from './Section.tsx';
-import { Slider } from './Slider.tsx';
-import { dragKey, endDrag } from './dragKey.ts';
+import { Section } from '../controls/Section.tsx';
+import { Slider } from '../controls/Slider.tsx';
+import { dragKey, endDrag } from '../controls/dragKey.ts';
 
 /**
  * The Motion tool's options (paper, Figure 18): the active layer's recorded path,

@@ -1,7 +1,7 @@
 import { useEffect, useId, useState } from 'react';
 import { BINDINGS, editorKeymap, withKeys } from '../keys/bindings.ts';
 import type { Binding } from '../keys/keymap.ts';
-import { useModalDialog } from './useModalDialog.ts';
+import { useModalDialog } from '../controls/useModalDialog.ts';
 
 /** The help's sections, in the keymap's order: what each key and gesture is for. */
 export function helpGroups(bindings: readonly Binding[]): { group: string; rows: Binding[] }[] {

@@ -20,7 +20,7 @@ import {
   RedoIcon,
   SaveIcon,
   UndoIcon,
-} from './Icons.tsx';
+} from '../controls/Icons.tsx';
 
 interface Props {
   store: EditorStore;

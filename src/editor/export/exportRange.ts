@@ -5,7 +5,7 @@
  */
 import { createStore } from 'zustand/vanilla';
 import { MAX_FRAME } from '../../playback/playbackRange.ts';
-import { MAX_SECONDS } from '../export/exportSettings.ts';
+import { MAX_SECONDS } from './exportSettings.ts';
 
 export interface ExportRange {
   /** The first frame exported. */

@@ -1,14 +1,9 @@
-import type { Point } from '../../../core/index.ts';
-import { addStroke, freshId, newStroke } from '../../state/commands.ts';
-import { clearTextureDraft, textureDraft, type TextureDraft } from '../../ui/textureDraft.ts';
-import { simplifyPoints } from '../simplifyPoints.ts';
-import {
-  placementPart,
-  polygonArea,
-  resizePlacement,
-  type Placement,
-} from '../texturePlacement.ts';
-import type { Vec } from '../view.ts';
+import type { Point } from '../../core/index.ts';
+import { addStroke, freshId, newStroke } from '../state/commands.ts';
+import { clearTextureDraft, textureDraft, type TextureDraft } from '../state/textureDraft.ts';
+import { simplifyPoints } from './simplifyPoints.ts';
+import { placementPart, polygonArea, resizePlacement, type Placement } from './texturePlacement.ts';
+import type { Vec } from './view.ts';
 import type { CanvasTool, ToolContext, ToolPointer } from './CanvasTool.ts';
 import { editInLayer } from './editInLayer.ts';
 

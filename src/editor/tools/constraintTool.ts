@@ -1,8 +1,8 @@
-import type { Point, Range } from '../../../core/index.ts';
-import { sampleStroke } from '../../../core/strokes/sampleStroke.ts';
-import { compiledStart } from '../../../core/strokes/strokeState.ts';
-import { ANCHOR_COLOR, RIGID_COLOR } from '../../../render/index.ts';
-import { findLayer, paintConstraint } from '../../state/commands.ts';
+import type { Point, Range } from '../../core/index.ts';
+import { sampleStroke } from '../../core/strokes/sampleStroke.ts';
+import { compiledStart } from '../../core/strokes/strokeState.ts';
+import { ANCHOR_COLOR, RIGID_COLOR } from '../../render/index.ts';
+import { findLayer, paintConstraint } from '../state/commands.ts';
 import {
   arcFractions,
   fractionRanges,
@@ -10,8 +10,8 @@ import {
   mergeRanges,
   polylineRangesNear,
   touchedSamples,
-} from '../constraintRanges.ts';
-import type { Vec } from '../view.ts';
+} from './constraintRanges.ts';
+import type { Vec } from './view.ts';
 import type { CanvasTool, ToolContext, ToolPointer } from './CanvasTool.ts';
 
 /** Radius of the constraint brush, screen px. */

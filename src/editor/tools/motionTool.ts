@@ -1,6 +1,6 @@
-import { motionOffset, type Layer } from '../../../core/index.ts';
-import { findLayer, setMotion } from '../../state/commands.ts';
-import type { Vec } from '../view.ts';
+import { motionOffset, type Layer } from '../../core/index.ts';
+import { findLayer, setMotion } from '../state/commands.ts';
+import type { Vec } from './view.ts';
 import type { CanvasTool, ToolContext, ToolPointer } from './CanvasTool.ts';
 
 const PATH_COLOR = '#7c3aed';

@@ -1,6 +1,6 @@
-import type { ParticleKind } from '../../../core/index.ts';
-import { FORCE_COLORS, particleColor } from '../../../render/index.ts';
-import { defaultForce, type ForceKind } from '../../../core/index.ts';
+import type { ParticleKind } from '../../core/index.ts';
+import { FORCE_COLORS, particleColor } from '../../render/index.ts';
+import { defaultForce, type ForceKind } from '../../core/index.ts';
 import {
   addBrush,
   addForce,
@@ -13,11 +13,11 @@ import {
   setForce,
   translateBrush,
   translateForce,
-} from '../../state/commands.ts';
-import { brushDefaults, newBrushSettings } from '../../ui/brushDefaults.ts';
-import { handlePosition, hitBrushHandle, hitForceHandle } from '../hitBrushHandle.ts';
-import { polylineLength, simplifyPoints } from '../simplifyPoints.ts';
-import type { Vec } from '../view.ts';
+} from '../state/commands.ts';
+import { brushDefaults, newBrushSettings } from '../state/brushDefaults.ts';
+import { handlePosition, hitBrushHandle, hitForceHandle } from './hitBrushHandle.ts';
+import { polylineLength, simplifyPoints } from './simplifyPoints.ts';
+import type { Vec } from './view.ts';
 import type { CanvasTool, ToolContext, ToolPointer } from './CanvasTool.ts';
 import { editInLayer } from './editInLayer.ts';
 

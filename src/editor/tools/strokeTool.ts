@@ -1,8 +1,8 @@
-import type { Point, StrokeView } from '../../../core/index.ts';
-import { drawFill } from '../../../render/drawFill.ts';
-import { drawStroke } from '../../../render/drawStroke.ts';
-import { addStroke, freshId, newStroke } from '../../state/commands.ts';
-import { simplifyPoints } from '../simplifyPoints.ts';
+import type { Point, StrokeView } from '../../core/index.ts';
+import { drawFill } from '../../render/drawFill.ts';
+import { drawStroke } from '../../render/drawStroke.ts';
+import { addStroke, freshId, newStroke } from '../state/commands.ts';
+import { simplifyPoints } from './simplifyPoints.ts';
 import type { CanvasTool, ToolContext, ToolPointer } from './CanvasTool.ts';
 import { editInLayer } from './editInLayer.ts';
 

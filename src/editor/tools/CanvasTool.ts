@@ -1,5 +1,5 @@
-import type { EditorStore } from '../../state/editorStore.ts';
-import type { Simulation } from '../../live/Simulation.ts';
+import type { EditorStore } from '../state/editorStore.ts';
+import type { Simulation } from '../live/Simulation.ts';
 
 /** One pointer position as a tool sees it. */
 export interface ToolPointer {

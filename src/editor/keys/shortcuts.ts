@@ -8,13 +8,13 @@
  */
 import type { EditorStore } from '../state/editorStore.ts';
 import { removeBrush, removeForce, removeStroke } from '../state/commands.ts';
-import { panState } from '../canvas/panState.ts';
-import { editorKeymap } from '../keys/bindings.ts';
-import { isTyping } from '../keys/isTyping.ts';
-import type { KeyLike } from '../keys/keymap.ts';
-import { openSceneFile } from './openSceneFile.ts';
-import { saveSceneFile } from './saveSceneFile.ts';
-import { startNewScene } from './startNewScene.ts';
+import { panState } from './panState.ts';
+import { editorKeymap } from './bindings.ts';
+import { isTyping } from './isTyping.ts';
+import type { KeyLike } from './keymap.ts';
+import { openSceneFile } from '../persistence/openSceneFile.ts';
+import { saveSceneFile } from '../persistence/saveSceneFile.ts';
+import { startNewScene } from '../persistence/startNewScene.ts';
 
 /** What the shortcuts need of the live simulation. */
 export interface ResettableSimulation {

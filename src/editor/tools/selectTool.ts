@@ -1,6 +1,6 @@
-import { findStroke, translateStroke } from '../../state/commands.ts';
-import { hitStroke } from '../hitStroke.ts';
-import type { Vec } from '../view.ts';
+import { findStroke, translateStroke } from '../state/commands.ts';
+import { hitStroke } from './hitStroke.ts';
+import type { Vec } from './view.ts';
 import type { CanvasTool, ToolContext, ToolPointer } from './CanvasTool.ts';
 
 /** How far from a line a press still takes it, screen px. */

@@ -1,7 +1,7 @@
 import type { Draft } from 'immer';
-import type { Scene } from '../../../core/index.ts';
-import { addLayer, findLayer, freshId, setLayer } from '../../state/commands.ts';
-import type { EditorStore } from '../../state/editorStore.ts';
+import type { Scene } from '../../core/index.ts';
+import { addLayer, findLayer, freshId, setLayer } from '../state/commands.ts';
+import type { EditorStore } from '../state/editorStore.ts';
 
 /**
  * Edits the active layer as one undoable command. Where there is no active layer
