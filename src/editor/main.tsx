@@ -9,7 +9,8 @@ import smoke from '../../examples/smoke.json';
 import { LiveSimulation } from './live/LiveSimulation.ts';
 import type { Simulation } from './live/Simulation.ts';
 import { WorkerSimulation } from './live/WorkerSimulation.ts';
-import { installShortcuts, restoreOutcome, startAutosave } from './persistence/index.ts';
+import { installShortcuts } from './keys/shortcuts.ts';
+import { restoreOutcome, startAutosave } from './persistence/index.ts';
 import { createEditorStore } from './state/editorStore.ts';
 import { App } from './ui/App.tsx';
 

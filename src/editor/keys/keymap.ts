@@ -128,7 +128,7 @@ function fromOtherControl(target: EventTarget | null): boolean {
 /**
  * The keymap over `bindings`: one listener dispatches each key to the handlers the
  * parts that own the actions registered (the timeline its seeks, the canvas its
- * view and tools, persistence its files and undo).
+ * view and tools, the document's keys in shortcuts.ts its files and undo).
  *
  * A press runs every `held` binding it matches, then the first other binding that
  * matches and may run, and no more: on a layout where Shift+1 types +, it zooms in

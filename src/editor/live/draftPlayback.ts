@@ -6,15 +6,7 @@
  * and the page's compositor blows it up (scenePainter.ts); paused, the canvas is at
  * full quality again, and exports always are (they draw on their own).
  */
-
-/** `auto`: draft while playing once full-quality paints miss the budget; `draft`, `full`: always. */
-export type PlaybackQuality = 'auto' | 'draft' | 'full';
-
-export const PLAYBACK_QUALITIES: { value: PlaybackQuality; label: string }[] = [
-  { value: 'auto', label: 'Auto' },
-  { value: 'draft', label: 'Draft' },
-  { value: 'full', label: 'Full' },
-];
+import type { PlaybackQuality } from '../state/playbackQuality.ts';
 
 /** A draft's resolution, as a fraction of the canvas's on each side. */
 export const DRAFT_SCALE = 0.5;

@@ -1,6 +1,6 @@
 import type { Frame } from '../../core/index.ts';
 import { draw, type DrawableImage, type ImageLookup } from '../../render/index.ts';
-import type { PlaybackQuality } from './draftPlayback.ts';
+import type { PlaybackQuality } from '../state/playbackQuality.ts';
 
 /** The neutral grey around the scene: the page the artwork lies on. */
 export const PASTEBOARD = '#dfe1e5';

@@ -1,4 +1,4 @@
-/** Document safety: autosave and restore, Open and Save, keyboard shortcuts. */
+/** Document safety: autosave and restore, Open and Save, New, SVG import. */
 export { restoreAutosave, restoreOutcome, lastRestoreProblem } from './restoreAutosave.ts';
 export type { RestoreProblem } from './restoreAutosave.ts';
 export {
@@ -9,6 +9,5 @@ export {
 } from './startAutosave.ts';
 export { openSceneFile } from './openSceneFile.ts';
 export { saveSceneFile } from './saveSceneFile.ts';
-export { installShortcuts } from '../keys/shortcuts.ts';
 export { startNewScene } from './startNewScene.ts';
 export { importSvgFile, importSvgPicked, isSvgFile } from './importSvgFile.ts';

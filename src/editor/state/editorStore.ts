@@ -4,7 +4,7 @@
  * store, so canvas tools and the animation loop use it as React components do.
  * Every change to the document goes through `edit`, which records it for undo.
  */
-import type { PlaybackQuality } from '../live/draftPlayback.ts';
+import type { PlaybackQuality } from './playbackQuality.ts';
 import { createStore } from 'zustand/vanilla';
 import type { Draft, Patch } from 'immer';
 import type { ForceKind, Scene } from '../../core/index.ts';
@@ -17,10 +17,12 @@ import {
   type Change,
   type History,
 } from './history.ts';
-import type { ToolId } from '../tools/editorTools.ts';
 
-/** One of the global tools, as listed in `EDITOR_TOOLS`. */
-export type Tool = ToolId;
+/**
+ * One of the global tools. Each has its entry in `EDITOR_TOOLS` (tools/editorTools.ts),
+ * where the type check asks for it; named here, so that the store imports no tool.
+ */
+export type Tool = 'draw' | 'energy' | 'motion' | 'design';
 /** What the pointer does in the Draw tool. */
 export type DrawMode = 'brush' | 'select' | 'anchor' | 'rigidity' | 'erase' | 'texture';
 

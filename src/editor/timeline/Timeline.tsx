@@ -14,7 +14,7 @@ import type { EditorStore } from '../state/editorStore.ts';
 import { defaultSettings } from '../export/exportSettings.ts';
 import { editorKeymap, keysOf } from '../keys/bindings.ts';
 import { PauseIcon, PlayIcon, StepIcon } from '../controls/Icons.tsx';
-import { PLAYBACK_QUALITIES, type PlaybackQuality } from '../live/draftPlayback.ts';
+import { PLAYBACK_QUALITIES, type PlaybackQuality } from '../state/playbackQuality.ts';
 import {
   endRangeAt,
   exportRange,

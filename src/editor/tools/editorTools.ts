@@ -6,7 +6,7 @@ import { MotionTool } from './motionTool.ts';
 import { SelectTool } from './selectTool.ts';
 import { StrokeTool } from './strokeTool.ts';
 import { TextureTool } from './textureTool.ts';
-import type { DrawMode } from '../state/editorStore.ts';
+import type { DrawMode, Tool } from '../state/editorStore.ts';
 import { DesignIcon, DrawIcon, EnergyIcon, MotionIcon } from '../controls/Icons.tsx';
 
 type MakeTool = (c: ToolContext) => CanvasTool;
@@ -85,23 +85,25 @@ const TOOL_TABLE = [
     keys: [],
     canvasTool: null,
   },
-] as const satisfies readonly EditorTool[];
+] as const satisfies readonly (EditorTool & { id: Tool })[];
 
-export type ToolId = (typeof TOOL_TABLE)[number]['id'];
+/** A tool of the store's `Tool` without its entry above: the type check names it here. */
+type Missing = Exclude<Tool, (typeof TOOL_TABLE)[number]['id']>;
+const _everyTool: [Missing] extends [never] ? true : Missing = true;
 
 /**
  * The editor's tools, in the toolbar's order. The store's `Tool`, the toolbar, the
  * contextual toolbar's name, the canvas's choice of tool and the tool keys (with
  * their help) derive from it.
  */
-export const EDITOR_TOOLS: readonly (EditorTool & { id: ToolId })[] = TOOL_TABLE;
+export const EDITOR_TOOLS: readonly (EditorTool & { id: Tool })[] = TOOL_TABLE;
 
 /** The keymap's action for a tool key. */
 export function toolAction(id: string, drawMode?: DrawMode): `tool:${string}` {
   return drawMode === undefined ? `tool:${id}` : `tool:${id}:${drawMode}`;
 }
 
-export function toolById(id: ToolId): EditorTool {
+export function toolById(id: Tool): EditorTool {
   const tool = EDITOR_TOOLS.find((t) => t.id === id);
   if (!tool) throw new Error(`No tool ${id}`);
   return tool;
