@@ -49,6 +49,35 @@ const floorZones = CORE_FLOORS.flatMap((floor, i) => {
   }));
 });
 
+/**
+ * The editor's floors (docs/ARCHITECTURE.md §1), bottom up: each folder of src/editor
+ * may import only the folders on the floors below it and itself, not a folder on its
+ * own floor, and none imports `main.tsx`, the entry on top. As in the core, a type
+ * import counts too.
+ */
+const EDITOR_FLOORS = [
+  ['state', 'controls'],
+  ['live', 'persistence', 'designer'],
+  ['tools', 'export'],
+  ['keys'],
+  ['canvas', 'timeline'],
+  ['ui'],
+];
+
+const editorZones = EDITOR_FLOORS.flatMap((floor, i) => {
+  const below = EDITOR_FLOORS.slice(0, i).flat();
+  const above = EDITOR_FLOORS.slice(i + 1).flat();
+  return floor.flatMap((folder) => {
+    const allowed = [...below, folder].map((f) => `src/editor/${f}`).join(', ');
+    const message = `src/editor/${folder} may import only ${allowed} (docs/ARCHITECTURE.md §1).`;
+    return [...floor.filter((f) => f !== folder), ...above, 'main.tsx'].map((other) => ({
+      target: `./src/editor/${folder}`,
+      from: `./src/editor/${other}`,
+      message,
+    }));
+  });
+});
+
 export default tseslint.config(
   {
     ignores: ['node_modules', 'dist', 'dist-*', 'out', 'test-results', 'playwright-report', '.tmp'],
@@ -60,7 +89,10 @@ export default tseslint.config(
     plugins: { 'import-x': importX },
     settings: { 'import-x/resolver-next': [createNodeResolver()] },
     rules: {
-      'import-x/no-restricted-paths': ['error', { zones: [...layerZones, ...floorZones] }],
+      'import-x/no-restricted-paths': [
+        'error',
+        { zones: [...layerZones, ...floorZones, ...editorZones] },
+      ],
       'import-x/no-cycle': 'error',
     },
   },
