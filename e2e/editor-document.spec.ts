@@ -4,9 +4,11 @@ import type { Scene } from '../src/core/index.ts';
 import {
   DB_NAME,
   DOCUMENT_KEY,
+  SESSION_PREFIX,
   STORE_NAME,
   type AutosaveRecord,
 } from '../src/editor/persistence/autosaveDb.ts';
+import { TAB_SESSION_KEY } from '../src/editor/persistence/autosaveSessions.ts';
 
 /*
  * Document safety as a person meets it: Save and Open through the buttons (in a
@@ -45,7 +47,7 @@ async function openEditor(page: Page): Promise<void> {
  */
 async function autosaved(page: Page): Promise<AutosaveRecord | null> {
   return page.evaluate(
-    ({ db, store, key }) =>
+    ({ db, store, key: first, prefix, tabKey }) =>
       new Promise<AutosaveRecord | null>((resolve, reject) => {
         const open = indexedDB.open(db);
         open.onupgradeneeded = () => open.transaction?.abort();
@@ -57,6 +59,9 @@ async function autosaved(page: Page): Promise<AutosaveRecord | null> {
             resolve(null);
             return;
           }
+          // The record of this tab's session (the first session: the older key).
+          const sid = sessionStorage.getItem(tabKey) ?? first;
+          const key = sid === first ? first : prefix + sid;
           const get = conn.transaction(store).objectStore(store).get(key);
           get.onsuccess = () => {
             conn.close();
@@ -65,7 +70,13 @@ async function autosaved(page: Page): Promise<AutosaveRecord | null> {
           get.onerror = () => reject(get.error);
         };
       }),
-    { db: DB_NAME, store: STORE_NAME, key: DOCUMENT_KEY },
+    {
+      db: DB_NAME,
+      store: STORE_NAME,
+      key: DOCUMENT_KEY,
+      prefix: SESSION_PREFIX,
+      tabKey: TAB_SESSION_KEY,
+    },
   );
 }
 
@@ -326,59 +337,47 @@ test.describe('autosave', () => {
     await waitForAutosave(page);
   });
 
-  test('two tabs: a save in one pauses autosave in the other, which then writes nothing', async ({
-    context,
+  test('a full disk is shown once and stays, with Save; autosave resumes by itself', async ({
+    page,
   }) => {
-    // Two editors animating at once on a small machine.
-    test.slow();
-    const a = await context.newPage();
-    await openEditor(a);
-    const b = await context.newPage();
-    await openEditor(b);
-
-    await addLayer(b);
-    await waitForAutosave(b);
-    const fromB = await doc(b);
-
-    const paused = a.getByRole('alert').filter({ hasText: 'This work was changed in another tab' });
-    await expect(paused).toBeVisible();
-    await expect(paused).toContainText('Autosave is paused here');
-    await expect(b.getByRole('alert')).toHaveCount(0);
-
-    // Tab A's work stays on its screen, but it does not overwrite B's.
-    await addLayer(a);
-    await addLayer(a);
-    await a.waitForTimeout(AUTOSAVE_SETTLE_MS);
-    expect(JSON.parse((await autosaved(a))!.text)).toEqual(fromB);
-
-    // The banner's Reload reloads A, which continues with B's version.
-    const reload = paused.getByRole('button', { name: 'Reload', exact: true });
-    await expect(reload).toBeVisible();
-    await Promise.all([a.waitForEvent('load'), reload.click()]);
-    await a.waitForFunction(
-      () => 'getState' in ((window as { __ebStore?: object }).__ebStore ?? {}),
-    );
-    await expect(a.getByRole('button', { name: 'Add layer' })).toBeVisible();
-    await expect.poll(() => doc(a)).toEqual(fromB);
-    await expect(a.getByRole('alert')).toHaveCount(0);
-  });
-
-  test('a full disk is shown once, not on every edit', async ({ page }) => {
     await page.addInitScript(() => {
-      // Every write fails as a browser out of storage quota fails it.
-      IDBObjectStore.prototype.put = function () {
-        throw new DOMException('The quota has been exceeded.', 'QuotaExceededError');
-      };
+      // Every write fails as a browser out of storage quota fails it, until space is made.
+      const put = IDBObjectStore.prototype.put;
+      (window as unknown as { __diskFull: boolean }).__diskFull = true;
+      IDBObjectStore.prototype.put = function (this: IDBObjectStore, ...args) {
+        if ((window as unknown as { __diskFull: boolean }).__diskFull) {
+          throw new DOMException('The quota has been exceeded.', 'QuotaExceededError');
+        }
+        return put.apply(this, args);
+      } as typeof put;
     });
     await openEditor(page);
     await addLayer(page);
     const failed = page.getByRole('alert').filter({ hasText: 'Autosave failed' });
     await expect(failed).toBeVisible();
     await expect(failed).toContainText('storage for this page is full');
+    await expect(failed).toContainText('Your work is still here');
     await addLayer(page);
     await addLayer(page);
     await page.waitForTimeout(AUTOSAVE_SETTLE_MS);
     await expect(failed).toHaveCount(1);
+    // Save is offered in the notice itself: the work goes to a file.
+    const [download] = await Promise.all([
+      page.waitForEvent('download'),
+      failed.getByRole('button', { name: 'Save', exact: true }).click(),
+    ]);
+    expect(JSON.parse(readFileSync(await download.path(), 'utf8')).layers).toEqual(
+      (await doc(page)).layers,
+    );
+    // Space is made: with no new edit, autosave writes the work and says so.
+    await page.evaluate(() => {
+      (window as unknown as { __diskFull: boolean }).__diskFull = false;
+    });
+    await expect(page.getByRole('status').filter({ hasText: 'Autosave works again' })).toBeVisible({
+      timeout: 15_000,
+    });
+    await expect(failed).toHaveCount(0);
+    await waitForAutosave(page);
   });
 });
 

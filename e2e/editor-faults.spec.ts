@@ -1,5 +1,6 @@
-import { expect, test, type Page } from '@playwright/test';
-import { button, watchProblems } from './support/canvasPage.ts';
+import { expect, test, type BrowserContext, type Page } from '@playwright/test';
+import type { Scene } from '../src/core/index.ts';
+import { button, docOf, drag, line, watchProblems } from './support/canvasPage.ts';
 
 /*
  * The editor's faults (issue 26), met as a user meets them: a worker that dies or
@@ -8,17 +9,22 @@ import { button, watchProblems } from './support/canvasPage.ts';
  * edit made meanwhile, and that the page says what happened.
  */
 
-let problems: string[] = [];
+const problems: string[] = [];
 
-test.beforeEach(async ({ page }) => {
-  problems = watchProblems(page);
-  await page.goto('/');
-  await expect.poll(() => frameNumber(page)).toBeGreaterThan(20);
+test.beforeEach(() => {
+  problems.length = 0;
 });
 
 test.afterEach(() => {
   expect(problems).toEqual([]);
 });
+
+/** The editor open in `page`, playing. */
+async function openEditor(page: Page): Promise<void> {
+  problems.push(...watchProblems(page));
+  await page.goto('/');
+  await expect.poll(() => frameNumber(page)).toBeGreaterThan(2);
+}
 
 interface SimHandle {
   frameNumber: number;
@@ -55,6 +61,7 @@ for (const which of ['worker', 'painter'] as const) {
   test(`a ${which === 'worker' ? 'scene worker' : 'painter'} that is killed comes back with the edits made meanwhile`, async ({
     page,
   }) => {
+    await openEditor(page);
     await page.evaluate((w) => {
       (window as unknown as { __ebSim: SimHandle }).__ebSim[w].terminate();
     }, which);
@@ -86,6 +93,7 @@ for (const which of ['worker', 'painter'] as const) {
 test('a scene worker that hits an error is replaced, and the work is as it was', async ({
   page,
 }) => {
+  await openEditor(page);
   const before = await docLayers(page);
   // A document the world cannot be made of reaches the worker: its compile throws.
   await page.evaluate(() => {
@@ -99,4 +107,159 @@ test('a scene worker that hits an error is replaced, and the work is as it was',
   expect(
     await page.evaluate(() => (window as unknown as { __ebSim: SimHandle }).__ebSim.restarts),
   ).toBe(1);
+});
+
+// ---- tabs and a killed tab ------------------------------------------------------------
+
+const strokeCount = async (page: Page) =>
+  (await docOf<Scene>(page)).layers.reduce((n, l) => n + l.strokes.length, 0);
+
+/** A stroke drawn with the pointer, the i-th of a row across the canvas. */
+async function drawStroke(page: Page, i: number): Promise<void> {
+  await drag(page, line([120 + 90 * i, 200], [150 + 90 * i, 420], 12));
+}
+
+/** A blank scene, paused, in the Draw tool. */
+async function newScene(page: Page): Promise<void> {
+  await button(page, 'New').click();
+  await expect.poll(() => strokeCount(page)).toBe(0);
+  await button(page, 'Draw').click();
+}
+
+/** This tab's autosaved record holds the document on screen. */
+async function autosaved(page: Page): Promise<void> {
+  const want = await docOf<Scene>(page);
+  await expect
+    .poll(() =>
+      page.evaluate(async () => {
+        const sid = sessionStorage.getItem('energy-brushes:session') ?? 'document';
+        const key = sid === 'document' ? sid : `session:${sid}`;
+        return new Promise<string | null>((resolve) => {
+          const open = indexedDB.open('energy-brushes-autosave');
+          open.onerror = () => resolve(null);
+          open.onsuccess = () => {
+            const get = open.result.transaction('autosave').objectStore('autosave').get(key);
+            get.onsuccess = () => {
+              open.result.close();
+              resolve((get.result as { text?: string } | undefined)?.text ?? null);
+            };
+          };
+        });
+      }),
+    )
+    .toBe(JSON.stringify(want));
+}
+
+async function reloadEditor(page: Page): Promise<void> {
+  await page.reload();
+  await expect.poll(() => frameNumber(page)).toBeGreaterThanOrEqual(0);
+  await expect(button(page, 'Add layer')).toBeVisible();
+}
+
+test("two tabs keep their own work: the issue's sequence loses nothing", async ({ context }) => {
+  test.slow();
+  const a = await context.newPage();
+  await openEditor(a);
+  await newScene(a);
+  await drawStroke(a, 0);
+  await drawStroke(a, 1);
+  await autosaved(a);
+
+  const b = await context.newPage();
+  await openEditor(b);
+  // B shows A's work, as a copy of its own, and says so.
+  await expect.poll(() => strokeCount(b)).toBe(2);
+  await expect(b.getByRole('status').filter({ hasText: 'open in another tab' })).toBeVisible();
+  await newScene(b);
+  await drawStroke(b, 0);
+  await autosaved(b);
+
+  await drawStroke(a, 2);
+  await autosaved(a);
+  // Neither tab was stopped from saving.
+  await expect(a.getByRole('alert')).toHaveCount(0);
+  await expect(b.getByRole('alert')).toHaveCount(0);
+
+  await reloadEditor(b);
+  await expect.poll(() => strokeCount(b)).toBe(1);
+  await reloadEditor(a);
+  await expect.poll(() => strokeCount(a)).toBe(3);
+});
+
+/**
+ * The page dies as a killed tab does: no script of it runs again (no pagehide, no
+ * timer, no write it had not started), then it is gone. (CDP's Page.crash takes
+ * Debian's headless Chromium down whole.)
+ */
+async function kill(context: BrowserContext, page: Page): Promise<void> {
+  const cdp = await context.newCDPSession(page);
+  await cdp.send('Emulation.setScriptExecutionDisabled', { value: true });
+  await page.close({ runBeforeUnload: false });
+}
+
+/** The layer stretch in this tab's autosaved record, read from IndexedDB as it is now. */
+function storedStretch(page: Page): Promise<number | null> {
+  return page.evaluate(async () => {
+    const sid = sessionStorage.getItem('energy-brushes:session') ?? 'document';
+    const key = sid === 'document' ? sid : `session:${sid}`;
+    return new Promise<number | null>((resolve) => {
+      const open = indexedDB.open('energy-brushes-autosave');
+      open.onerror = () => resolve(null);
+      open.onsuccess = () => {
+        const get = open.result.transaction('autosave').objectStore('autosave').get(key);
+        get.onsuccess = () => {
+          open.result.close();
+          const text = (get.result as { text?: string } | undefined)?.text;
+          resolve(text ? (JSON.parse(text).layers[0].stretch as number) : null);
+        };
+      };
+    });
+  });
+}
+
+test('a tab killed mid-drag loses at most the last second of edits', async ({ context }) => {
+  test.slow();
+  const page = await context.newPage();
+  await openEditor(page);
+  await newScene(page);
+  for (let i = 0; i < 3; i++) await drawStroke(page, i);
+  // A slider drag edits the layer at every move (merged into one undo step); the page
+  // dies in the middle of it, with no pagehide, so only what autosave wrote is left.
+  await button(page, 'Energy brush').click();
+  const slider = page.getByRole('slider', { name: 'Stretch', exact: true });
+  const box = (await slider.boundingBox())!;
+  const y = box.y + box.height / 2;
+  await page.mouse.move(box.x + 2, y);
+  await page.mouse.down();
+  const stretch = () =>
+    page.evaluate(
+      () =>
+        (
+          window as unknown as {
+            __ebStore: { getState(): { doc: { layers: { stretch: number }[] } } };
+          }
+        ).__ebStore.getState().doc.layers[0]!.stretch,
+    );
+  const seen: { at: number; value: number }[] = [];
+  const recentAt = (t: number) => seen.filter((s) => s.at >= t - 1500).map((s) => s.value);
+  const steps = 60;
+  for (let i = 1; i <= steps; i++) {
+    // Back and forth, so the value keeps changing for the whole three seconds.
+    const f = i % 20 < 10 ? (i % 20) / 10 : 2 - (i % 20) / 10;
+    await page.mouse.move(box.x + 2 + (box.width - 4) * f, y);
+    seen.push({ at: Date.now(), value: await stretch() });
+    // Two seconds into the drag, the stored copy is no older than about a second.
+    if (i === 40) expect(recentAt(Date.now())).toContain(await storedStretch(page));
+    await page.waitForTimeout(50);
+  }
+  const killedAt = Date.now();
+  expect(new Set(seen.map((s) => s.value)).size).toBeGreaterThan(5);
+  await kill(context, page);
+  const again = await context.newPage();
+  await openEditor(again);
+  await expect.poll(() => strokeCount(again)).toBe(3);
+  const restored = (await docOf<Scene>(again)).layers[0]!.stretch;
+  // The value the drag had at some moment of its last second and a half (the write
+  // itself takes a moment).
+  expect(recentAt(killedAt)).toContain(restored);
 });

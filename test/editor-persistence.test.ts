@@ -33,6 +33,15 @@ vi.mock('idb-keyval', () => ({
     if (idb.writeError) throw idb.writeError;
     idb.map.set(key, value);
   },
+  async entries() {
+    if (idb.readGate) await idb.readGate;
+    if (idb.readError) throw idb.readError;
+    return [...idb.map.entries()];
+  },
+  async del(key: string) {
+    if (idb.writeError) throw idb.writeError;
+    idb.map.delete(key);
+  },
   async update(key: string, updater: (old: unknown) => unknown) {
     await Promise.resolve();
     if (idb.writeGate) await idb.writeGate;

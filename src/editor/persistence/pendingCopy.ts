@@ -11,6 +11,11 @@
  */
 export const PENDING_KEY = 'energy-brushes:autosave-pending';
 
+/** The key of session `sid`'s copy; the first session's is the older editors' one. */
+function pendingKey(sid: string): string {
+  return sid === 'document' ? PENDING_KEY : `${PENDING_KEY}:${sid}`;
+}
+
 export interface PendingCopy {
   text: string;
   tabId: string;
@@ -31,18 +36,18 @@ function storage(): Storage | null {
   }
 }
 
-export function writePending(copy: PendingCopy): boolean {
+export function writePending(copy: PendingCopy, sid = 'document'): boolean {
   try {
-    storage()?.setItem(PENDING_KEY, JSON.stringify(copy));
+    storage()?.setItem(pendingKey(sid), JSON.stringify(copy));
     return true;
   } catch {
     return false;
   }
 }
 
-export function readPending(): PendingCopy | null {
+export function readPending(sid = 'document'): PendingCopy | null {
   try {
-    const raw = storage()?.getItem(PENDING_KEY);
+    const raw = storage()?.getItem(pendingKey(sid));
     if (!raw) return null;
     const v = JSON.parse(raw) as Partial<PendingCopy>;
     return typeof v.text === 'string' &&
@@ -56,9 +61,9 @@ export function readPending(): PendingCopy | null {
   }
 }
 
-export function clearPending(): void {
+export function clearPending(sid = 'document'): void {
   try {
-    storage()?.removeItem(PENDING_KEY);
+    storage()?.removeItem(pendingKey(sid));
   } catch {
     // Nothing to clear where there is no storage.
   }

@@ -5,6 +5,7 @@
  */
 import { formatSceneError, parseSceneText, type Scene } from '../../core/index.ts';
 import { isAutosaveRecord, keepUnreadable, readDocumentRecord } from './autosaveDb.ts';
+import { chooseSession, FIRST_SESSION } from './autosaveSessions.ts';
 import { describeStorageError } from './describeStorageError.ts';
 import { clearPending, pendingApplies, readPending } from './pendingCopy.ts';
 
@@ -28,6 +29,10 @@ export interface RestoreOutcome {
   unsaved?: boolean;
   /** Whether the restored scene was playing when it was saved (null: not known, or no scene). */
   playing?: boolean | null;
+  /** The session this tab writes (autosaveSessions.ts). */
+  sid: string;
+  /** The scene is a copy of a session open in another tab: this tab's is a new one. */
+  copied?: boolean;
 }
 
 /** Set when the last restore had something to say; `startAutosave` shows it. */
@@ -54,11 +59,16 @@ export function restoreOutcome(): Promise<RestoreOutcome> {
 
 async function readOutcome(): Promise<RestoreOutcome> {
   let value: unknown;
+  let session: Awaited<ReturnType<typeof chooseSession>>;
   try {
-    value = await withTimeout(readDocumentRecord(), READ_TIMEOUT_MS);
+    session = await withTimeout(chooseSession(), READ_TIMEOUT_MS);
+    value = await withTimeout(readDocumentRecord(session.copyOf ?? session.sid), READ_TIMEOUT_MS);
   } catch (err) {
+    // The first session, as older editors had: with storage back, a reload finds it.
+    const sid = FIRST_SESSION;
     if (err instanceof ReadTimeout) {
       return {
+        sid,
         scene: null,
         revision: null,
         problem: {
@@ -67,6 +77,7 @@ async function readOutcome(): Promise<RestoreOutcome> {
       };
     }
     return {
+      sid,
       scene: null,
       revision: null,
       problem: {
@@ -75,14 +86,17 @@ async function readOutcome(): Promise<RestoreOutcome> {
       },
     };
   }
+  const { sid, copyOf } = session;
+  if (copyOf !== null) return copyOutcome(sid, value);
   const stored = isAutosaveRecord(value) ? value : null;
 
   // Edits saved as the page closed, newer than the stored copy they were made on.
-  const pending = readPending();
+  const pending = readPending(sid);
   if (pending) {
     const result = pendingApplies(pending, stored) ? parseSceneText(pending.text) : null;
     if (result?.ok) {
       return {
+        sid,
         scene: result.scene,
         revision: stored?.revision ?? 0,
         problem: null,
@@ -91,14 +105,15 @@ async function readOutcome(): Promise<RestoreOutcome> {
       };
     }
     // Made on a revision another tab has replaced since: not put over its work.
-    clearPending();
+    clearPending(sid);
   }
 
-  if (value === undefined) return { scene: null, revision: 0, problem: null };
+  if (value === undefined) return { sid, scene: null, revision: 0, problem: null };
 
   if (!isAutosaveRecord(value)) {
     await keepAside(value);
     return {
+      sid,
       scene: null,
       revision: 0,
       problem: {
@@ -112,6 +127,7 @@ async function readOutcome(): Promise<RestoreOutcome> {
     // limits: keep it, so the next autosave does not overwrite the only copy.
     await keepAside(value);
     return {
+      sid,
       scene: null,
       revision: value.revision,
       problem: {
@@ -121,10 +137,29 @@ async function readOutcome(): Promise<RestoreOutcome> {
     };
   }
   return {
+    sid,
     scene: result.scene,
     revision: value.revision,
     problem: null,
     playing: playState(value.playing),
+  };
+}
+
+/**
+ * This tab starts a new session from a copy of one open in another tab: the copy is
+ * written as the new session's first revision, so a reload here finds it.
+ */
+function copyOutcome(sid: string, value: unknown): RestoreOutcome {
+  const result = isAutosaveRecord(value) ? parseSceneText(value.text) : null;
+  if (!result?.ok) return { sid, scene: null, revision: 0, problem: null };
+  return {
+    sid,
+    scene: result.scene,
+    revision: 0,
+    problem: null,
+    unsaved: true,
+    copied: true,
+    playing: isAutosaveRecord(value) ? playState(value.playing) : null,
   };
 }
 

@@ -1,6 +1,8 @@
 /**
- * Autosave: every document change is written to IndexedDB, debounced, and at once when
- * the page is hidden or closed.
+ * Autosave: every document change is written to IndexedDB, debounced (but at least
+ * every MAX_UNSAVED_MS while edits go on, so a tab that is killed loses at most that),
+ * and at once when the page is hidden or closed. Each tab writes its own session
+ * (autosaveSessions.ts), so two tabs keep their work apart.
  *
  * The first-write rule: nothing is written until the restore has finished and the
  * document has changed since the store was made. A reload therefore never replaces
@@ -8,8 +10,8 @@
  * the editor shows it and there is nothing new to write; if it found none, the
  * untouched example is not worth writing either.
  *
- * Two tabs: the stored copy carries a revision (one more per write) and the writing
- * tab's id. A tab writes revision n+1 only if the store still holds the revision n it
+ * Two tabs on one session (a browser without Web Locks): the stored copy carries a
+ * revision (one more per write) and the writing tab's id. A tab writes revision n+1 only if the store still holds the revision n it
  * last read or wrote, checked in the same transaction; every write is announced on
  * BroadcastChannel('energy-brushes'). A tab that hears of, or finds, a newer revision
  * from another tab stops autosaving and says so: its work is still on screen to save
@@ -20,21 +22,31 @@ import type { EditorStore, MessageAction } from '../state/editorStore.ts';
 import {
   AutosaveConflict,
   TAB_ID,
+  deleteSessionRecord,
+  listSessionRecords,
   readDocumentRecord,
   isAutosaveRecord,
   writeDocumentRecord,
 } from './autosaveDb.ts';
+import { heldSessions, MAX_SESSIONS } from './autosaveSessions.ts';
 import { describeStorageError } from './describeStorageError.ts';
 import { clearPending, writePending } from './pendingCopy.ts';
 import { restoreOutcome } from './restoreAutosave.ts';
+import { saveSceneFile } from './saveSceneFile.ts';
 import { startNewScene } from './startNewScene.ts';
 
 export const AUTOSAVE_DELAY_MS = 500;
+/** Edits that go on (a drag) are written at least this often. */
+export const MAX_UNSAVED_MS = 1000;
+/** After a failed write, autosave tries again this often while there is work to write. */
+export const RETRY_MS = 5000;
 export const CHANNEL_NAME = 'energy-brushes';
 
 export const OTHER_TAB_MESSAGE =
   "This work was changed in another tab. Autosave is paused here: Save a copy, or reload to continue with the other tab's version.";
 export const RESTORED_MESSAGE = 'Restored your last session';
+export const COPY_MESSAGE =
+  'Your last scene is open in another tab, so this tab works on a copy of it: each tab autosaves its own work.';
 const UNREAD_COPY_MESSAGE =
   'Autosaved work that this tab has not opened is in the browser. Autosave is paused here so it is not replaced: Save a copy, or reload to open the autosaved work.';
 
@@ -51,6 +63,8 @@ export interface SavedAnnouncement {
   type: 'saved';
   tabId: string;
   revision: number;
+  /** The session written (absent from older editors: the first session). */
+  sid?: string;
 }
 
 /**
@@ -68,7 +82,12 @@ export function startAutosave(store: EditorStore, delayMs: number = AUTOSAVE_DEL
   /** The document changed since the last successful write (or since the start). */
   let dirty = false;
   let timer: ReturnType<typeof setTimeout> | null = null;
+  /** When the oldest edit not yet written was made (null: none). */
+  let unsavedSince: number | null = null;
+  let retry: ReturnType<typeof setTimeout> | null = null;
   let writing = false;
+  /** The session this tab writes; set by the restore. */
+  let sid = 'document';
   /** A copy of the latest edits may be in localStorage, to clear once they are written. */
   let hasPending = false;
   /** The message saying autosave fails, while it does (so it is shown once, and taken back). */
@@ -89,14 +108,16 @@ export function startAutosave(store: EditorStore, delayMs: number = AUTOSAVE_DEL
 
   void restoreOutcome().then((outcome) => {
     if (stopped) return;
+    sid = outcome.sid;
     const first = knownRevision === undefined;
     if (first) knownRevision = outcome.revision;
     if (first && outcome.problem) {
       const id = notify('error', outcome.problem.text, outcome.problem.details);
       if (outcome.problem.storageUnavailable) failureMessage = id;
     }
+    if (first && outcome.copied && outcome.scene === startDoc) notify('info', COPY_MESSAGE);
     // Work that comes back by itself says so, with the way out to a blank page.
-    if (first && outcome.scene !== null && outcome.scene === startDoc) {
+    else if (first && outcome.scene !== null && outcome.scene === startDoc) {
       const id: number | null = notify('info', RESTORED_MESSAGE, undefined, {
         label: 'Start a new scene',
         run() {
@@ -134,8 +155,12 @@ export function startAutosave(store: EditorStore, delayMs: number = AUTOSAVE_DEL
 
   function schedule(): void {
     if (stopped || paused) return;
+    const now = Date.now();
+    unsavedSince ??= now;
     if (timer !== null) clearTimeout(timer);
-    timer = setTimeout(flush, delayMs);
+    // Debounced, but never past MAX_UNSAVED_MS after the first edit not written.
+    const wait = Math.min(delayMs, Math.max(0, unsavedSince + MAX_UNSAVED_MS - now));
+    timer = setTimeout(flush, wait);
   }
 
   function flush(): void {
@@ -146,6 +171,7 @@ export function startAutosave(store: EditorStore, delayMs: number = AUTOSAVE_DEL
     if (writing) return;
     writing = true;
     dirty = false;
+    unsavedSince = null;
     let text: string;
     try {
       text = sceneText(store.getState().doc);
@@ -154,14 +180,16 @@ export function startAutosave(store: EditorStore, delayMs: number = AUTOSAVE_DEL
       failed(err);
       return;
     }
-    writeDocumentRecord(text, knownRevision ?? null, store.getState().playing).then(
+    writeDocumentRecord(text, knownRevision ?? null, store.getState().playing, sid).then(
       (revision) => {
         writing = false;
+        const firstWrite = knownRevision === 0 || knownRevision === null;
         knownRevision = revision;
-        announce({ type: 'saved', tabId: TAB_ID, revision });
+        announce({ type: 'saved', tabId: TAB_ID, revision, sid });
         recovered();
+        if (firstWrite) void pruneSessions(sid);
         if (!dirty && hasPending) {
-          clearPending();
+          clearPending(sid);
           hasPending = false;
         }
         // Hidden pages may be closed at any moment: no debounce then.
@@ -176,9 +204,15 @@ export function startAutosave(store: EditorStore, delayMs: number = AUTOSAVE_DEL
           dirty = true;
           pause(knownRevision === null ? UNREAD_COPY_MESSAGE : OTHER_TAB_MESSAGE);
         } else {
-          // Retried with the next change, not in a loop: a full disk stays full.
+          // Tried again with the next change, and every RETRY_MS until one lands.
           dirty = true;
           failed(err);
+          if (retry === null && !stopped) {
+            retry = setTimeout(() => {
+              retry = null;
+              if (dirty) flush();
+            }, RETRY_MS);
+          }
         }
       },
     );
@@ -195,7 +229,13 @@ export function startAutosave(store: EditorStore, delayMs: number = AUTOSAVE_DEL
 
   function failed(err: unknown): void {
     if (failureMessage !== null) return;
-    failureMessage = notify('error', `Autosave failed: ${describeStorageError(err)}`);
+    // It stays until a write lands: the work is only in this tab until then.
+    failureMessage = notify(
+      'error',
+      `Autosave failed: ${describeStorageError(err)} Your work is still here; autosave tries again by itself.`,
+      undefined,
+      { label: 'Save', run: () => void saveSceneFile(store) },
+    );
   }
 
   function recovered(): void {
@@ -217,6 +257,8 @@ export function startAutosave(store: EditorStore, delayMs: number = AUTOSAVE_DEL
   function onAnnouncement(e: MessageEvent): void {
     const m = e.data as Partial<SavedAnnouncement> | null;
     if (!m || m.type !== 'saved' || m.tabId === TAB_ID || typeof m.revision !== 'number') return;
+    // Another session is another tab's own work.
+    if ((m.sid ?? 'document') !== sid) return;
     // Revisions only grow, so a newer one means another tab saved after this one last read or wrote.
     if (knownRevision == null || m.revision > knownRevision) pause(OTHER_TAB_MESSAGE);
   }
@@ -225,7 +267,7 @@ export function startAutosave(store: EditorStore, delayMs: number = AUTOSAVE_DEL
   function checkStoredCopy(): void {
     if (!ready || paused || writing || knownRevision == null) return;
     const expected = knownRevision;
-    readDocumentRecord().then(
+    readDocumentRecord(sid).then(
       (v) => {
         if (
           isAutosaveRecord(v) &&
@@ -257,7 +299,7 @@ export function startAutosave(store: EditorStore, delayMs: number = AUTOSAVE_DEL
         afterOwnWrite: writing,
         playing: store.getState().playing,
       };
-      if (writePending(copy)) {
+      if (writePending(copy, sid)) {
         hasPending = true;
       }
     } catch {
@@ -280,6 +322,7 @@ export function startAutosave(store: EditorStore, delayMs: number = AUTOSAVE_DEL
     flush();
     stopped = true;
     if (timer !== null) clearTimeout(timer);
+    if (retry !== null) clearTimeout(retry);
     unsubscribe();
     channel?.removeEventListener('message', onAnnouncement);
     channel?.close();
@@ -295,4 +338,17 @@ export function startAutosave(store: EditorStore, delayMs: number = AUTOSAVE_DEL
  */
 function sceneText(doc: Scene): string {
   return JSON.stringify(doc);
+}
+
+/** Deletes the oldest sessions beyond MAX_SESSIONS that no tab holds (never `own`). */
+async function pruneSessions(own: string): Promise<void> {
+  try {
+    const sessions = await listSessionRecords();
+    if (sessions.length <= MAX_SESSIONS) return;
+    const held = await heldSessions();
+    const old = sessions.slice(MAX_SESSIONS).filter((s) => s.sid !== own && !held.has(s.sid));
+    for (const s of old) await deleteSessionRecord(s.sid);
+  } catch {
+    // Kept for now; the next session's first write tries again.
+  }
 }
