@@ -21,7 +21,7 @@ const DECIMALS = 3;
 const FACTOR = 10 ** DECIMALS;
 
 /**
- * One frame of a `simulate` trace (DESIGN §4): every stroke's samples, every live
+ * One frame of a `simulate` trace: every stroke's samples, every live
  * particle; a stroke that tinting particles have touched also lists its colours.
  */
 export function traceFrame(frame: Frame, index: number): TraceFrame {

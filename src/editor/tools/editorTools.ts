@@ -23,7 +23,7 @@ export interface ToolKey {
 /** One of the global toolbar's tools (the paper's Figure 9c). */
 export interface EditorTool {
   id: string;
-  /** The accessible name (DESIGN §5); its contextual toolbar is "<name> options". */
+  /** The accessible name (browser tests find it by it); its contextual toolbar is "<name> options". */
   name: string;
   /** What fits under the icon; always a part of the name, so speech input finds it. */
   short: string;
