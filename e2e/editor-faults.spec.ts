@@ -184,6 +184,25 @@ test("two tabs keep their own work: the issue's sequence loses nothing", async (
   await expect.poll(() => strokeCount(b)).toBe(1);
   await reloadEditor(a);
   await expect.poll(() => strokeCount(a)).toBe(3);
+
+  // Recent work lists both; B's, once its tab is closed, opens in a tab of its own.
+  await b.close();
+  await button(a, 'Recent').click();
+  const list = a.getByRole('list', { name: 'Autosaved scenes' });
+  await expect(list.getByRole('listitem')).toHaveCount(2);
+  await expect(list.getByRole('listitem').filter({ hasText: 'This tab' })).toContainText(
+    '3 strokes',
+  );
+  const other = list.getByRole('listitem').filter({ hasText: '1 stroke' });
+  await a.screenshot({ path: '.tmp/editor-recent-work.png' });
+  const [c] = await Promise.all([
+    context.waitForEvent('page'),
+    other.getByRole('button', { name: 'Open in a new tab' }).click(),
+  ]);
+  problems.push(...watchProblems(c));
+  await expect.poll(() => strokeCount(c).catch(() => -1)).toBe(1);
+  await expect(c.getByRole('status').filter({ hasText: 'open in another tab' })).toHaveCount(0);
+  expect(await strokeCount(a)).toBe(3);
 });
 
 /**

@@ -481,3 +481,62 @@ describe('describeStorageError', () => {
     );
   });
 });
+
+describe('sessions: one per tab', () => {
+  /** Web Locks as a browser keeps them, across the tabs (module instances) of a test. */
+  function fakeLocks() {
+    const held = new Set<string>();
+    const locks = {
+      held,
+      async request(
+        name: string,
+        _options: { ifAvailable: boolean },
+        callback: (lock: unknown) => unknown,
+      ) {
+        if (held.has(name)) return callback(null);
+        held.add(name);
+        void Promise.resolve(callback({ name })).then(() => held.delete(name));
+      },
+      async query() {
+        return { held: [...held].map((name) => ({ name })) };
+      },
+    };
+    vi.stubGlobal('navigator', { locks });
+    return locks;
+  }
+
+  const sessionKeys = () => [...idb.map.keys()].filter((k) => k.startsWith('session:'));
+
+  it('a second tab works on a copy of its own, and each keeps its work', async () => {
+    const locks = fakeLocks();
+    const a = await startPage();
+    edit(a, 'A1');
+    await settle();
+    expect(stored()!.text).toContain('A1');
+
+    await reloadPage(); // a second tab: the first still holds its session
+    const b = await startPage();
+    expect(b.getState().doc.layers.map((l) => l.name)).toContain('A1');
+    expect(texts(b)).toContain(p.COPY_MESSAGE);
+    await settle();
+    // The copy is written at once, under a session of its own.
+    expect(sessionKeys()).toHaveLength(1);
+    edit(b, 'B1');
+    await settle();
+    edit(a, 'A2');
+    await settle();
+    expect(stored()!.text).toContain('A2');
+    expect(stored()!.text).not.toContain('B1');
+    const bText = (idb.map.get(sessionKeys()[0]!) as { text: string }).text;
+    expect(bText).toContain('B1');
+    expect(bText).not.toContain('A2');
+    expect(texts(a).join()).not.toMatch(/another tab/);
+
+    // Tab A is closed: the next new tab takes its session, the newest no tab holds.
+    locks.held.delete('energy-brushes:session:document');
+    await reloadPage();
+    const c = await startPage();
+    expect(c.getState().doc.layers.map((l) => l.name)).toContain('A2');
+    expect(texts(c)).not.toContain(p.COPY_MESSAGE);
+  });
+});

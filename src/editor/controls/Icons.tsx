@@ -104,6 +104,14 @@ export const OpenIcon = () => (
   </Icon>
 );
 
+/** A clock: work saved a while ago. */
+export const RecentIcon = () => (
+  <Icon>
+    <circle cx="12" cy="12" r="8" />
+    <path d="M12 7.5V12l3 2" />
+  </Icon>
+);
+
 /** A curve with its nodes coming in: a vector drawing imported. */
 export const ImportIcon = () => (
   <Icon>

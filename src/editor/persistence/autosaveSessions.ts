@@ -128,7 +128,26 @@ export async function chooseSession(): Promise<ChosenSession> {
   return chosen;
 }
 
+/** The query parameter that asks a new tab for a session (Recent work's Open). */
+export const SESSION_PARAM = 'session';
+
+/** A session asked for in the address, taken out of it (a reload keeps it by sessionStorage). */
+function askedSession(): string | null {
+  if (typeof location === 'undefined' || typeof history === 'undefined') return null;
+  const url = new URL(location.href);
+  const asked = url.searchParams.get(SESSION_PARAM);
+  if (asked === null) return null;
+  url.searchParams.delete(SESSION_PARAM);
+  history.replaceState(history.state, '', url);
+  return asked;
+}
+
 async function choose(): Promise<ChosenSession> {
+  const asked = askedSession();
+  if (asked) {
+    if (await claimSession(asked)) return { sid: asked, copyOf: null };
+    return { sid: await fresh(), copyOf: asked };
+  }
   const own = tabSession();
   if (own) {
     if (await claimSession(own)) return { sid: own, copyOf: null };

@@ -5,6 +5,7 @@ export {
   startAutosave,
   AUTOSAVE_DELAY_MS,
   OTHER_TAB_MESSAGE,
+  COPY_MESSAGE,
   RESTORED_MESSAGE,
 } from './startAutosave.ts';
 export { openSceneFile } from './openSceneFile.ts';

@@ -11,6 +11,7 @@ import type { EditorStore } from '../state/editorStore.ts';
 import { ExportDialog } from '../export/ExportDialog.tsx';
 import { ExportProgress } from '../export/ExportProgress.tsx';
 import { keysOf } from '../keys/bindings.ts';
+import { RecentWorkButton } from './RecentWork.tsx';
 import { ShortcutsButton } from './ShortcutsDialog.tsx';
 import {
   ExportIcon,
@@ -86,6 +87,7 @@ export function TopBar({ store, sim }: Props) {
           <OpenIcon />
           Open
         </button>
+        <RecentWorkButton />
         <button
           type="button"
           title="Import an SVG drawing into new layers (or drop an .svg on the canvas)"
