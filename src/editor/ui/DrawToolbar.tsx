@@ -1,3 +1,4 @@
+import { STROKE_RANGES } from '../state/sliderRanges.ts';
 import { useRef, useState, type ChangeEvent } from 'react';
 import { useStore } from 'zustand';
 import { checkTextureImage, SCENE_LIMITS } from '../../core/index.ts';
@@ -231,18 +232,14 @@ export function DrawToolbar({ store }: { store: EditorStore }) {
         </label>
         <Slider
           label="Thickness"
-          min={0.5}
-          max={40}
-          step={0.5}
+          {...STROKE_RANGES.width}
           value={style.width}
           format={(v) => `${v.toFixed(1)} px`}
           onChange={(width, c) => setStyle({ width }, c)}
         />
         <Slider
           label="Opacity"
-          min={0}
-          max={1}
-          step={0.01}
+          {...STROKE_RANGES.opacity}
           value={style.opacity}
           format={percent}
           onChange={(opacity, c) => setStyle({ opacity }, c)}

@@ -27,6 +27,7 @@ import {
   setRandomness,
   type BrushNumber,
 } from '../state/commands.ts';
+import { BRUSH_RANGES, LAYER_RANGES } from '../state/sliderRanges.ts';
 import type { EditorStore, ViewOptions } from '../state/editorStore.ts';
 import { withKeys } from '../keys/bindings.ts';
 import { brushDefaults, type BrushSettings } from '../state/brushDefaults.ts';
@@ -61,9 +62,7 @@ const PARAMETERS: ParameterRow[] = [
   {
     key: 'interval',
     label: 'Interval',
-    min: 1,
-    max: 120,
-    step: 1,
+    ...BRUSH_RANGES.interval,
     format: (v) => `${Math.round(v)} f`,
     hint: 'Frames between two particles emitted by the brush',
     fades: false,
@@ -71,9 +70,7 @@ const PARAMETERS: ParameterRow[] = [
   {
     key: 'speed',
     label: 'Speed',
-    min: 0.2,
-    max: 20,
-    step: 0.1,
+    ...BRUSH_RANGES.speed,
     format: (v) => v.toFixed(1),
     hint: 'How fast particles travel along the brush, px per frame',
     fades: true,
@@ -81,9 +78,7 @@ const PARAMETERS: ParameterRow[] = [
   {
     key: 'size',
     label: 'Size',
-    min: 5,
-    max: 300,
-    step: 1,
+    ...BRUSH_RANGES.size,
     format: (v) => `${Math.round(v)}`,
     hint: 'Radius of the particles, px',
     fades: true,
@@ -91,9 +86,7 @@ const PARAMETERS: ParameterRow[] = [
   {
     key: 'strength',
     label: 'Strength',
-    min: 0,
-    max: 3,
-    step: 0.05,
+    ...BRUSH_RANGES.strength,
     format: (v) => v.toFixed(2),
     hint: 'How strongly particles push the strokes',
     fades: true,
@@ -457,9 +450,7 @@ function LayerConstraints({ store }: { store: EditorStore }) {
       <Slider
         label="Stretch"
         title="Stretch iterations per frame: higher keeps strokes closer to their length"
-        min={0}
-        max={60}
-        step={1}
+        {...LAYER_RANGES.stretch}
         value={layer?.stretch ?? 0}
         disabled={!layer}
         onChange={(v, c) => change('Change stretch', 'stretch', Math.round(v), c)}
@@ -468,9 +459,7 @@ function LayerConstraints({ store }: { store: EditorStore }) {
         label="Rigidity strength"
         shortLabel="Rigidity"
         title="Rigidity strength: how firmly the parts you painted rigid (green) keep their drawn shape while the rest moves; 0 lets them bend like the rest, 1 keeps them exactly as drawn. On a filled shape with nothing painted, how firmly the whole shape keeps its drawn form"
-        min={0}
-        max={1}
-        step={0.01}
+        {...LAYER_RANGES.rigidity}
         value={layer?.rigidity ?? 0}
         disabled={!layer}
         format={(v) => v.toFixed(2)}
@@ -479,9 +468,7 @@ function LayerConstraints({ store }: { store: EditorStore }) {
       <Slider
         label="Elasticity"
         title="How much of its way back to the drawn shape a stroke swings each frame: keeps the motion going"
-        min={0}
-        max={0.2}
-        step={0.005}
+        {...LAYER_RANGES.elasticity}
         value={layer?.elasticity ?? 0}
         disabled={!layer}
         format={(v) => `${(v * 100).toFixed(1)}%`}
@@ -490,9 +477,7 @@ function LayerConstraints({ store }: { store: EditorStore }) {
       <Slider
         label="Flutter"
         title="How far the particles push to one side and then the other as they pass: makes cloth wave in a wind along it"
-        min={0}
-        max={1}
-        step={0.05}
+        {...LAYER_RANGES.flutter}
         value={layer?.flutter ?? 0}
         disabled={!layer}
         format={(v) => v.toFixed(2)}
@@ -501,9 +486,7 @@ function LayerConstraints({ store }: { store: EditorStore }) {
       <Slider
         label="Swing"
         title="How much of its motion a stroke carries into the next frame: pushed strands and cloth swing past their rest and back"
-        min={0}
-        max={0.98}
-        step={0.01}
+        {...LAYER_RANGES.swing}
         value={layer?.swing ?? 0}
         disabled={!layer}
         format={(v) => v.toFixed(2)}
@@ -512,9 +495,7 @@ function LayerConstraints({ store }: { store: EditorStore }) {
       <Slider
         label="Fold"
         title="How freely filled shapes fold inside, like cloth rather than card: 0 holds them flat, 1 lets them ripple and fold while keeping their area"
-        min={0}
-        max={1}
-        step={0.05}
+        {...LAYER_RANGES.fold}
         value={layer?.fold ?? 0}
         disabled={!layer}
         format={(v) => v.toFixed(2)}
