@@ -19,6 +19,8 @@ const LAYERS = {
   'player-element': ['core', 'render', 'playback', 'player'],
   cli: ['core', 'render', 'clip', 'export', 'import', 'parallel'],
   editor: ['core', 'render', 'clip', 'export', 'import', 'playback'],
+  // The package's entry points (package.json "exports"): the engine and the node parts.
+  package: ['core', 'render', 'clip', 'export', 'import'],
   types: [],
 };
 
@@ -51,7 +53,17 @@ const floorZones = CORE_FLOORS.flatMap((floor, i) => {
 
 export default tseslint.config(
   {
-    ignores: ['node_modules', 'dist', 'dist-*', 'out', 'test-results', 'playwright-report', '.tmp'],
+    ignores: [
+      'node_modules',
+      'dist',
+      'dist-*',
+      'lib',
+      'docs/api',
+      'out',
+      'test-results',
+      'playwright-report',
+      '.tmp',
+    ],
   },
   js.configs.recommended,
   ...tseslint.configs.recommended,

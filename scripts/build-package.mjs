@@ -1,0 +1,85 @@
+// `npm run build:lib` (and npm's `prepack`): builds what the package ships.
+//
+// 1. lib/: tsc -p tsconfig.build.json — the engine (src/package/index.ts), the node
+//    parts (src/package/node.ts), the player element and the CLI as ES modules, with
+//    .d.ts types and source maps (sources inlined: src/ is not in the tarball).
+// 2. The .d.ts files' relative imports end in .js, as the .js files' do (tsc rewrites
+//    the .ts extensions of the JavaScript, not of the declarations), and the ones that
+//    name gifenc, which ships no types, reference lib/types/gifenc.d.ts.
+// 3. dist-player/energy-brushes-player.js: the standalone player, one ES module for a
+//    <script> tag (vite.player.config.ts). `--lib-only` skips it.
+// 4. lib/.build-stamp, last: scripts/lib-state.mjs compares the sources with its time.
+//
+// `--if-stale` does nothing when lib/ is already up to date with the sources.
+import { spawnSync } from 'node:child_process';
+import {
+  copyFileSync,
+  mkdirSync,
+  readdirSync,
+  readFileSync,
+  rmSync,
+  utimesSync,
+  writeFileSync,
+} from 'node:fs';
+import { createRequire } from 'node:module';
+import { dirname, join, relative } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { libState, STAMP } from './lib-state.mjs';
+
+const ROOT = fileURLToPath(new URL('../', import.meta.url));
+const LIB = join(ROOT, 'lib');
+const require = createRequire(import.meta.url);
+const args = process.argv.slice(2);
+
+if (args.includes('--if-stale') && libState() === 'fresh') process.exit(0);
+
+function run(what, script, scriptArgs) {
+  const r = spawnSync(process.execPath, [script, ...scriptArgs], { cwd: ROOT, stdio: 'inherit' });
+  if (r.status !== 0) {
+    console.error(`build-package: ${what} failed`);
+    process.exit(r.status ?? 1);
+  }
+}
+
+function* files(dir) {
+  for (const entry of readdirSync(dir, { withFileTypes: true })) {
+    const path = join(dir, entry.name);
+    if (entry.isDirectory()) yield* files(path);
+    else yield path;
+  }
+}
+
+const started = Date.now();
+rmSync(LIB, { recursive: true, force: true });
+run('tsc', require.resolve('typescript/bin/tsc'), ['-p', 'tsconfig.build.json']);
+
+const GIFENC_TYPES = join(LIB, 'types', 'gifenc.d.ts');
+mkdirSync(dirname(GIFENC_TYPES), { recursive: true });
+copyFileSync(join(ROOT, 'src', 'types', 'gifenc.d.ts'), GIFENC_TYPES);
+const RELATIVE_TS = /((?:from|import)\s*\(?\s*['"]\.{1,2}\/[^'"]*?)\.ts(['"])/g;
+for (const file of files(LIB)) {
+  if (!file.endsWith('.d.ts') || file === GIFENC_TYPES) continue;
+  let text = readFileSync(file, 'utf8');
+  text = text.replace(RELATIVE_TS, '$1.js$2');
+  if (/from 'gifenc'/.test(text)) {
+    const ref = relative(dirname(file), GIFENC_TYPES).split('\\').join('/');
+    text = `/// <reference path="${ref}" />\n${text}`;
+  }
+  writeFileSync(file, text);
+}
+
+if (!args.includes('--lib-only')) {
+  const vite = await import('vite');
+  await vite.build({
+    root: ROOT,
+    configFile: join(ROOT, 'vite.player.config.ts'),
+    logLevel: 'warn',
+  });
+}
+
+// Dated when the build began: a source saved while it ran counts as newer than lib/.
+writeFileSync(STAMP, `${new Date(started).toISOString()}\n`);
+utimesSync(STAMP, new Date(started), new Date(started));
+console.log(
+  `built lib/${args.includes('--lib-only') ? '' : ' and dist-player/'} in ${((Date.now() - started) / 1000).toFixed(1)} s`,
+);
