@@ -14,9 +14,11 @@
 import { spawnSync } from 'node:child_process';
 import {
   copyFileSync,
+  existsSync,
   mkdirSync,
   readdirSync,
   readFileSync,
+  renameSync,
   rmSync,
   utimesSync,
   writeFileSync,
@@ -50,14 +52,17 @@ function* files(dir) {
 }
 
 const started = Date.now();
-rmSync(LIB, { recursive: true, force: true });
-run('tsc', require.resolve('typescript/bin/tsc'), ['-p', 'tsconfig.build.json']);
+// Built beside lib/ and swapped in at the end, so that a command running from lib/
+// meanwhile (a test, `npm start`'s build behind the server) never finds it half made.
+const NEXT = join(ROOT, `lib.next-${process.pid}`);
+rmSync(NEXT, { recursive: true, force: true });
+run('tsc', require.resolve('typescript/bin/tsc'), ['-p', 'tsconfig.build.json', '--outDir', NEXT]);
 
-const GIFENC_TYPES = join(LIB, 'types', 'gifenc.d.ts');
+const GIFENC_TYPES = join(NEXT, 'types', 'gifenc.d.ts');
 mkdirSync(dirname(GIFENC_TYPES), { recursive: true });
 copyFileSync(join(ROOT, 'src', 'types', 'gifenc.d.ts'), GIFENC_TYPES);
 const RELATIVE_TS = /((?:from|import)\s*\(?\s*['"]\.{1,2}\/[^'"]*?)\.ts(['"])/g;
-for (const file of files(LIB)) {
+for (const file of files(NEXT)) {
   if (!file.endsWith('.d.ts') || file === GIFENC_TYPES) continue;
   let text = readFileSync(file, 'utf8');
   text = text.replace(RELATIVE_TS, '$1.js$2');
@@ -78,8 +83,13 @@ if (!args.includes('--lib-only')) {
 }
 
 // Dated when the build began: a source saved while it ran counts as newer than lib/.
-writeFileSync(STAMP, `${new Date(started).toISOString()}\n`);
-utimesSync(STAMP, new Date(started), new Date(started));
+const stamp = join(NEXT, relative(LIB, STAMP));
+writeFileSync(stamp, `${new Date(started).toISOString()}\n`);
+utimesSync(stamp, new Date(started), new Date(started));
+const OLD = join(ROOT, `lib.old-${process.pid}`);
+if (existsSync(LIB)) renameSync(LIB, OLD);
+renameSync(NEXT, LIB);
+rmSync(OLD, { recursive: true, force: true });
 console.log(
   `built lib/${args.includes('--lib-only') ? '' : ' and dist-player/'} in ${((Date.now() - started) / 1000).toFixed(1)} s`,
 );

@@ -2,9 +2,10 @@
 /**
  * `npm start`: installs the dependencies if they are missing, builds the page and
  * serves it on 127.0.0.1, where the default example plays: on PORT if it is set
- * (and then only there), else on 5173 or the next free port after it.
+ * (and then only there), else on 5173 or the next free port after it. Then it builds
+ * lib/, the command line's JavaScript, behind the server if it is stale.
  */
-import { spawnSync } from 'node:child_process';
+import { spawn, spawnSync } from 'node:child_process';
 import { existsSync, statSync } from 'node:fs';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
@@ -64,6 +65,11 @@ try {
   console.log('');
   console.log(`Energy Brushes is running at ${url}`);
   console.log('Open it in a browser; press Ctrl+C to stop.');
+  // The command line runs the built lib/ (bin/energy-brushes.mjs; from the sources
+  // through tsx, slower to start, until then): built behind the server when stale.
+  spawn(process.execPath, ['scripts/build-package.mjs', '--if-stale', '--lib-only'], {
+    stdio: 'ignore',
+  }).unref();
   const stop = () => {
     server.httpServer.close();
     process.exit(0);

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# `npm test`: every suite in order — type check, lint, unit/property/CLI tests
-# (Vitest), browser tests (Playwright) — after setting up what a clean clone lacks.
+# `npm test`: every suite in order — type check, lint, the package's build, unit/
+# property/CLI tests (Vitest), the package as installed, the API reference, browser
+# tests (Playwright) — after setting up what a clean clone lacks.
 # A failing suite does not stop the others. Exits non-zero if anything failed, and
 # prints as its last line one total over all suites, `N passed, N failed[, N skipped]`:
 # Vitest's and Playwright's tests are counted from their JSON reports, the type
@@ -11,6 +12,7 @@ cd "$(dirname "$0")/.."
 
 REPORTS=test-results
 VITEST_REPORT="$REPORTS/vitest.json"
+CONSUMER_REPORT="$REPORTS/consumer.json"
 # Where playwright.config.ts has its JSON reporter write.
 PLAYWRIGHT_REPORT="$REPORTS/playwright.json"
 CHROMIUM="${CHROMIUM_PATH:-/usr/bin/chromium}"
@@ -155,8 +157,16 @@ run_counted() {
 
 run_single "Type check" npm run --silent typecheck
 run_single "Lint" npm run --silent lint
+# lib/ and dist-player/, what the package ships: the CLI tests then run the built
+# command, as users do (bin/energy-brushes.mjs runs the sources only when lib/ is stale).
+run_single "Package build" npm run --silent build:lib
 run_counted "Unit tests (Vitest)" "$VITEST_REPORT" count_vitest \
   npx vitest run --reporter=default --reporter=json --outputFile.json="$VITEST_REPORT"
+# Packed, installed into a fresh project and used from there (test/consumer/).
+run_counted "Installed package" "$CONSUMER_REPORT" count_vitest \
+  npx vitest run -c vitest.consumer.config.ts --reporter=default --reporter=json \
+  --outputFile.json="$CONSUMER_REPORT"
+run_single "API reference" npm run --silent docs
 run_counted "Browser tests" "$PLAYWRIGHT_REPORT" count_playwright \
   npx playwright test
 

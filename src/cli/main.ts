@@ -1,4 +1,4 @@
-/** The `energy-brushes` command (bin/energy-brushes.mjs runs this through tsx). */
+/** The `energy-brushes` command (bin/energy-brushes.mjs runs it, built, from lib/cli/main.js). */
 import { runCli } from './runCli.ts';
 import { removePendingOutputs } from './safeOutput.ts';
 

@@ -59,7 +59,10 @@ export interface RenderWorker {
  * for its job; until it has one it does not keep the process alive.
  */
 export function startRenderWorker(): RenderWorker {
-  const worker = new Worker(new URL('./renderWorker.mjs', import.meta.url));
+  // Built (lib/cli/renderPipeline.js), the worker is plain JavaScript; run from the
+  // sources, its .mjs entry registers tsx first.
+  const entry = import.meta.url.endsWith('.ts') ? './renderWorker.mjs' : './renderWorker.js';
+  const worker = new Worker(new URL(entry, import.meta.url));
   worker.unref();
   const inbox: WorkerMessage[] = [];
   let failure: Error | null = null;

@@ -4,7 +4,7 @@ import { open, readFile, realpath, rename, stat, unlink } from 'node:fs/promises
 import { once } from 'node:events';
 import { basename, dirname, join } from 'node:path';
 import { finished } from 'node:stream/promises';
-import { SCENE_FORMAT } from '../core/index.ts';
+import { SCENE_FORMAT } from '../core/format/scene.ts';
 import { fileErrorMessage, UserError } from './UserError.ts';
 
 /**
