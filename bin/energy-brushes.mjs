@@ -25,5 +25,5 @@ if (fromSource) {
   register();
   await import('../src/cli/main.ts');
 } else {
-  await import('../lib/cli/main.js');
+  await import('../lib/cli/bundled/main.js');
 }

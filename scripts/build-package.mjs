@@ -6,9 +6,11 @@
 // 2. The .d.ts files' relative imports end in .js, as the .js files' do (tsc rewrites
 //    the .ts extensions of the JavaScript, not of the declarations), and the ones that
 //    name gifenc, which ships no types, reference lib/types/gifenc.d.ts.
-// 3. dist-player/energy-brushes-player.js: the standalone player, one ES module for a
+// 3. lib/cli/bundled/: the command line as one module for Node and its chunks
+//    (vite.cli.config.ts), which starts faster than ~430 modules would.
+// 4. dist-player/energy-brushes-player.js: the standalone player, one ES module for a
 //    <script> tag (vite.player.config.ts). `--lib-only` skips it.
-// 4. lib/.build-stamp, last: scripts/lib-state.mjs compares the sources with its time.
+// 5. lib/.build-stamp, last: scripts/lib-state.mjs compares the sources with its time.
 //
 // `--if-stale` does nothing when lib/ is already up to date with the sources.
 import { spawnSync } from 'node:child_process';
@@ -73,8 +75,14 @@ for (const file of files(NEXT)) {
   writeFileSync(file, text);
 }
 
+const vite = await import('vite');
+// The command line, bundled into the new lib/ before it is swapped in.
+await vite.build({
+  root: ROOT,
+  configFile: join(ROOT, 'vite.cli.config.ts'),
+  build: { outDir: join(NEXT, 'cli', 'bundled') },
+});
 if (!args.includes('--lib-only')) {
-  const vite = await import('vite');
   await vite.build({
     root: ROOT,
     configFile: join(ROOT, 'vite.player.config.ts'),

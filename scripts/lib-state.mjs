@@ -9,7 +9,12 @@ const ROOT = fileURLToPath(new URL('../', import.meta.url));
 /** Written last by the build: its time is the build's. */
 export const STAMP = join(ROOT, 'lib', '.build-stamp');
 /** What the build reads besides src/ (the editor is not built into lib/). */
-const INPUTS = ['tsconfig.json', 'tsconfig.build.json', 'vite.player.config.ts'];
+const INPUTS = [
+  'tsconfig.json',
+  'tsconfig.build.json',
+  'vite.cli.config.ts',
+  'vite.player.config.ts',
+];
 
 /** The newest modification time among the build's inputs, ms. */
 function newestInput() {

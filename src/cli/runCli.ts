@@ -227,9 +227,19 @@ function argumentError(e: unknown): string {
   return first.replace(/\.$/, '');
 }
 
+/**
+ * The package's version, from the nearest package.json above this file: two folders
+ * up from src/cli/runCli.ts, three from the bundled CLI (lib/cli/bundled/).
+ */
 function version(): string {
-  const pkg = JSON.parse(readFileSync(new URL('../../package.json', import.meta.url), 'utf8')) as {
-    version: string;
-  };
-  return pkg.version;
+  for (let dir = new URL('./', import.meta.url); ; dir = new URL('../', dir)) {
+    try {
+      const pkg = JSON.parse(readFileSync(new URL('package.json', dir), 'utf8')) as {
+        version: string;
+      };
+      return pkg.version;
+    } catch (e) {
+      if ((e as NodeJS.ErrnoException).code !== 'ENOENT' || dir.pathname === '/') throw e;
+    }
+  }
 }
