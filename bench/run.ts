@@ -1,7 +1,7 @@
 /**
  * The benchmarks (STYLE habit 8): `npm run bench` (about two minutes), or
  * `npm run bench -- --quick` for a smoke test (few steps, particles short of steady
- * state; its figures are not comparable). `--only=paper-size,medium,stress,scaling,cores,render,raster,edit,cli,quality,editor,player`
+ * state; its figures are not comparable). `--only=paper-size,medium,stress,scaling,cores,render,raster,edit,cli,start,quality,editor,player`
  * runs a part. Run before and after any change that claims to be faster; on a busy
  * machine, `npx tsx bench/compare.ts REV` steps REV's core and this tree's in turns
  * in one process (CPU time), which keeps the ratio when the absolute figures move.
@@ -19,6 +19,7 @@
  * 3b''. Edit latency: one slider step on the medium scene, store to the scene worker's
  *      world patched, as patches and as the whole document (bench/editLatency.ts).
  * 3b'. The command line's 10 s MP4 of smoke, on one thread and pipelined on two (bench/cliRender.ts).
+ * 3b'''. The command's start-up: `--version` against `node -e 0`, and one SVG import (bench/cliStart.ts).
  * 3c. Motion quality of every example and the issue-11 test scenes over 30 s: shape,
  *     life, kinks, growth (bench/quality.ts; --quick runs 10 s of each), and from the
  *     same runs issue 22's liveliness over s 10–30 (bench/liveliness.ts); about 30 s.
@@ -55,6 +56,7 @@ import {
 import { timeRender, type RenderTimes } from './renderTime.ts';
 import { editorFrames } from './editorFrames.ts';
 import { cliRender } from './cliRender.ts';
+import { cliStart } from './cliStart.ts';
 import { parallelStep } from './parallelStep.ts';
 import { skiaFloor, webglFloor } from './rasterFloor.ts';
 import { playerFrames } from './playerFrames.ts';
@@ -171,6 +173,7 @@ async function main(): Promise<void> {
   }
 
   if (wanted('cli')) summary.push(...(await cliRender(QUICK, { heading, printTable })));
+  if (wanted('start')) summary.push(...(await cliStart(QUICK, { heading, printTable })));
 
   if (wanted('quality')) summary.push(...qualityReport(QUICK, { heading, printTable }));
 

@@ -183,3 +183,52 @@ describe('the sample budget', () => {
     );
   });
 });
+
+describe('a scene file naming its JSON Schema in `$schema` (issue 28)', () => {
+  const scene = {
+    $schema: './node_modules/energy-brushes/schema/scene.schema.json',
+    format: 'energy-brushes-scene',
+    version: 2,
+    layers: [],
+  };
+
+  it('is allowed by the published schema, as a string', () => {
+    expect(committed.properties.$schema.type).toBe('string');
+    expect(committed.required ?? []).not.toContain('$schema');
+  });
+
+  it('loads, keeps it, and saves it first, as editors expect', async () => {
+    const { saveScene } = await import('../src/core/load/loadScene.ts');
+    const r = loadScene(scene);
+    if (!r.ok) throw new Error(r.errors.map(formatSceneError).join('\n'));
+    expect(r.warnings).toEqual([]);
+    expect(r.scene.$schema).toBe(scene.$schema);
+    expect(Object.keys(JSON.parse(saveScene(r.scene)))[0]).toBe('$schema');
+  });
+
+  it('loads a version 1 file with it through the migration, keeping it', () => {
+    const r = loadScene({ ...scene, version: 1 });
+    expect(r.ok && r.scene.$schema).toBe(scene.$schema);
+  });
+
+  it('plays the same with or without it', async () => {
+    const { compile, step, frameOf } = await import('../src/core/index.ts');
+    const example = JSON.parse(readFileSync(new URL('examples/smoke.json', root), 'utf8'));
+    const positions = (doc: unknown) => {
+      const r = loadScene(doc);
+      if (!r.ok) throw new Error('does not load');
+      const world = compile(r.scene);
+      for (let i = 0; i < 30; i++) step(world);
+      return frameOf(world).layers.flatMap((l) =>
+        l.strokes.map((s) => Array.from(s.xy.subarray(0, 2 * s.count))),
+      );
+    };
+    expect(positions({ $schema: scene.$schema, ...example })).toEqual(positions(example));
+  });
+
+  it('refuses one that is not a string, at its path', () => {
+    const r = loadScene({ ...scene, $schema: 42 });
+    expect(r.ok).toBe(false);
+    if (!r.ok) expect(r.errors[0].path).toBe('$schema');
+  });
+});

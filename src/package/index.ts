@@ -13,7 +13,7 @@
  * draw(canvas.getContext('2d'), frameOf(world), { scale: 1 });
  * ```
  *
- * @packageDocumentation
+ * @module energy-brushes
  */
 export * from '../core/index.ts';
 export {

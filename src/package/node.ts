@@ -11,7 +11,7 @@
  * if (loaded.ok) await writeFile('frame.png', await renderPng(loaded.scene, { frame: 60 }));
  * ```
  *
- * @packageDocumentation
+ * @module energy-brushes/node
  */
 import { readFile, writeFile } from 'node:fs/promises';
 import { createCanvas, loadImage, type Image } from '@napi-rs/canvas';

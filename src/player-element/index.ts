@@ -1,6 +1,13 @@
 /**
  * The embeddable player's entry: defines `<energy-brushes-player>` (once, so two
  * copies of the script on a page do not clash) and exports its class.
+ *
+ * ```html
+ * <script type="module">import 'energy-brushes/player';</script>
+ * <energy-brushes-player src="smoke.json" autoplay loop controls duration="8"></energy-brushes-player>
+ * ```
+ *
+ * @module energy-brushes/player
  */
 import { EnergyBrushesPlayerElement } from './EnergyBrushesPlayerElement.ts';
 

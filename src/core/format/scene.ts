@@ -221,6 +221,12 @@ export interface CustomParticle extends Extra {
 }
 
 export interface Scene extends Extra {
+  /**
+   * The URL or path of the format's JSON Schema (the package ships it as
+   * `energy-brushes/scene.schema.json`), for editors that validate JSON. Optional;
+   * kept on save and otherwise ignored.
+   */
+  $schema?: string;
   format: typeof SCENE_FORMAT;
   version: typeof SCENE_VERSION;
   width: number;

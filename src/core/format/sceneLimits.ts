@@ -20,6 +20,8 @@ export const SCENE_LIMITS = {
   maxFps: 240,
   /** The seed is a 32-bit unsigned integer, what the PRNG takes. */
   maxSeed: 0xffff_ffff,
+  /** Characters of the `$schema` reference (a URL or path). */
+  maxSchemaReference: 2048,
 
   maxLayers: 64,
   maxStrokesPerLayer: 10_000,

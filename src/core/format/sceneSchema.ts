@@ -333,6 +333,16 @@ export const ParticleSchema = z.looseObject({
 });
 
 export const SceneSchema = z.looseObject({
+  // A JSON Schema's URL or path, for text editors (VS Code validates against it):
+  // kept as it is, first in the saved file, and otherwise ignored.
+  $schema: z
+    .string()
+    .max(L.maxSchemaReference)
+    .meta({
+      description:
+        "The scene format's JSON Schema, for editors that validate (e.g. ./node_modules/energy-brushes/schema/scene.schema.json). Kept on save, otherwise ignored.",
+    })
+    .optional(),
   format: z.literal(SCENE_FORMAT),
   version: z.literal(SCENE_VERSION),
   width: num({ min: L.minCanvasSize, max: L.maxCanvasSize, int: true }).default(1280),
