@@ -3,23 +3,16 @@
  * frames from (src/clip/clipFrames.ts): the frames of animationFrames, every k-th or
  * only the last, and the loop's seam measured over the kept ones.
  */
-import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import { animationFrames } from '../src/clip/animationFrames.ts';
 import { clipFrames, keeps, keptFrames, planClip } from '../src/clip/clipFrames.ts';
 import { captureShape } from '../src/clip/frameShape.ts';
 import { createLoopMeter } from '../src/clip/loopMeter.ts';
 import { planLoop } from '../src/clip/planLoop.ts';
-import { loadScene, type Scene } from '../src/core/index.ts';
-
-function example(name: string): Scene {
-  const r = loadScene(JSON.parse(readFileSync(`examples/${name}.json`, 'utf8')));
-  if (!r.ok) throw new Error(`${name} does not load`);
-  return r.scene;
-}
+import { loadExample } from './support/examples.ts';
 
 describe('planClip', () => {
-  const scene = example('smoke');
+  const scene = loadExample('smoke');
 
   it('is 2 s of frames from frame 0, all kept, when not told otherwise', () => {
     expect(planClip(scene, { loop: false })).toEqual({
@@ -48,7 +41,7 @@ describe('planClip', () => {
 });
 
 describe('clipFrames', () => {
-  const scene = example('smoke');
+  const scene = loadExample('smoke');
 
   it('yields the kept frames of animationFrames, from the start, and tells each frame done', () => {
     const clip = planClip(scene, { frames: 12, start: 5, keep: 4, loop: false });

@@ -2,34 +2,18 @@
  * The painter's logic (FramePainter) driven by hand, painting into a Skia canvas
  * (@napi-rs/canvas) that stands for the OffscreenCanvas the editor transfers.
  */
-import { readFileSync } from 'node:fs';
 import { createCanvas } from '@napi-rs/canvas';
 import { describe, expect, it } from 'vitest';
-import { compile, frameOf, loadScene, step, type Scene } from '../src/core/index.ts';
+import { compile, frameOf, step, type Scene } from '../src/core/index.ts';
 import { copyFrame } from '../src/editor/live/copyFrame.ts';
 import { DRAFT_SCALE } from '../src/editor/live/draftPlayback.ts';
 import { FramePainter, type SceneWorkerPort } from '../src/editor/live/FramePainter.ts';
 import type { FrameToPaint, FromPainter, FromWorker } from '../src/editor/live/workerMessages.ts';
 import type { ScenePaint } from '../src/editor/live/paintScene.ts';
+import { loadExample } from './support/examples.ts';
+import { TEST_PAINT } from './support/scenePaint.ts';
 
-function example(name: string): Scene {
-  const r = loadScene(JSON.parse(readFileSync(`examples/${name}.json`, 'utf8')));
-  if (!r.ok) throw new Error(`examples/${name}.json does not load`);
-  return r.scene;
-}
-
-const PAINT: ScenePaint = {
-  view: { zoom: 0.5, x: 0, y: 0 },
-  dpr: 1,
-  showFill: true,
-  showParticles: true,
-  showField: false,
-  showBrushes: true,
-  showConstraints: true,
-  constraintAlpha: 1,
-  selectedBrush: null,
-  selectedForce: null,
-};
+const PAINT: ScenePaint = { ...TEST_PAINT, view: { zoom: 0.5, x: 0, y: 0 } };
 
 function harness() {
   const toMain: FromWorker[] = [];
@@ -88,7 +72,7 @@ describe('FramePainter (the painter worker)', () => {
     const h = harness();
     h.attach();
     expect(h.toScene).toEqual([{ type: 'again' }]);
-    const doc = example('flag');
+    const doc = loadExample('flag');
     h.frame({
       copy: snapshot(doc, 10),
       frame: 10,
@@ -112,7 +96,7 @@ describe('FramePainter (the painter worker)', () => {
   it('passes the copy on as the tools need it: none, the brushes only, or all', () => {
     const h = harness();
     h.attach();
-    const copy = () => snapshot(example('smoke'), 5);
+    const copy = () => snapshot(loadExample('smoke'), 5);
     const settings = { id: 1, width: 64, height: 36, paint: PAINT };
     h.frame({ copy: copy(), settings, needs: 'none' });
     expect(h.lastReport().copy).toBeNull();
@@ -126,7 +110,7 @@ describe('FramePainter (the painter worker)', () => {
 
   it('without a canvas reports the frame as not shown, and still asks for the next', () => {
     const h = harness();
-    h.frame({ copy: snapshot(example('smoke'), 1), revision: 2, settings: null });
+    h.frame({ copy: snapshot(loadExample('smoke'), 1), revision: 2, settings: null });
     expect(h.lastReport()).toMatchObject({ revision: 0, paintId: 0, paintMs: 0 });
     expect(h.toScene).toEqual([{ type: 'painted' }]);
   });
@@ -134,7 +118,7 @@ describe('FramePainter (the painter worker)', () => {
   it('reports a failed paint and asks for the next frame all the same', () => {
     const h = harness();
     h.attach();
-    const broken = snapshot(example('smoke'), 1);
+    const broken = snapshot(loadExample('smoke'), 1);
     (broken as unknown as { layers: unknown }).layers = null;
     h.frame({ copy: broken, settings: { id: 1, width: 64, height: 36, paint: PAINT } });
     expect(h.toMain.at(-1)?.type).toBe('error');
@@ -144,7 +128,7 @@ describe('FramePainter (the painter worker)', () => {
   it('paints a draft at DRAFT_SCALE when asked, and full size when paused', () => {
     const h = harness();
     h.attach();
-    const doc = example('smoke');
+    const doc = loadExample('smoke');
     const paint = { ...PAINT, quality: 'draft' as const };
     h.frame({
       copy: snapshot(doc, 1),

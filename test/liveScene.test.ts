@@ -3,9 +3,8 @@
  * the painter's answers come when the test says, so each order of events is checked
  * as it happens in the worker, without a browser or time.
  */
-import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
-import { compile, frameOf, loadScene, step, type Scene } from '../src/core/index.ts';
+import { compile, frameOf, step, type Scene } from '../src/core/index.ts';
 import { LiveScene, type PainterPort } from '../src/editor/live/LiveScene.ts';
 import type { FrameSnapshot } from '../src/editor/live/copyFrame.ts';
 import type {
@@ -17,25 +16,10 @@ import type {
 import type { ScenePaint } from '../src/editor/live/paintScene.ts';
 import * as cmd from '../src/editor/state/commands.ts';
 import { createEditorStore } from '../src/editor/state/editorStore.ts';
+import { loadExample } from './support/examples.ts';
+import { TEST_PAINT } from './support/scenePaint.ts';
 
-function example(name: string): Scene {
-  const r = loadScene(JSON.parse(readFileSync(`examples/${name}.json`, 'utf8')));
-  if (!r.ok) throw new Error(`examples/${name}.json does not load`);
-  return r.scene;
-}
-
-const PAINT: ScenePaint = {
-  view: { zoom: 1, x: 0, y: 0 },
-  dpr: 1,
-  showFill: true,
-  showParticles: true,
-  showField: false,
-  showBrushes: true,
-  showConstraints: true,
-  constraintAlpha: 1,
-  selectedBrush: null,
-  selectedForce: null,
-};
+const PAINT: ScenePaint = TEST_PAINT;
 
 /** A LiveScene with its worker faked: every callback waits in a queue the test runs. */
 function harness() {
@@ -111,7 +95,7 @@ const xy = (layers: FrameSnapshot['layers'] | ReturnType<typeof frameOf>['layers
 describe('LiveScene (the scene worker)', () => {
   it('sends the painter one frame at a time, and then the latest', () => {
     const h = harness();
-    h.doc(example('smoke'), true);
+    h.doc(loadExample('smoke'), true);
     h.send({ type: 'playing', playing: true });
     h.displayFrame();
     expect(h.painted).toHaveLength(1);
@@ -135,7 +119,7 @@ describe('LiveScene (the scene worker)', () => {
 
   it('takes owed steps one a task, answering the painter between them', () => {
     const h = harness();
-    h.doc(example('smoke'), true);
+    h.doc(loadExample('smoke'), true);
     h.send({ type: 'playing', playing: true });
     h.displayFrame();
     h.painterDone();
@@ -153,7 +137,7 @@ describe('LiveScene (the scene worker)', () => {
   });
 
   it('computes only the latest of several seeks, and shows what playing from 0 shows', () => {
-    const doc = example('smoke');
+    const doc = loadExample('smoke');
     const h = harness();
     h.doc(doc, true);
     h.displayFrame();
@@ -170,7 +154,7 @@ describe('LiveScene (the scene worker)', () => {
 
   it('a seek that came in while steps were owed drops them', () => {
     const h = harness();
-    h.doc(example('smoke'), true);
+    h.doc(loadExample('smoke'), true);
     h.send({ type: 'playing', playing: true });
     h.displayFrame();
     h.displayFrame((4 * 1000) / 30);
@@ -181,7 +165,7 @@ describe('LiveScene (the scene worker)', () => {
   });
 
   it('patches an edit in during play: the world goes on where it was', () => {
-    const store = createEditorStore(example('smoke'));
+    const store = createEditorStore(loadExample('smoke'));
     const h = harness();
     h.doc(store.getState().doc, true);
     h.send({ type: 'playing', playing: true });
@@ -214,7 +198,7 @@ describe('LiveScene (the scene worker)', () => {
   });
 
   it('keeps the document equal to the main thread’s through edits, undo and redo', () => {
-    const store = createEditorStore(example('flag'));
+    const store = createEditorStore(loadExample('flag'));
     const h = harness();
     h.doc(store.getState().doc, true);
     const s = () => store.getState();
@@ -236,7 +220,7 @@ describe('LiveScene (the scene worker)', () => {
   });
 
   it('steps an edited document exactly as whole documents do', () => {
-    const store = createEditorStore(example('hair'));
+    const store = createEditorStore(loadExample('hair'));
     const byPatch = harness();
     const byDoc = harness();
     byPatch.doc(store.getState().doc, true);
@@ -262,7 +246,7 @@ describe('LiveScene (the scene worker)', () => {
   });
 
   it('asks for the whole document when patches do not start from its own', () => {
-    const store = createEditorStore(example('smoke'));
+    const store = createEditorStore(loadExample('smoke'));
     const h = harness();
     h.doc(store.getState().doc, true);
     const brush = store.getState().doc.layers[0]!.brushes[0]!;
@@ -284,7 +268,7 @@ describe('LiveScene (the scene worker)', () => {
 
   it('reports a failure to the main thread instead of dying', () => {
     const h = harness();
-    h.doc(example('smoke'), true);
+    h.doc(loadExample('smoke'), true);
     // A world the step cannot take: a layer whose strokes were taken away.
     (h.scene.liveWorld as unknown as { layers: unknown }).layers = null;
     h.send({ type: 'step', serial: 1 });

@@ -2,22 +2,16 @@
  * The main-thread simulation (the editor's ?worker=0 path) follows the store: an
  * edit is patched into the running world, a document loaded whole starts at frame 0.
  */
-import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
-import { compile, frameOf, loadScene, step, type Scene } from '../src/core/index.ts';
+import { compile, frameOf, step } from '../src/core/index.ts';
 import { LiveSimulation } from '../src/editor/live/LiveSimulation.ts';
 import * as cmd from '../src/editor/state/commands.ts';
 import { createEditorStore } from '../src/editor/state/editorStore.ts';
-
-function example(name: string): Scene {
-  const r = loadScene(JSON.parse(readFileSync(`examples/${name}.json`, 'utf8')));
-  if (!r.ok) throw new Error(`examples/${name}.json does not load`);
-  return r.scene;
-}
+import { loadExample } from './support/examples.ts';
 
 describe('LiveSimulation', () => {
   it('patches an edit in and goes on; starts an opened document at frame 0', () => {
-    const store = createEditorStore(example('smoke'));
+    const store = createEditorStore(loadExample('smoke'));
     const sim = new LiveSimulation(store);
     for (let i = 0; i < 40; i++) sim.stepOnce();
     expect(sim.frameNumber).toBe(40);
@@ -26,7 +20,7 @@ describe('LiveSimulation', () => {
     expect(sim.frameNumber).toBe(40);
     expect(sim.frame().layers).toHaveLength(2);
 
-    const fire = example('fire');
+    const fire = loadExample('fire');
     store.getState().load(fire);
     expect(sim.frameNumber).toBe(0);
     // Exactly what the command line renders: the same positions after the same steps.

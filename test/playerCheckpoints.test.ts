@@ -1,25 +1,13 @@
 import { describe, expect, it } from 'vitest';
-import { readFileSync } from 'node:fs';
-import {
-  compile,
-  frameOf,
-  parseSceneText,
-  step,
-  type Scene,
-  type World,
-} from '../src/core/index.ts';
+import { compile, frameOf, step, type Scene, type World } from '../src/core/index.ts';
 import { Checkpoints } from '../src/playback/checkpoints.ts';
+import { loadExample } from './support/examples.ts';
 
 /**
  * The player's seek: a world from a snapshot, stepped on, must equal the world
  * compiled and stepped straight to the same frame, bit for bit; otherwise seek(n)
  * would show something that playing to n never does.
  */
-function example(name: string): Scene {
-  const r = parseSceneText(readFileSync(`examples/${name}.json`, 'utf8'));
-  if (!r.ok) throw new Error(`examples/${name}.json does not load`);
-  return r.scene;
-}
 
 /** Every sample and particle position and size, as exact bits. */
 function fingerprint(w: World): string {
@@ -41,7 +29,7 @@ function straightTo(scene: Scene, frame: number): World {
 describe('Checkpoints', () => {
   for (const name of ['smoke', 'fire', 'torch']) {
     it(`seeks on ${name} equal stepping from frame 0, in any order`, () => {
-      const scene = example(name);
+      const scene = loadExample(name);
       const cp = new Checkpoints(scene, 30, 4);
       let current: World | null = null;
       // Forward, back past a snapshot, back to 0, far ahead (the budget thins them).
@@ -55,7 +43,7 @@ describe('Checkpoints', () => {
   }
 
   it('steps the current world forward instead of copying an older snapshot', () => {
-    const scene = example('smoke');
+    const scene = loadExample('smoke');
     const cp = new Checkpoints(scene, 10);
     const w = cp.worldAt(25);
     expect(cp.worldAt(28, w)).toBe(w);
@@ -66,7 +54,7 @@ describe('Checkpoints', () => {
   });
 
   it('a snapshot is a copy: stepping the world after keeping it leaves the snapshot alone', () => {
-    const scene = example('water');
+    const scene = loadExample('water');
     const cp = new Checkpoints(scene, 1000);
     const w = straightTo(scene, 50);
     const before = fingerprint(w);
@@ -76,7 +64,7 @@ describe('Checkpoints', () => {
   });
 
   it('keeps snapshots at its interval, within its budget', () => {
-    const cp = new Checkpoints(example('flag'), 10, 5);
+    const cp = new Checkpoints(loadExample('flag'), 10, 5);
     cp.worldAt(40);
     expect(cp.frames).toEqual([10, 20, 30, 40]);
     cp.worldAt(120);

@@ -2,10 +2,9 @@
  * The timeline's pieces: the frame ↔ x mapping of the strip, the export range's
  * clamping, and the seek it scrubs with, which must show what playing shows.
  */
-import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import { fc, test as prop } from '@fast-check/vitest';
-import { compile, frameOf, loadScene, step, type Scene, type World } from '../src/core/index.ts';
+import { compile, frameOf, step, type Scene, type World } from '../src/core/index.ts';
 import { LiveSimulation } from '../src/editor/live/LiveSimulation.ts';
 import { LiveCheckpoints, LIVE_CHECKPOINT_EVERY } from '../src/editor/live/LiveCheckpoints.ts';
 import * as cmd from '../src/editor/state/commands.ts';
@@ -26,12 +25,7 @@ import {
 import { MAX_FRAME } from '../src/playback/playbackRange.ts';
 import { animationFrames } from '../src/clip/animationFrames.ts';
 import { planLoop } from '../src/clip/planLoop.ts';
-
-function example(name: string): Scene {
-  const r = loadScene(JSON.parse(readFileSync(`examples/${name}.json`, 'utf8')));
-  if (!r.ok) throw new Error(`examples/${name}.json does not load`);
-  return r.scene;
-}
+import { loadExample } from './support/examples.ts';
 
 /** Every sample and particle position and size, as exact bits. */
 function fingerprint(f: ReturnType<typeof frameOf>): string {
@@ -114,7 +108,7 @@ describe('export range', () => {
   });
 
   it('an export of the range shows frames start … start+frames−1 of the played animation', () => {
-    const scene = example('smoke');
+    const scene = loadExample('smoke');
     const frames = [...animationFrames(scene, null, 3, 40)].map((f) => f.frame);
     expect(frames).toEqual([40, 41, 42]);
     const first = animationFrames(scene, null, 1, 75).next().value!;
@@ -131,7 +125,7 @@ describe('export range', () => {
 
 describe('seek (the scrub)', () => {
   it('any frame, back and forth, equals that frame played from the start', () => {
-    const scene = example('smoke');
+    const scene = loadExample('smoke');
     const store = createEditorStore(scene);
     const sim = new LiveSimulation(store);
     // Played (the live world stepped, snapshots kept on the way)…
@@ -159,7 +153,7 @@ describe('seek (the scrub)', () => {
   });
 
   it('an edit applies where the world is (as paused); a seek then runs the edited document', () => {
-    const scene = example('smoke');
+    const scene = loadExample('smoke');
     const store = createEditorStore(scene);
     const sim = new LiveSimulation(store);
     sim.seek(90);
@@ -177,7 +171,7 @@ describe('seek (the scrub)', () => {
   });
 
   it('keeps snapshots while the world is the document’s, none of an edited run', () => {
-    const scene = example('smoke');
+    const scene = loadExample('smoke');
     const cp = new LiveCheckpoints();
     let world = compile(scene);
     cp.compiled(world);

@@ -4,9 +4,7 @@
  * included) at the frame that was shown, and the user is told; a failure that keeps
  * coming stops the animation and says so.
  */
-import { readFileSync } from 'node:fs';
 import { afterEach, describe, expect, it } from 'vitest';
-import { loadScene, type Scene } from '../src/core/index.ts';
 import {
   MAX_RESTARTS,
   PING_EVERY_MS,
@@ -20,12 +18,7 @@ import type { FromWorker, ToPainter, ToWorker } from '../src/editor/live/workerM
 import { emptyFrame } from '../src/editor/live/copyFrame.ts';
 import * as cmd from '../src/editor/state/commands.ts';
 import { createEditorStore } from '../src/editor/state/editorStore.ts';
-
-function example(name: string): Scene {
-  const r = loadScene(JSON.parse(readFileSync(`examples/${name}.json`, 'utf8')));
-  if (!r.ok) throw new Error(`examples/${name}.json does not load`);
-  return r.scene;
-}
+import { loadExample } from './support/examples.ts';
 
 class FakeWorker implements WorkerLike {
   received: unknown[] = [];
@@ -57,7 +50,7 @@ afterEach(() => {
   for (const s of sims.splice(0)) s.dispose();
 });
 
-function harness(doc = example('smoke')) {
+function harness(doc = loadExample('smoke')) {
   const store = createEditorStore(doc);
   const pairs: { scene: FakeWorker; painter: FakeWorker }[] = [];
   let clock = 0;
