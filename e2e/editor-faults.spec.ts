@@ -1,5 +1,6 @@
 import { expect, test, type BrowserContext, type Page } from '@playwright/test';
 import type { Scene } from '../src/core/index.ts';
+import { autosavedRecord } from './support/autosave.ts';
 import { button, docOf, drag, line, watchProblems } from './support/canvasPage.ts';
 
 /*
@@ -128,26 +129,8 @@ async function newScene(page: Page): Promise<void> {
 
 /** This tab's autosaved record holds the document on screen. */
 async function autosaved(page: Page): Promise<void> {
-  const want = await docOf<Scene>(page);
-  await expect
-    .poll(() =>
-      page.evaluate(async () => {
-        const sid = sessionStorage.getItem('energy-brushes:session') ?? 'document';
-        const key = sid === 'document' ? sid : `session:${sid}`;
-        return new Promise<string | null>((resolve) => {
-          const open = indexedDB.open('energy-brushes-autosave');
-          open.onerror = () => resolve(null);
-          open.onsuccess = () => {
-            const get = open.result.transaction('autosave').objectStore('autosave').get(key);
-            get.onsuccess = () => {
-              open.result.close();
-              resolve((get.result as { text?: string } | undefined)?.text ?? null);
-            };
-          };
-        });
-      }),
-    )
-    .toBe(JSON.stringify(want));
+  const want = JSON.stringify(await docOf<Scene>(page));
+  await expect.poll(async () => (await autosavedRecord(page))?.text ?? null).toBe(want);
 }
 
 async function reloadEditor(page: Page): Promise<void> {
@@ -216,24 +199,10 @@ async function kill(context: BrowserContext, page: Page): Promise<void> {
   await page.close({ runBeforeUnload: false });
 }
 
-/** The layer stretch in this tab's autosaved record, read from IndexedDB as it is now. */
-function storedStretch(page: Page): Promise<number | null> {
-  return page.evaluate(async () => {
-    const sid = sessionStorage.getItem('energy-brushes:session') ?? 'document';
-    const key = sid === 'document' ? sid : `session:${sid}`;
-    return new Promise<number | null>((resolve) => {
-      const open = indexedDB.open('energy-brushes-autosave');
-      open.onerror = () => resolve(null);
-      open.onsuccess = () => {
-        const get = open.result.transaction('autosave').objectStore('autosave').get(key);
-        get.onsuccess = () => {
-          open.result.close();
-          const text = (get.result as { text?: string } | undefined)?.text;
-          resolve(text ? (JSON.parse(text).layers[0].stretch as number) : null);
-        };
-      };
-    });
-  });
+/** The layer stretch in this tab's autosaved record, as IndexedDB holds it now. */
+async function storedStretch(page: Page): Promise<number | null> {
+  const text = (await autosavedRecord(page))?.text;
+  return text ? ((JSON.parse(text) as Scene).layers[0]!.stretch ?? null) : null;
 }
 
 test('a tab killed mid-drag loses at most the last second of edits', async ({ context }) => {

@@ -9,11 +9,13 @@
  * localStorage holds a few megabytes: a scene with large textures may not fit, and
  * then only the edits of the last half second are lost, as without this.
  */
+import { DOCUMENT_KEY as FIRST_SESSION } from './autosaveDb.ts';
+
 export const PENDING_KEY = 'energy-brushes:autosave-pending';
 
 /** The key of session `sid`'s copy; the first session's is the older editors' one. */
 function pendingKey(sid: string): string {
-  return sid === 'document' ? PENDING_KEY : `${PENDING_KEY}:${sid}`;
+  return sid === FIRST_SESSION ? PENDING_KEY : `${PENDING_KEY}:${sid}`;
 }
 
 export interface PendingCopy {
@@ -36,7 +38,7 @@ function storage(): Storage | null {
   }
 }
 
-export function writePending(copy: PendingCopy, sid = 'document'): boolean {
+export function writePending(copy: PendingCopy, sid = FIRST_SESSION): boolean {
   try {
     storage()?.setItem(pendingKey(sid), JSON.stringify(copy));
     return true;
@@ -45,7 +47,7 @@ export function writePending(copy: PendingCopy, sid = 'document'): boolean {
   }
 }
 
-export function readPending(sid = 'document'): PendingCopy | null {
+export function readPending(sid = FIRST_SESSION): PendingCopy | null {
   try {
     const raw = storage()?.getItem(pendingKey(sid));
     if (!raw) return null;
@@ -61,7 +63,7 @@ export function readPending(sid = 'document'): PendingCopy | null {
   }
 }
 
-export function clearPending(sid = 'document'): void {
+export function clearPending(sid = FIRST_SESSION): void {
   try {
     storage()?.removeItem(pendingKey(sid));
   } catch {

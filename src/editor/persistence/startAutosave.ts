@@ -28,7 +28,7 @@ import {
   isAutosaveRecord,
   writeDocumentRecord,
 } from './autosaveDb.ts';
-import { heldSessions, MAX_SESSIONS } from './autosaveSessions.ts';
+import { FIRST_SESSION, heldSessions, MAX_SESSIONS } from './autosaveSessions.ts';
 import { describeStorageError } from './describeStorageError.ts';
 import { clearPending, writePending } from './pendingCopy.ts';
 import { restoreOutcome } from './restoreAutosave.ts';
@@ -87,7 +87,7 @@ export function startAutosave(store: EditorStore, delayMs: number = AUTOSAVE_DEL
   let retry: ReturnType<typeof setTimeout> | null = null;
   let writing = false;
   /** The session this tab writes; set by the restore. */
-  let sid = 'document';
+  let sid = FIRST_SESSION;
   /** A copy of the latest edits may be in localStorage, to clear once they are written. */
   let hasPending = false;
   /** The message saying autosave fails, while it does (so it is shown once, and taken back). */
@@ -258,7 +258,7 @@ export function startAutosave(store: EditorStore, delayMs: number = AUTOSAVE_DEL
     const m = e.data as Partial<SavedAnnouncement> | null;
     if (!m || m.type !== 'saved' || m.tabId === TAB_ID || typeof m.revision !== 'number') return;
     // Another session is another tab's own work.
-    if ((m.sid ?? 'document') !== sid) return;
+    if ((m.sid ?? FIRST_SESSION) !== sid) return;
     // Revisions only grow, so a newer one means another tab saved after this one last read or wrote.
     if (knownRevision == null || m.revision > knownRevision) pause(OTHER_TAB_MESSAGE);
   }
